@@ -56,7 +56,8 @@ endif()
 
 evo_add_test(test_collision SOURCES filters/test_selfcollision.cpp filters/test_obb.cpp)
 evo_add_test(test_balance SOURCES filters/test_balance.cpp filters/test_convexhull.cpp motion/test_massmodel.cpp)
-evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_dispersion.cpp evolve/test_session.cpp)
+evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_dispersion.cpp evolve/test_session.cpp
+  evolve/test_frozenjoints.cpp)
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_editor ui/test_editor.cpp)
@@ -68,3 +69,13 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_render ui/render/test_characterview.cpp)
 target_link_libraries(test_render PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+
+# The designer's loop in the population view, under X (the grid draws).
+add_executable(test_population ui/test_population.cpp)
+target_link_libraries(test_population PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_population DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+
+# The 2D pose sketches (QPainter on a QImage): offscreen, its own main() (a QGuiApplication).
+add_executable(test_posesketch ui/render/test_posesketch.cpp)
+target_link_libraries(test_posesketch PRIVATE evo_testsupport evo_ui GTest::gtest)
+gtest_discover_tests(test_posesketch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

@@ -3,7 +3,9 @@ add_library(evo_ui STATIC
   channeltree.cpp channeltree.h
   curveview.cpp curveview.h
   document.cpp document.h
+  evolutionpanels.cpp evolutionpanels.h
   genepanel.cpp genepanel.h
+  historypanels.cpp historypanels.h
   mainwindow.cpp mainwindow.h
   populationview.cpp populationview.h
 )
@@ -16,6 +18,7 @@ target_sources(evo_ui PRIVATE
   render/charactermesh.cpp render/charactermesh.h
   render/characterscene.h
   render/playback.cpp render/playback.h
+  render/posesketch.cpp render/posesketch.h
   render/qt3dcharacterscene.cpp render/qt3dcharacterscene.h
 )
 target_link_libraries(evo_ui PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic)

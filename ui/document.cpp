@@ -11,19 +11,24 @@ namespace evo {
 
 namespace {
 
-// One search-space edit: the whole space before and after (a few deformers and genes).
-class SpaceCommand : public QUndoCommand {
+// One edit as the whole value before and after: a search space (a few deformers and genes), a
+// clip, or the evolution state (implicitly shared JSON). `apply` puts a value into the document.
+// Commands of one kind with the same merge id ≥ 0 merge into one step (a drag).
+template <class T>
+class ReplaceCommand : public QUndoCommand {
 public:
-    SpaceCommand(Document* document, SearchSpace before, SearchSpace after, const QString& text, int mergeId)
-        : QUndoCommand(text), mDocument(document), mBefore(std::move(before)), mAfter(std::move(after)), mMergeId(mergeId)
+    using Apply = void (*)(Document*, const T&);
+    ReplaceCommand(Document* document, Apply apply, int kind, T before, T after, const QString& text, int mergeId)
+        : QUndoCommand(text), mDocument(document), mApply(apply), mKind(kind), mBefore(std::move(before)),
+          mAfter(std::move(after)), mMergeId(mergeId)
     {
     }
-    void undo() override { mDocument->replaceSpace(mBefore); }
-    void redo() override { mDocument->replaceSpace(mAfter); }
-    int id() const override { return mMergeId < 0 ? -1 : 1; }
+    void undo() override { mApply(mDocument, mBefore); }
+    void redo() override { mApply(mDocument, mAfter); }
+    int id() const override { return mMergeId < 0 ? -1 : mKind; }
     bool mergeWith(const QUndoCommand* other) override
     {
-        const auto* next = static_cast<const SpaceCommand*>(other);
+        const auto* next = static_cast<const ReplaceCommand*>(other);
         if (next->mMergeId != mMergeId)
             return false;
         mAfter = next->mAfter;
@@ -32,24 +37,34 @@ public:
 
 private:
     Document* mDocument;
-    SearchSpace mBefore, mAfter;
+    Apply mApply;
+    int mKind;
+    T mBefore, mAfter;
     int mMergeId;
 };
 
-// Replacing the clip: the whole clip before and after.
-class ClipCommand : public QUndoCommand {
-public:
-    ClipCommand(Document* document, Clip before, Clip after, const QString& text)
-        : QUndoCommand(text), mDocument(document), mBefore(std::move(before)), mAfter(std::move(after))
-    {
-    }
-    void undo() override { mDocument->replaceInput(mBefore); }
-    void redo() override { mDocument->replaceInput(mAfter); }
-
-private:
-    Document* mDocument;
-    Clip mBefore, mAfter;
+struct EvolutionState {
+    QJsonObject settings, history, library;
 };
+
+QUndoCommand* spaceCommand(Document* d, SearchSpace before, SearchSpace after, const QString& text, int mergeId)
+{
+    return new ReplaceCommand<SearchSpace>(
+        d, [](Document* doc, const SearchSpace& s) { doc->replaceSpace(s); }, 1, std::move(before), std::move(after), text, mergeId);
+}
+
+QUndoCommand* clipCommand(Document* d, Clip before, Clip after, const QString& text)
+{
+    return new ReplaceCommand<Clip>(
+        d, [](Document* doc, const Clip& c) { doc->replaceInput(c); }, 3, std::move(before), std::move(after), text, -1);
+}
+
+QUndoCommand* evolutionCommand(Document* d, EvolutionState before, EvolutionState after, const QString& text, int mergeId)
+{
+    return new ReplaceCommand<EvolutionState>(
+        d, [](Document* doc, const EvolutionState& e) { doc->replaceEvolution(e.settings, e.history, e.library); }, 2,
+        std::move(before), std::move(after), text, mergeId);
+}
 
 } // namespace
 
@@ -128,7 +143,7 @@ Status Document::pushSpace(const SearchSpace& after, const QString& text, int me
 {
     if (Status s = validateSearchSpace(after, mProject.input); !s)
         return s;
-    mUndo.push(new SpaceCommand(this, mProject.space, after, text, mergeId));
+    mUndo.push(spaceCommand(this, mProject.space, after, text, mergeId));
     return Ok{};
 }
 
@@ -159,7 +174,7 @@ Status Document::importMotion(const QString& path)
     Clip clip = std::move(loaded.value().clip);
     if (Status s = validateSearchSpace(mProject.space, clip); !s)
         return Error{path, 0, tr("the search space does not fit this clip: %1").arg(s.error().message)};
-    mUndo.push(new ClipCommand(this, mProject.input, std::move(clip), tr("Import %1").arg(QFileInfo(path).fileName())));
+    mUndo.push(clipCommand(this, mProject.input, std::move(clip), tr("Import %1").arg(QFileInfo(path).fileName())));
     return Ok{};
 }
 
@@ -273,13 +288,58 @@ void Document::removeGene(int gene)
     (void)pushSpace(after, tr("Unbind gene %1").arg(name));
 }
 
-void Document::setEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library)
+void Document::setEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library,
+                            const QString& text, int mergeId)
+{
+    if (settings == mProject.settings && history == mProject.history && library == mProject.library)
+        return;
+    mUndo.push(evolutionCommand(this, {mProject.settings, mProject.history, mProject.library}, {settings, history, library},
+                                text, mergeId));
+}
+
+void Document::replaceEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library)
 {
     mProject.settings = settings;
     mProject.history = history;
     mProject.library = library;
-    mDirtyOutsideUndo = true; // saved with the next Save
-    emit modifiedChanged(true);
+    emit evolutionChanged();
+}
+
+Status Document::pinJointPose(const QString& joint, int frame, const Motion& motion)
+{
+    const Skeleton& skeleton = mProject.input.skeleton;
+    const int j = skeleton.findJoint(joint);
+    if (j < 0)
+        return Error{QString(), 0, tr("there is no joint named %1").arg(joint)};
+    if (motion.channelCount() != skeleton.channelCount() || frame < 0 || frame >= motion.frameCount())
+        return Error{QString(), 0, tr("frame %1 is not in the motion").arg(frame)};
+    std::vector<int> channels;
+    const std::vector<Channel>& layout = skeleton.joint(j).channels;
+    for (int c = 0; c < int(layout.size()); ++c)
+        if (isRotation(layout[size_t(c)]))
+            channels.push_back(skeleton.firstChannel(j) + c);
+    if (channels.empty())
+        return Error{QString(), 0, tr("%1 has no rotation channels to pin").arg(joint)};
+
+    SearchSpace after = mProject.space;
+    auto* pins = after.deformers.empty() ? nullptr : std::get_if<DisplacementDeformer>(&after.deformers.back());
+    if (!pins || pins->name != QLatin1String("Pins")) {
+        after.deformers.push_back(DisplacementDeformer::create(QStringLiteral("Pins"), {}, 0));
+        pins = std::get_if<DisplacementDeformer>(&after.deformers.back());
+    }
+    for (int ch : channels) {
+        const ChannelRef ref = channelRefAt(skeleton, ch);
+        if (std::find(pins->channels.begin(), pins->channels.end(), ref) == pins->channels.end()) {
+            pins->channels.push_back(ref);
+            pins->attributes.push_back(0.0); // a0, the only coefficient with no harmonics: identity
+        }
+        pins->maskedJoints.removeAll(ref.joint);
+        auto& list = pins->pins;
+        list.erase(std::remove_if(list.begin(), list.end(), [&](const Pin& p) { return p.ref == ref && p.frame == frame; }),
+                   list.end());
+        list.push_back({ref, frame, motion.value(frame, ch)});
+    }
+    return pushSpace(after, tr("Pin %1 at frame %2").arg(joint).arg(frame));
 }
 
 void Document::setPreviewGene(int gene, double value)

@@ -66,9 +66,23 @@ public:
     void replaceSpace(const SearchSpace& space);
     void replaceInput(const Clip& input);
 
-    // The designer's evolution state (history, library, settings as the session file writes
-    // them). Not an undo step in this version; it marks the document modified.
-    void setEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library);
+    // The designer's evolution state (settings, history and library as io/sessionfile.h writes
+    // them) replaced as one undo step named `text`: a breed, a backstep, a library edit, a
+    // settings change (`mergeId` ≥ 0 merges consecutive changes with the same id, as a spin box
+    // being stepped). The view that made the change is told like everyone else, through
+    // evolutionChanged().
+    void setEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library,
+                      const QString& text, int mergeId = -1);
+    // Applied by the undo commands; emits evolutionChanged().
+    void replaceEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library);
+
+    // Pro-active control (seed 2): pins the rotation channels of `joint` at `frame` to their
+    // values in `motion` (a motion of the project's clip layout, e.g. an individual's), so that
+    // every phenotype meets them. The pins live in a last displacement deformer named "Pins"
+    // with no genes (added when missing), so no later deformer moves them; a pin already at
+    // that channel and frame is replaced. One undo step; an error for an unknown joint or one
+    // without rotation channels.
+    Status pinJointPose(const QString& joint, int frame, const Motion& motion);
 
     // The preview genome (one value per gene) and its phenotype.
     const Genome& previewGenome() const { return mPreview; }
@@ -81,6 +95,7 @@ signals:
     void spaceChanged();   // deformers or genes changed
     void previewChanged(); // the preview genome or its motion changed
     void modifiedChanged(bool modified);
+    void evolutionChanged(); // settings, history or library replaced (an edit, undo or redo)
 
 private:
     Status pushSpace(const SearchSpace& after, const QString& text, int mergeId = -1);
@@ -89,7 +104,7 @@ private:
     Project mProject;
     QUndoStack mUndo;
     QString mPath;
-    bool mDirtyOutsideUndo = false; // changes no undo command holds: a new project, evolution
+    bool mDirtyOutsideUndo = false; // changes no undo command holds: a new, recovered or imported project
     Genome mPreview;
     Motion mPreviewMotion;
 };

@@ -87,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     previewDock->setWidget(previewPane);
     mScene->widget()->setMinimumSize(320, 260);
     addDockWidget(Qt::RightDockWidgetArea, previewDock);
+    mEditorDocks = {channelDock, geneDock, previewDock};
     mPlayback = new PlaybackController(this);
     mPopulation = new PopulationView(mDocument, mPlayback, this);
     mViews->addWidget(mPopulation);
@@ -252,6 +253,23 @@ void MainWindow::createMenus()
 
 void MainWindow::setView(View view)
 {
+    if (view == this->view() && mViewShown)
+        return;
+    mViewShown = true;
+    // The editor's docks belong to the editor: the population view has docks of its own and
+    // needs the room. Which of them the user had closed is remembered across the switch.
+    if (view == View::Population) {
+        mEditorDocksVisible.clear();
+        for (QDockWidget* dock : mEditorDocks) {
+            if (dock->isVisible() || !isVisible())
+                mEditorDocksVisible << dock;
+            dock->hide();
+        }
+    } else {
+        for (QDockWidget* dock : mEditorDocks)
+            if (mEditorDocksVisible.isEmpty() || mEditorDocksVisible.contains(dock))
+                dock->show();
+    }
     mViews->setCurrentIndex(view == View::Editor ? 0 : 1);
     (view == View::Editor ? mEditorAction : mPopulationAction)->setChecked(true);
 }
@@ -284,7 +302,8 @@ void MainWindow::captureWindow(std::function<void(QImage)> done)
         const QPoint at = w->mapTo(this, QPoint(0, 0)) * window.devicePixelRatio();
         painter.drawImage(QRect(at, w->size() * window.devicePixelRatio()), view);
     };
-    mScene->captureImage([this, done, paste](QImage preview) {
+    // Only visible views render (Qt3D draws nothing for a hidden window), so only they are asked.
+    auto withGrid = [this, done, paste](QImage preview) {
         CharacterScene* grid = mPopulation->scene();
         auto finish = [this, done, paste, preview, grid](QImage population) {
             QImage window = grab().toImage();
@@ -296,7 +315,11 @@ void MainWindow::captureWindow(std::function<void(QImage)> done)
             grid->captureImage(finish);
         else
             finish(QImage());
-    });
+    };
+    if (mScene->widget()->isVisible())
+        mScene->captureImage(withGrid);
+    else
+        withGrid(QImage());
 }
 
 void MainWindow::showError(const QString& title, const QString& message)
@@ -421,6 +444,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
     }
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    setView(View::Editor); // the layout is saved with the editor's docks showing
     settings.setValue(QStringLiteral("window/state"), saveState());
     QFile::remove(autosavePath()); // a clean exit: nothing to recover
     event->accept();

@@ -7,6 +7,7 @@
 #include <memory>
 
 class QAction;
+class QDockWidget;
 class QImage;
 class QLabel;
 class QMenu;
@@ -43,6 +44,7 @@ public:
     ChannelTree* channelTree() const { return mChannels; }
     GenePanel* genePanel() const { return mGenes; }
     PopulationView* populationView() const { return mPopulation; }
+    PlaybackController* playback() const { return mPlayback; }
 
     enum class View { Editor, Population };
     void setView(View view);
@@ -89,6 +91,9 @@ private:
     GenePanel* mGenes;
     PopulationView* mPopulation = nullptr;
     QStackedWidget* mViews = nullptr;
+    QList<QDockWidget*> mEditorDocks;
+    QList<QDockWidget*> mEditorDocksVisible; // shown when the editor was left
+    bool mViewShown = false;
     QAction* mEditorAction = nullptr;
     QAction* mPopulationAction = nullptr;
     std::unique_ptr<CharacterScene> mScene;

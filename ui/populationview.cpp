@@ -1,71 +1,157 @@
 #include "ui/populationview.h"
 
 #include "ui/document.h"
+#include "ui/evolutionpanels.h"
+#include "ui/historypanels.h"
+#include "ui/render/charactermesh.h"
 #include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
+#include "ui/render/posesketch.h"
 
 #include "libevo/io/sessionfile.h"
 #include "libevo/motion/bodyparts.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QHBoxLayout>
-#include <QPointer>
+#include <QInputDialog>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPointer>
 #include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QToolBar>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <QRegularExpression>
+
+#include <cmath>
+#include <numeric>
+
 namespace evo {
 
-PopulationView::PopulationView(Document* document, PlaybackController* playback, QWidget* parent)
-    : QWidget(parent), mDocument(document), mPlayback(playback), mCancel(std::make_shared<std::atomic<bool>>(false))
+namespace {
+
+const QColor kBodyColour(224, 138, 60);
+const QColor kBestEffortColour(150, 120, 120);
+const QColor kFrozenJointColour(80, 120, 190); // a joint whose mutation is off
+
+// Merge ids for settings edits: one undo step per field while it is being stepped.
+constexpr int kGaMerge = 100;
+constexpr int kFilterMerge = 200;
+
+// The box of every joint over every frame, in scene axes, relative to where the character
+// stands (no offset).
+Eigen::AlignedBox3d sceneBounds(const Poses& poses, const Eigen::Matrix3d& axes)
 {
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& p : poses.positions)
+        box.extend(axes * p);
+    return box;
+}
+
+Clip clipWith(const Clip& input, Motion motion)
+{
+    Clip clip = input;
+    clip.motion = std::move(motion);
+    return clip;
+}
+
+} // namespace
+
+PopulationView::PopulationView(Document* document, PlaybackController* playback, QWidget* parent)
+    : QMainWindow(parent), mDocument(document), mPlayback(playback), mCancel(std::make_shared<std::atomic<bool>>(false))
+{
+    setWindowFlags(Qt::Widget); // a view inside the main window, with docks of its own
+    setDockOptions(AnimatedDocks | AllowTabbedDocks);
     mScene = createCharacterScene(this);
-    mList = new QListWidget(this);
-    mList->setMaximumWidth(260);
-    mList->setToolTip(tr("Check the individuals to breed from: one to mutate, two or more to mate"));
-    mBreed = new QPushButton(tr("Breed (N)"), this);
-    mBreed->setShortcut(QKeySequence(Qt::Key_N));
-    mBreed->setToolTip(tr("Make the next generation from the checked individuals"));
-    mBack = new QPushButton(tr("Back"), this);
-    mBack->setToolTip(tr("Step back to the generation these were bred from; breeding then branches from it"));
-    mInfo = new QLabel(this);
-    mInfo->setWordWrap(true);
-    mInfo->setText(tr("Seed 1's advice: filters early, dispersion late."));
+    auto* centre = new QWidget(this);
+    auto* centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->addWidget(mScene->widget(), 1);
+    mTimeline = new QSlider(Qt::Horizontal, centre);
+    mTimeline->setToolTip(tr("Scrub through the motions (Space plays and pauses)"));
+    centreLayout->addWidget(mTimeline);
+    setCentralWidget(centre);
+    connect(mTimeline, &QSlider::valueChanged, this, [this](int frame) {
+        if (std::lround(mPlayback->frame()) != frame)
+            mPlayback->setFrame(frame);
+    });
 
-    auto* side = new QVBoxLayout;
-    side->addWidget(mList, 1);
-    side->addWidget(mInfo);
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(mBreed);
-    buttons->addWidget(mBack);
-    side->addLayout(buttons);
-    auto* layout = new QHBoxLayout(this);
-    layout->addWidget(mScene->widget(), 1);
-    layout->addLayout(side);
+    SceneInteraction interaction;
+    interaction.clicked = [this](SceneHit hit, Qt::KeyboardModifiers modifiers) { onClicked(hit, modifiers); };
+    interaction.doubleClicked = [this](SceneHit hit) {
+        if (!mPlayingLibrary.isEmpty())
+            playLibraryEntry({});
+        else
+            enlarge(mFocus >= 0 || hit.character < 0 ? -1 : hit.character);
+    };
+    interaction.contextMenu = [this](SceneHit hit, QPoint globalPos) { onContextMenu(hit, globalPos); };
+    interaction.hovered = [this](SceneHit hit, QPoint globalPos) {
+        if (hit.character >= 0 && mPlayingLibrary.isEmpty())
+            QToolTip::showText(globalPos, describe(hit.character), mScene->widget());
+        else
+            QToolTip::hideText();
+    };
+    mScene->setInteraction(std::move(interaction));
 
-    connect(mBreed, &QPushButton::clicked, this, &PopulationView::breed);
-    connect(mBack, &QPushButton::clicked, this, &PopulationView::back);
-    connect(mList, &QListWidget::itemChanged, this, &PopulationView::updateHighlights);
-    connect(mPlayback, &PlaybackController::frameChanged, this, [this](double f) { mScene->setTime(f); });
-    connect(document, &Document::projectReset, this, &PopulationView::resetSession);
+    createDocks();
+    createActions();
+
+    mSpaceTimer.setSingleShot(true);
+    mSpaceTimer.setInterval(150);
+    connect(&mSpaceTimer, &QTimer::timeout, this, [this] {
+        mStale = false;
+        reloadSession();
+    });
+    connect(mPlayback, &PlaybackController::frameChanged, this, [this](double f) {
+        mScene->setTime(f);
+        const QSignalBlocker blocker(mTimeline);
+        mTimeline->setValue(int(std::lround(f)));
+    });
+    connect(document, &Document::projectReset, this, [this] {
+        mSelected.clear();
+        mFocus = -1;
+        mPlayingLibrary.clear();
+        mThumbnails.clear();
+        mShownGenomes.clear();
+        reloadSession();
+    });
+    connect(document, &Document::evolutionChanged, this, [this] {
+        if (!mApplying)
+            reloadSession(); // undo or redo
+    });
+    connect(document, &Document::spaceChanged, this, [this] {
+        mThumbnails.clear();
+        mShownGenomes.clear(); // every motion changes with the space
+        if (isVisible())
+            mSpaceTimer.start();
+        else
+            mStale = true;
+    });
     connect(&mWatcher, &QFutureWatcherBase::finished, this, [this] {
         const bool cancelled = mCancel->load();
         Outcome outcome = mWatcher.result();
+        mBreed->setEnabled(true);
         if (!cancelled && outcome.generation) {
             mSession->commit(outcome.job, std::move(*outcome.generation));
-            Project project = mDocument->project();
-            storeSession(*mSession, project);
-            mDocument->setEvolution(project.settings, project.history, project.library);
-            showGeneration();
+            mSelected.clear();
+            mFocus = -1;
+            mPlayingLibrary.clear();
+            commitSession(tr("Breed generation %1").arg(mSession->current()));
+            refresh(false);
         }
-        mBreed->setEnabled(true);
         emit busyChanged(false, cancelled             ? tr("Breeding cancelled; the generation on screen is unchanged")
                                 : outcome.generation ? tr("Generation %1 is ready").arg(mSession->current())
                                                      : outcome.error);
     });
-    resetSession();
+    reloadSession();
 }
 
 PopulationView::~PopulationView()
@@ -74,71 +160,313 @@ PopulationView::~PopulationView()
     mWatcher.waitForFinished(); // never let a job outlive the session it reads
 }
 
-void PopulationView::resetSession()
+void PopulationView::createDocks()
+{
+    auto dock = [this](const QString& title, const QString& objectName, QWidget* content, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(objectName);
+        d->setWidget(content);
+        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+        addDockWidget(area, d, Qt::Vertical);
+        return d;
+    };
+
+    // Individuals: the selection as a list too (keyboard, screen readers), with their marks.
+    auto* individuals = new QWidget(this);
+    mList = new QListWidget(individuals);
+    mList->setToolTip(tr("Check the individuals to breed from — or click them in the grid: one to mutate, two or more to mate"));
+    mBreed = new QPushButton(tr("Breed (N)"), individuals);
+    mBreed->setToolTip(tr("Make the next generation from the selected individuals and the library entries checked as parents"));
+    mBack = new QPushButton(tr("Back"), individuals);
+    mBack->setToolTip(tr("Step back to the generation these were bred from; breeding then branches from it (Alt+Left)"));
+    mInfo = new QLabel(individuals);
+    mInfo->setWordWrap(true);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(mBreed);
+    buttons->addWidget(mBack);
+    auto* layout = new QVBoxLayout(individuals);
+    layout->addWidget(mInfo);
+    layout->addWidget(mList, 1);
+    layout->addLayout(buttons);
+    QDockWidget* individualsDock = dock(tr("Individuals"), QStringLiteral("individuals"), individuals, Qt::RightDockWidgetArea);
+
+    mGa = new GaPanel(this);
+    QDockWidget* gaDock = dock(tr("Breeding"), QStringLiteral("breeding"), mGa, Qt::RightDockWidgetArea);
+    mFilters = new FilterPanel(this);
+    QDockWidget* filterDock = dock(tr("Filters"), QStringLiteral("filters"), mFilters, Qt::RightDockWidgetArea);
+    tabifyDockWidget(individualsDock, gaDock);
+    tabifyDockWidget(gaDock, filterDock);
+    individualsDock->raise();
+
+    mHistory = new HistoryPanel(this);
+    QDockWidget* historyDock = dock(tr("History"), QStringLiteral("history"), mHistory, Qt::LeftDockWidgetArea);
+    mLibrary = new LibraryPanel(this);
+    QDockWidget* libraryDock = dock(tr("Library"), QStringLiteral("library"), mLibrary, Qt::LeftDockWidgetArea);
+    // The grid is what the designer looks at: the docks start narrow.
+
+    connect(mBreed, &QPushButton::clicked, this, &PopulationView::breed);
+    connect(mBack, &QPushButton::clicked, this, &PopulationView::back);
+    connect(mList, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+        const int i = mList->row(item);
+        const bool on = item->checkState() == Qt::Checked;
+        const bool was = std::binary_search(mSelected.begin(), mSelected.end(), i);
+        if (on != was)
+            toggleSelected(i);
+    });
+    connect(mGa, &GaPanel::edited, this, [this](int field) {
+        if (!mSession)
+            return;
+        mSession->ga = mGa->settings();
+        commitSession(tr("Change breeding settings"), kGaMerge + field);
+    });
+    connect(mFilters, &FilterPanel::edited, this, [this](int field) {
+        if (!mSession)
+            return;
+        mSession->filters = mFilters->settings();
+        commitSession(tr("Change filter settings"), kFilterMerge + field);
+    });
+    connect(mHistory, &HistoryPanel::generationActivated, this, [this](int g) {
+        if (mSession && g != mSession->current())
+            if (Status s = backstep(g); !s)
+                warn(s.error().message);
+    });
+    connect(mLibrary, &LibraryPanel::saveRequested, this, [this] {
+        if (mSelected.empty()) {
+            warn(tr("Select the individuals to save first (click them in the grid)."));
+            return;
+        }
+        bool ok = false;
+        const QString suggestion = tr("Generation %1 #%2").arg(mSession->current()).arg(mSelected.front());
+        const QString name = QInputDialog::getText(this, tr("Save to Library"),
+                                                   mSelected.size() == 1 ? tr("Name:") : tr("Name (numbered for each of the %1):").arg(mSelected.size()),
+                                                   QLineEdit::Normal, suggestion, &ok);
+        if (ok)
+            if (Status s = saveSelectionToLibrary(name.trimmed()); !s)
+                warn(s.error().message);
+    });
+    connect(mLibrary, &LibraryPanel::renameRequested, this, [this](const QString& name, const QString& newName) {
+        if (Status s = renameLibraryEntry(name, newName); !s) {
+            warn(s.error().message);
+            mLibrary->setLibrary(mSession.get());
+        }
+    });
+    connect(mLibrary, &LibraryPanel::removeRequested, this, [this](const QString& name) {
+        if (Status s = removeLibraryEntry(name); !s)
+            warn(s.error().message);
+    });
+    connect(mLibrary, &LibraryPanel::playRequested, this, &PopulationView::playLibraryEntry);
+    connect(mLibrary, &LibraryPanel::parentsChanged, this, &PopulationView::updateInfo);
+
+    QSettings settings;
+    mLayoutRestored = restoreState(settings.value(QStringLiteral("population/state")).toByteArray());
+}
+
+void PopulationView::createActions()
+{
+    auto action = [this](const QString& text, const QKeySequence& key, auto slot) {
+        auto* a = new QAction(text, this);
+        a->setShortcut(key);
+        a->setShortcutContext(Qt::ApplicationShortcut); // the 3D view is a window of its own
+        a->setEnabled(false);
+        connect(a, &QAction::triggered, this, slot);
+        addAction(a);
+        mViewActions << a;
+        return a;
+    };
+    action(tr("Breed"), QKeySequence(Qt::Key_N), [this] { breed(); });
+    action(tr("Select All"), QKeySequence::SelectAll, [this] { selectAll(); });
+    action(tr("Select None"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), [this] { selectNone(); });
+    action(tr("Invert Selection"), QKeySequence(Qt::CTRL | Qt::Key_I), [this] { invertSelection(); });
+    action(tr("Back"), QKeySequence(Qt::ALT | Qt::Key_Left), [this] { back(); });
+    action(tr("Back to the Grid"), QKeySequence(Qt::Key_Escape), [this] {
+        if (!mPlayingLibrary.isEmpty())
+            playLibraryEntry({});
+        else if (mFocus >= 0)
+            enlarge(-1);
+        else if (isBreeding())
+            cancel();
+    });
+    action(tr("Save to Library"), QKeySequence(Qt::Key_L), [this] { emit mLibrary->saveRequested(); });
+    mSketchAction = action(tr("Sketchbook"), QKeySequence(Qt::Key_K), [this] { setSketchbook(mSketchAction->isChecked()); });
+    mSketchAction->setCheckable(true);
+    mSketchAction->setToolTip(tr("Draw every 4th frame of each character along its path, like seed 1's figure 4 (K)"));
+
+    auto* tools = addToolBar(tr("Population"));
+    tools->setObjectName(QStringLiteral("populationTools"));
+    tools->addAction(mSketchAction);
+    for (QAction* a : mViewActions)
+        if (a != mSketchAction && (a->text() == tr("Select All") || a->text() == tr("Select None") || a->text() == tr("Invert Selection")))
+            tools->addAction(a);
+}
+
+void PopulationView::showEvent(QShowEvent* event)
+{
+    QMainWindow::showEvent(event);
+    for (QAction* a : mViewActions)
+        a->setEnabled(true);
+    if (!mLayoutRestored) {
+        // First start: the grid is what the designer looks at, so the docks start compact (dock
+        // sizes can only be set once the window is laid out).
+        mLayoutRestored = true;
+        auto* history = findChild<QDockWidget*>(QStringLiteral("history"));
+        auto* library = findChild<QDockWidget*>(QStringLiteral("library"));
+        auto* individuals = findChild<QDockWidget*>(QStringLiteral("individuals"));
+        resizeDocks({history, individuals}, {240, 270}, Qt::Horizontal);
+        resizeDocks({history, library}, {3 * height() / 5, 2 * height() / 5}, Qt::Vertical);
+    }
+    if (mStale) {
+        mStale = false;
+        reloadSession();
+    }
+}
+
+void PopulationView::hideEvent(QHideEvent* event)
+{
+    for (QAction* a : mViewActions)
+        a->setEnabled(false);
+    QSettings().setValue(QStringLiteral("population/state"), saveState());
+    QMainWindow::hideEvent(event);
+}
+
+void PopulationView::warn(const QString& message)
+{
+    emit busyChanged(false, message);
+}
+
+void PopulationView::reloadSession()
 {
     cancel();
     mWatcher.waitForFinished();
-    auto opened = openSession(mDocument->project(), 1);
+    const Project& project = mDocument->project();
+    mSessionProblem.clear();
+    auto opened = openSession(project, 1);
+    if (!opened) {
+        // A history that no longer fits the search space (genes were added or removed): a new
+        // evolution starts; the old history stays in the undo stack and in the file until the
+        // first breed replaces it.
+        mSessionProblem = opened.error().message;
+        Project fresh = project;
+        fresh.settings = {};
+        fresh.history = {};
+        fresh.library = {};
+        opened = openSession(fresh, 1);
+    }
     mSession = opened ? std::make_shared<EvolutionSession>(std::move(opened.value())) : nullptr;
-    showGeneration();
+    mTimeline->setRange(0, std::max(0, project.input.motion.frameCount() - 1));
+    mDefaultFilters = FilterSettings::defaults(project.input);
+    if (mSession && mPlayingLibrary.size() && std::none_of(mSession->library().begin(), mSession->library().end(),
+                                                          [&](const LibraryEntry& e) { return e.name == mPlayingLibrary; }))
+        mPlayingLibrary.clear();
+    refresh(false);
 }
 
-std::vector<int> PopulationView::selection() const
+void PopulationView::commitSession(const QString& text, int mergeId)
 {
-    std::vector<int> out;
-    for (int i = 0; i < mList->count(); ++i)
-        if (mList->item(i)->checkState() == Qt::Checked)
-            out.push_back(i);
-    return out;
+    if (!mSession)
+        return;
+    Project project = mDocument->project();
+    storeSession(*mSession, project);
+    mApplying = true;
+    mDocument->setEvolution(project.settings, project.history, project.library, text, mergeId);
+    mApplying = false;
 }
 
-void PopulationView::setSelection(const std::vector<int>& individuals)
+void PopulationView::refresh(bool force)
 {
-    for (int i = 0; i < mList->count(); ++i)
-        mList->item(i)->setCheckState(std::find(individuals.begin(), individuals.end(), i) != individuals.end() ? Qt::Checked
-                                                                                                              : Qt::Unchecked);
+    if (mSession) {
+        mGa->setSettings(mSession->ga);
+        mFilters->setSettings(mSession->filters, mDefaultFilters, mSession->evaluator().phenotyper().input().skeleton);
+    }
+    mGa->setEnabled(bool(mSession));
+    mFilters->setEnabled(bool(mSession));
+    mHistory->setHistory(mSession.get(), [this](int g) { return thumbnail(g); });
+    mLibrary->setLibrary(mSession.get());
+
+    std::vector<Genome> genomes;
+    if (mSession && mSession->current() >= 0)
+        for (const Individual& ind : mSession->currentGeneration().individuals)
+            genomes.push_back(ind.genome);
+    const int current = mSession ? mSession->current() : -1;
+    const bool changed = force || genomes != mShownGenomes || current != mShownGeneration;
+    if (changed) {
+        if (current != mShownGeneration || genomes.size() != mShownGenomes.size()) {
+            mSelected.clear();
+            mFocus = -1;
+        }
+        mPoses.clear();
+        if (current >= 0) {
+            const Clip& input = mSession->evaluator().phenotyper().input();
+            for (int i = 0; i < int(genomes.size()); ++i)
+                mPoses.push_back(std::make_shared<const Poses>(computePoses(clipWith(input, mSession->motionOf(i)), true)));
+        }
+        mShownGenomes = std::move(genomes);
+        mShownGeneration = current;
+    }
+    mLibraryPoses.reset();
+    if (mSession && !mPlayingLibrary.isEmpty())
+        for (const LibraryEntry& e : mSession->library())
+            if (e.name == mPlayingLibrary)
+                mLibraryPoses = std::make_shared<const Poses>(computePoses(clipWith(mSession->evaluator().phenotyper().input(), e.motion), true));
+    syncList();
+    updateInfo();
+    updateCharacters();
+    if (changed) {
+        if (mFocus >= 0)
+            mScene->frameCharacter(mFocus);
+        else
+            mScene->frameAll();
+    }
 }
 
-void PopulationView::showGeneration()
+void PopulationView::syncList()
 {
     const QSignalBlocker blocker(mList);
     mList->clear();
-    mPoses.clear();
-    if (mSession && mSession->current() >= 0) {
-        const Generation& g = mSession->currentGeneration();
-        const Clip& input = mSession->evaluator().phenotyper().input();
-        for (int i = 0; i < int(g.individuals.size()); ++i) {
-            const Individual& ind = g.individuals[size_t(i)];
-            Clip clip = input;
-            clip.motion = mSession->motionOf(i);
-            mPoses.push_back(std::make_shared<const Poses>(computePoses(clip, true)));
-            auto* item = new QListWidgetItem(tr("#%1%2%3  balance %4  collision %5")
-                                                 .arg(i)
-                                                 .arg(ind.elite ? tr(" (kept)") : QString())
-                                                 .arg(ind.bestEffort ? tr(" (best effort)") : ind.tries > 1 ? tr(" (replaced)") : QString())
-                                                 .arg(ind.scores.balance, 0, 'g', 3)
-                                                 .arg(ind.scores.collision, 0, 'g', 3),
-                                             mList);
-            item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-            item->setCheckState(Qt::Unchecked);
-            item->setToolTip(tr("balance %1 (%2), self-collision %3 (%4), %5 tries")
-                                 .arg(ind.scores.balance).arg(ind.scores.balancePass ? tr("pass") : tr("fail"))
-                                 .arg(ind.scores.collision).arg(ind.scores.collisionPass ? tr("pass") : tr("fail"))
-                                 .arg(ind.tries));
-        }
-        mInfo->setText(tr("Generation %1 of %2 (bred from generation %3). Seed 1's advice: filters early, dispersion late.")
-                           .arg(g.id).arg(mSession->generations().size()).arg(g.parentGeneration));
-    } else {
-        mInfo->setText(mSession ? tr("No generation yet: Breed makes 25 variants of the project's motion.")
-                                : tr("This project cannot be evolved (its search space does not fit its clip)."));
+    if (!mSession || mSession->current() < 0)
+        return;
+    const Generation& g = mSession->currentGeneration();
+    for (int i = 0; i < int(g.individuals.size()); ++i) {
+        const Individual& ind = g.individuals[size_t(i)];
+        const QString mark = ind.elite ? tr(" — kept") : ind.bestEffort ? tr(" — best effort") : ind.tries > 1 ? tr(" — replaced") : QString();
+        auto* item = new QListWidgetItem(tr("#%1%2").arg(i).arg(mark), mList);
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(std::binary_search(mSelected.begin(), mSelected.end(), i) ? Qt::Checked : Qt::Unchecked);
+        item->setToolTip(describe(i));
+        if (ind.bestEffort)
+            item->setForeground(QColor(200, 70, 70));
+        else if (ind.tries > 1)
+            item->setForeground(QColor(70, 120, 210));
     }
-    mBack->setEnabled(mSession && mSession->current() >= 0 && mSession->currentGeneration().parentGeneration >= 0);
-    mScene->setCharacters(gridCharacters());
-    mScene->setTime(mPlayback->frame());
-    mScene->frameAll();
 }
 
-void PopulationView::updateHighlights()
+void PopulationView::updateInfo()
+{
+    QString text;
+    if (!mSession) {
+        text = tr("This project cannot be evolved: its search space does not fit its clip.");
+    } else if (!mPlayingLibrary.isEmpty()) {
+        text = tr("Playing the library motion “%1”. Esc or double-click returns to the grid.").arg(mPlayingLibrary);
+    } else if (mSession->current() < 0) {
+        text = tr("No generation yet: Breed (N) makes %1 variants of the project's motion.").arg(mSession->ga.populationSize);
+    } else {
+        const Generation& g = mSession->currentGeneration();
+        text = g.parentGeneration < 0 ? tr("Generation %1: mutated clones of the input.").arg(g.id)
+                                      : tr("Generation %1, bred from generation %2.").arg(g.id).arg(g.parentGeneration);
+        const QStringList fromLibrary = mLibrary->parents();
+        text += QLatin1Char(' ')
+                + (mSelected.empty() && fromLibrary.isEmpty()
+                       ? tr("Click the characters you like, then Breed (N).")
+                       : tr("%n selected", nullptr, int(mSelected.size()))
+                             + (fromLibrary.isEmpty() ? QString() : tr(" + %n from the library", nullptr, int(fromLibrary.size())))
+                             + tr(": one mutates, two or more mate."));
+    }
+    if (!mSessionProblem.isEmpty())
+        text += tr("\nThe saved history does not fit the search space any more (%1): a new evolution starts.").arg(mSessionProblem);
+    mInfo->setText(text);
+    mBack->setEnabled(mSession && mSession->current() >= 0 && mSession->currentGeneration().parentGeneration >= 0);
+}
+
+void PopulationView::updateCharacters()
 {
     mScene->setCharacters(gridCharacters());
     mScene->setTime(mPlayback->frame());
@@ -147,31 +475,183 @@ void PopulationView::updateHighlights()
 std::vector<CharacterInstance> PopulationView::gridCharacters() const
 {
     std::vector<CharacterInstance> characters;
-    if (!mSession || mSession->current() < 0)
+    if (!mSession)
         return characters;
-    const std::vector<int> selected = selection();
-    const Generation& g = mSession->currentGeneration();
     const Skeleton& skeleton = mSession->evaluator().phenotyper().input().skeleton;
-    const double spacing = 1.4 * bodyHeight(skeleton);
-    for (int i = 0; i < int(mPoses.size()); ++i) {
+    std::vector<QColor> jointColours;
+    if (!mSession->ga.frozenJoints.isEmpty()) {
+        jointColours.resize(size_t(skeleton.jointCount()));
+        for (int j = 0; j < skeleton.jointCount(); ++j)
+            if (mSession->ga.frozenJoints.contains(skeleton.joint(j).name))
+                jointColours[size_t(j)] = kFrozenJointColour;
+    }
+    if (mLibraryPoses) {
+        CharacterInstance c;
+        c.skeleton = &skeleton;
+        c.poses = mLibraryPoses;
+        characters.push_back(c);
+        return characters;
+    }
+    if (mSession->current() < 0 || mPoses.empty())
+        return characters;
+
+    // Cells as large as the largest character over all its frames (a walk travels), so that
+    // neighbours never overlap; each character's box starts at its cell's corner.
+    const Eigen::Matrix3d axes = sceneAxes(upAxis(skeleton));
+    const double h = bodyHeight(skeleton);
+    std::vector<Eigen::AlignedBox3d> boxes;
+    Eigen::Vector3d cell(0.8 * h, 0, 0.8 * h);
+    for (const auto& poses : mPoses) {
+        boxes.push_back(sceneBounds(*poses, axes));
+        cell = cell.cwiseMax(boxes.back().sizes());
+    }
+    cell += Eigen::Vector3d(0.45 * h, 0, 0.45 * h);
+    const int n = int(mPoses.size());
+    const int columns = std::max(1, int(std::ceil(std::sqrt(double(n)))));
+    const int rows = (n + columns - 1) / columns;
+    const Generation& g = mSession->currentGeneration();
+    for (int i = 0; i < n; ++i) {
+        const Individual& ind = g.individuals[size_t(i)];
         CharacterInstance c;
         c.skeleton = &skeleton;
         c.poses = mPoses[size_t(i)];
-        c.colour = g.individuals[size_t(i)].bestEffort ? QColor(150, 120, 120) : QColor(224, 138, 60);
-        c.offset = Eigen::Vector3d((i % 5 - 2) * spacing, 0, (i / 5 - 2) * spacing);
-        c.highlighted = std::find(selected.begin(), selected.end(), i) != selected.end();
+        c.colour = ind.bestEffort ? kBestEffortColour : kBodyColour;
+        c.jointColours = jointColours;
+        c.mark = ind.bestEffort ? CharacterMark::BestEffort : ind.tries > 1 ? CharacterMark::Replaced : CharacterMark::None;
+        const Eigen::Vector3d corner((i % columns - 0.5 * columns) * cell.x(), 0, (i / columns - 0.5 * rows) * cell.z());
+        const Eigen::AlignedBox3d& box = boxes[size_t(i)];
+        // Centred in its cell horizontally; the feet stay where the clip puts them vertically.
+        c.offset = corner + 0.5 * cell - Eigen::Vector3d(box.center().x(), 0.5 * cell.y(), box.center().z());
+        c.offset.y() = 0;
+        c.highlighted = std::binary_search(mSelected.begin(), mSelected.end(), i);
         characters.push_back(c);
     }
     return characters;
+}
+
+QIcon PopulationView::thumbnail(int generation)
+{
+    if (!mSession || generation < 0 || generation >= int(mSession->generations().size()))
+        return {};
+    const Generation& g = mSession->generations()[size_t(generation)];
+    if (g.individuals.empty())
+        return {};
+    const Genome& genome = g.individuals.front().genome;
+    QByteArray key(reinterpret_cast<const char*>(genome.data()), qsizetype(genome.size() * sizeof(double)));
+    key.prepend(QByteArray::number(generation) + ':');
+    if (auto it = mThumbnails.constFind(key); it != mThumbnails.constEnd())
+        return *it;
+    const Phenotyper& phenotyper = mSession->evaluator().phenotyper();
+    const Poses poses = computePoses(clipWith(phenotyper.input(), phenotyper.applyValid(genome)), true);
+    SketchStyle style;
+    style.background = Qt::transparent;
+    const QIcon icon(QPixmap::fromImage(poseImage(phenotyper.input().skeleton, poses, poses.frameCount / 3, QSize(80, 80), style)));
+    mThumbnails.insert(key, icon);
+    return icon;
+}
+
+void PopulationView::toggleSelected(int individual)
+{
+    if (!mSession || mSession->current() < 0 || individual < 0 || individual >= int(mPoses.size()))
+        return;
+    auto it = std::lower_bound(mSelected.begin(), mSelected.end(), individual);
+    if (it != mSelected.end() && *it == individual)
+        mSelected.erase(it);
+    else
+        mSelected.insert(it, individual);
+    syncList();
+    updateInfo();
+    updateCharacters();
+}
+
+void PopulationView::setSelection(std::vector<int> individuals)
+{
+    const int n = int(mPoses.size());
+    individuals.erase(std::remove_if(individuals.begin(), individuals.end(), [n](int i) { return i < 0 || i >= n; }),
+                      individuals.end());
+    std::sort(individuals.begin(), individuals.end());
+    individuals.erase(std::unique(individuals.begin(), individuals.end()), individuals.end());
+    mSelected = std::move(individuals);
+    syncList();
+    updateInfo();
+    updateCharacters();
+}
+
+void PopulationView::selectAll()
+{
+    std::vector<int> all(mPoses.size());
+    std::iota(all.begin(), all.end(), 0);
+    setSelection(std::move(all));
+}
+
+void PopulationView::selectNone()
+{
+    setSelection({});
+}
+
+void PopulationView::invertSelection()
+{
+    std::vector<int> inverted;
+    for (int i = 0; i < int(mPoses.size()); ++i)
+        if (!std::binary_search(mSelected.begin(), mSelected.end(), i))
+            inverted.push_back(i);
+    setSelection(std::move(inverted));
+}
+
+void PopulationView::onClicked(const SceneHit& hit, Qt::KeyboardModifiers modifiers)
+{
+    if (!mPlayingLibrary.isEmpty() || hit.character < 0)
+        return;
+    if ((modifiers & Qt::ShiftModifier) && hit.joint >= 0 && mSession) {
+        toggleJointMutation(mSession->evaluator().phenotyper().input().skeleton.joint(hit.joint).name);
+        return;
+    }
+    toggleSelected(hit.character);
+}
+
+void PopulationView::onContextMenu(const SceneHit& hit, const QPoint& globalPos)
+{
+    if (!mSession || hit.character < 0 || !mPlayingLibrary.isEmpty())
+        return;
+    const int i = hit.character;
+    const bool selected = std::binary_search(mSelected.begin(), mSelected.end(), i);
+    QMenu menu;
+    menu.addAction(selected ? tr("Deselect #%1").arg(i) : tr("Select #%1").arg(i), this, [this, i] { toggleSelected(i); });
+    menu.addAction(mFocus == i ? tr("Back to the Grid") : tr("Enlarge #%1").arg(i), this, [this, i] { enlarge(mFocus == i ? -1 : i); });
+    menu.addAction(tr("Save #%1 to Library…").arg(i), this, [this, i] {
+        setSelection({i});
+        emit mLibrary->saveRequested();
+    });
+    if (hit.joint >= 0) {
+        const QString joint = mSession->evaluator().phenotyper().input().skeleton.joint(hit.joint).name;
+        const bool frozen = mSession->ga.frozenJoints.contains(joint);
+        menu.addSection(joint);
+        menu.addAction(frozen ? tr("Switch Mutation of %1 On").arg(joint) : tr("Switch Mutation of %1 Off").arg(joint), this,
+                       [this, joint] { toggleJointMutation(joint); })
+            ->setShortcut(QKeySequence(tr("Shift+Click")));
+        menu.addAction(tr("Mutate Only %1").arg(joint), this, [this, joint] { soloJointMutation(joint); });
+        if (!mSession->ga.frozenJoints.isEmpty())
+            menu.addAction(tr("Mutate Every Joint"), this, [this] { setFrozen({}, tr("Mutate every joint")); });
+        const int frame = int(std::lround(mPlayback->frame()));
+        menu.addAction(tr("Pin %1 of #%2 at Frame %3").arg(joint).arg(i).arg(frame), this, [this, i, joint] {
+            if (Status s = pinJoint(i, joint); !s)
+                warn(s.error().message);
+        });
+    }
+    menu.exec(globalPos);
 }
 
 void PopulationView::breed()
 {
     if (!mSession || mWatcher.isRunning())
         return;
-    auto job = mSession->makeJob(mSession->current() < 0 ? std::vector<int>{} : selection());
+    if (mSession->current() >= 0 && mSelected.empty() && mLibrary->parents().isEmpty()) {
+        warn(tr("Select one or more parents first: click the characters you like."));
+        return;
+    }
+    auto job = mSession->makeJob(mSession->current() < 0 ? std::vector<int>{} : mSelected, mLibrary->parents());
     if (!job) {
-        emit busyChanged(false, job.error().message);
+        warn(job.error().message);
         return;
     }
     mCancel->store(false);
@@ -208,15 +688,195 @@ void PopulationView::cancel()
 
 void PopulationView::back()
 {
-    if (!mSession || mSession->current() < 0 || mWatcher.isRunning())
+    if (!mSession || mSession->current() < 0)
         return;
     const int parent = mSession->currentGeneration().parentGeneration;
-    if (parent >= 0 && mSession->backstep(parent)) {
-        Project project = mDocument->project();
-        storeSession(*mSession, project);
-        mDocument->setEvolution(project.settings, project.history, project.library);
-        showGeneration();
+    if (parent >= 0)
+        (void)backstep(parent);
+}
+
+Status PopulationView::backstep(int generation)
+{
+    if (!mSession)
+        return Error{QString(), 0, tr("there is no evolution in this project")};
+    if (mWatcher.isRunning())
+        return Error{QString(), 0, tr("wait for the breeding to finish, or cancel it")};
+    if (Status s = mSession->backstep(generation); !s)
+        return s;
+    mPlayingLibrary.clear();
+    commitSession(tr("Back to generation %1").arg(generation));
+    refresh(false);
+    return Ok{};
+}
+
+Status PopulationView::saveSelectionToLibrary(const QString& name)
+{
+    if (!mSession || mSession->current() < 0 || mSelected.empty())
+        return Error{QString(), 0, tr("select the individuals to save first")};
+    if (name.isEmpty())
+        return Error{QString(), 0, tr("a library motion needs a name")};
+    EvolutionSession edited = *mSession;
+    const QStringList tags{tr("generation %1").arg(mSession->current())};
+    for (size_t k = 0; k < mSelected.size(); ++k) {
+        const QString entry = mSelected.size() == 1 ? name : QStringLiteral("%1 %2").arg(name).arg(k + 1);
+        if (Status s = edited.addToLibrary(mSelected[k], entry, tags); !s)
+            return s;
     }
+    *mSession = std::move(edited);
+    commitSession(mSelected.size() == 1 ? tr("Save “%1” to the library").arg(name)
+                                        : tr("Save %1 motions to the library").arg(mSelected.size()));
+    mLibrary->setLibrary(mSession.get());
+    return Ok{};
+}
+
+Status PopulationView::renameLibraryEntry(const QString& name, const QString& newName)
+{
+    if (!mSession)
+        return Error{QString(), 0, tr("there is no library in this project")};
+    if (Status s = mSession->renameInLibrary(name, newName); !s)
+        return s;
+    if (mPlayingLibrary == name)
+        mPlayingLibrary = newName;
+    QStringList parents = mLibrary->parents();
+    parents.replaceInStrings(QRegularExpression(QStringLiteral("^%1$").arg(QRegularExpression::escape(name))), newName);
+    commitSession(tr("Rename “%1” to “%2”").arg(name, newName));
+    mLibrary->setLibrary(mSession.get());
+    mLibrary->setParents(parents);
+    updateInfo();
+    return Ok{};
+}
+
+Status PopulationView::removeLibraryEntry(const QString& name)
+{
+    if (!mSession)
+        return Error{QString(), 0, tr("there is no library in this project")};
+    if (Status s = mSession->removeFromLibrary(name); !s)
+        return s;
+    commitSession(tr("Delete “%1” from the library").arg(name));
+    if (mPlayingLibrary == name)
+        playLibraryEntry({});
+    mLibrary->setLibrary(mSession.get());
+    updateInfo();
+    return Ok{};
+}
+
+void PopulationView::setLibraryParents(const QStringList& names)
+{
+    mLibrary->setParents(names);
+    updateInfo();
+}
+
+QStringList PopulationView::libraryParents() const
+{
+    return mLibrary->parents();
+}
+
+void PopulationView::playLibraryEntry(const QString& name)
+{
+    mPlayingLibrary = name;
+    refresh(false);
+    mScene->frameAll();
+}
+
+void PopulationView::setFrozen(QStringList joints, const QString& text)
+{
+    if (!mSession)
+        return;
+    joints.sort();
+    mSession->ga.frozenJoints = joints;
+    mGa->setSettings(mSession->ga);
+    commitSession(text);
+    updateCharacters();
+}
+
+void PopulationView::toggleJointMutation(const QString& joint)
+{
+    if (!mSession || mSession->evaluator().phenotyper().input().skeleton.findJoint(joint) < 0)
+        return;
+    QStringList frozen = mSession->ga.frozenJoints;
+    const bool wasFrozen = frozen.removeAll(joint) > 0;
+    if (!wasFrozen)
+        frozen << joint;
+    setFrozen(frozen, wasFrozen ? tr("Switch mutation of %1 on").arg(joint) : tr("Switch mutation of %1 off").arg(joint));
+}
+
+void PopulationView::soloJointMutation(const QString& joint)
+{
+    if (!mSession)
+        return;
+    QStringList frozen;
+    for (const Joint& j : mSession->evaluator().phenotyper().input().skeleton.joints())
+        if (j.name != joint)
+            frozen << j.name;
+    setFrozen(frozen, tr("Mutate only %1").arg(joint));
+}
+
+Status PopulationView::pinJoint(int individual, const QString& joint)
+{
+    if (!mSession || mSession->current() < 0 || individual < 0 || individual >= int(mPoses.size()))
+        return Error{QString(), 0, tr("there is no individual %1 on screen").arg(individual)};
+    const Motion motion = mSession->motionOf(individual);
+    const int frames = motion.frameCount();
+    const int frame = ((int(std::lround(mPlayback->frame())) % frames) + frames) % frames;
+    return mDocument->pinJointPose(joint, frame, motion);
+}
+
+void PopulationView::enlarge(int individual)
+{
+    if (individual >= int(mPoses.size()))
+        return;
+    mFocus = individual;
+    if (mFocus >= 0)
+        mScene->frameCharacter(mFocus);
+    else
+        mScene->frameAll();
+}
+
+void PopulationView::setSketchbook(bool on)
+{
+    mSketchAction->setChecked(on);
+    mScene->setSketchbook(on);
+    if (mFocus >= 0)
+        mScene->frameCharacter(mFocus);
+    else
+        mScene->frameAll();
+}
+
+bool PopulationView::sketchbook() const
+{
+    return mScene->sketchbook();
+}
+
+QString PopulationView::describe(int individual) const
+{
+    if (!mSession || mSession->current() < 0 || individual < 0 || individual >= int(mSession->currentGeneration().individuals.size()))
+        return {};
+    const Generation& g = mSession->currentGeneration();
+    const Individual& ind = g.individuals[size_t(individual)];
+    const FilterSettings& f = g.filters;
+    auto line = [this](const QString& name, bool enabled, double score, bool pass, double tolerance) {
+        if (!enabled)
+            return tr("%1: off").arg(name);
+        return tr("%1: %2 of %3 — %4").arg(name).arg(score, 0, 'g', 3).arg(tolerance, 0, 'g', 3).arg(pass ? tr("pass") : tr("fail"));
+    };
+    QStringList lines;
+    lines << tr("#%1").arg(individual);
+    lines << line(tr("Balance"), f.balance.enabled, ind.scores.balance, ind.scores.balancePass, f.balance.tolerance);
+    lines << line(tr("Self-collision"), f.collision.enabled, ind.scores.collision, ind.scores.collisionPass, f.collision.tolerance);
+    lines << line(tr("Foot skate"), f.skate.enabled, ind.scores.skate, ind.scores.skatePass, f.skate.tolerance);
+    if (ind.elite)
+        lines << tr("Kept unchanged from the parents");
+    else if (ind.bestEffort)
+        lines << tr("Best effort: all %1 tries failed a filter; the least bad is shown").arg(ind.tries);
+    else if (ind.tries > 1)
+        lines << tr("Replaced: passed on try %1").arg(ind.tries);
+    QStringList parents;
+    for (int p : ind.parents)
+        if (p >= 0 && p < int(g.parents.size()))
+            parents << g.parents[size_t(p)].source;
+    if (!parents.isEmpty())
+        lines << tr("Parents: %1").arg(parents.join(QStringLiteral(" × ")));
+    return lines.join(QLatin1Char('\n'));
 }
 
 } // namespace evo

@@ -2,13 +2,36 @@
 
 #include "ui/mainwindow.h"
 #include "ui/populationview.h"
+#include "ui/render/playback.h"
+#include "ui/render/qt3dcharacterscene.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QImage>
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include <cstdio>
+#include <functional>
+
+namespace {
+
+// Calls `then` once the population view has a generation: now, or after breeding the first.
+void whenPopulated(evo::MainWindow& window, const std::function<void()>& then)
+{
+    evo::PopulationView* population = window.populationView();
+    if (!population->session() || population->session()->current() >= 0) {
+        then();
+        return;
+    }
+    QObject::connect(population, &evo::PopulationView::busyChanged, &window, [then](bool busy, const QString&) {
+        if (!busy)
+            then();
+    });
+    population->breed();
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -26,7 +49,10 @@ int main(int argc, char* argv[])
                                         QStringLiteral("OUT.png"));
     const QCommandLineOption view(QStringLiteral("view"), QStringLiteral("Open on the editor or the population view."),
                                   QStringLiteral("editor|population"), QStringLiteral("editor"));
-    parser.addOptions({screenshot, view});
+    const QCommandLineOption benchRender(QStringLiteral("bench-render"),
+                                         QStringLiteral("Play the population for SECONDS, print {\"fps\", \"characters\", \"frames\"} as JSON and quit."),
+                                         QStringLiteral("SECONDS"));
+    parser.addOptions({screenshot, view, benchRender});
     parser.addPositionalArgument(QStringLiteral("FILE"),
                                  QStringLiteral("Project or motion file to open (default: the bundled walk project)."));
     parser.process(app);
@@ -36,8 +62,20 @@ int main(int argc, char* argv[])
         return 2;
     }
 
+    double benchSeconds = 0.0;
+    if (parser.isSet(benchRender)) {
+        bool ok = false;
+        benchSeconds = parser.value(benchRender).toDouble(&ok);
+        if (!ok || !(benchSeconds > 0.0) || benchSeconds > 3600.0) {
+            std::fprintf(stderr, "motionevo: --bench-render: expected a number of seconds (0 to 3600], not %s\n",
+                         qUtf8Printable(parser.value(benchRender)));
+            return 2;
+        }
+    }
+
     evo::MainWindow window;
-    const bool shooting = parser.isSet(screenshot);
+    const bool benching = benchSeconds > 0.0;
+    const bool shooting = parser.isSet(screenshot) || benching;
     const QStringList files = parser.positionalArguments();
     bool opened = false;
     if (files.isEmpty() && !shooting)
@@ -49,8 +87,38 @@ int main(int argc, char* argv[])
             return 1;
         }
     }
-    window.setView(viewName == QLatin1String("population") ? evo::MainWindow::View::Population : evo::MainWindow::View::Editor);
+    window.setView(viewName == QLatin1String("population") || benching ? evo::MainWindow::View::Population
+                                                                        : evo::MainWindow::View::Editor);
     window.show();
+
+    if (benching) {
+        evo::PopulationView* population = window.populationView();
+        auto* scene = dynamic_cast<evo::Qt3DCharacterScene*>(population->scene());
+        if (!population->session() || !scene) {
+            std::fprintf(stderr, "motionevo: --bench-render: this project cannot be evolved\n");
+            return 1;
+        }
+        // Plays for one second to warm up (shaders, buffers), then counts the frames Qt3D draws.
+        auto measure = [&window, scene, benchSeconds] {
+            window.playback()->play();
+            QTimer::singleShot(1000, &window, [scene, benchSeconds] {
+                const qint64 start = scene->frameCount();
+                auto* clock = new QElapsedTimer;
+                clock->start();
+                QTimer::singleShot(int(benchSeconds * 1000.0), scene->widget(), [scene, start, clock] {
+                    const double seconds = double(clock->nsecsElapsed()) * 1e-9;
+                    delete clock;
+                    const qint64 frames = scene->frameCount() - start;
+                    std::printf("{\"fps\": %.1f, \"characters\": %d, \"frames\": %lld}\n", double(frames) / seconds,
+                                scene->characterCount(), static_cast<long long>(frames));
+                    std::fflush(stdout);
+                    QApplication::exit(0);
+                });
+            });
+        };
+        whenPopulated(window, measure);
+        return app.exec();
+    }
 
     if (shooting) {
         const QString out = parser.value(screenshot);
@@ -64,18 +132,11 @@ int main(int argc, char* argv[])
                 });
             });
         };
-        evo::PopulationView* population = window.populationView();
-        if (window.view() == evo::MainWindow::View::Population && population->session()
-            && population->session()->current() < 0) {
-            // A population view is worth a picture with a population in it: breed the first.
-            QObject::connect(population, &evo::PopulationView::busyChanged, &window, [capture](bool busy, const QString&) {
-                if (!busy)
-                    capture();
-            });
-            population->breed();
-        } else {
+        // A population view is worth a picture with a population in it: breed the first.
+        if (window.view() == evo::MainWindow::View::Population)
+            whenPopulated(window, capture);
+        else
             capture();
-        }
         QTimer::singleShot(30000, &app, [] {
             std::fprintf(stderr, "motionevo: the view did not render within 30 s; no screenshot\n");
             QApplication::exit(1);

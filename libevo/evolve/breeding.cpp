@@ -57,6 +57,7 @@ Result<Generation> breedGeneration(const IndividualEvaluator& evaluator, const s
     }
 
     const std::vector<std::vector<int>> units = crossoverUnits(space);
+    const std::vector<bool> frozen = frozenGenes(space, ga.frozenJoints); // once, for every child
     std::vector<const Genome*> parentGenomes;
     for (const Parent& p : parents)
         parentGenomes.push_back(&p.genome);
@@ -81,7 +82,7 @@ Result<Generation> breedGeneration(const IndividualEvaluator& evaluator, const s
             double bestExcess = 0.0;
             for (int attempt = 1; attempt <= maxTries && !cancelled(); ++attempt) {
                 std::vector<int> chosen;
-                Genome genome = makeChild(space, units, parentGenomes, ga, local, &chosen);
+                Genome genome = makeChild(space, units, parentGenomes, ga, local, &chosen, &frozen);
                 Evaluated e = evaluator.evaluate(genome, filters);
                 const double excess = e.scores.excess(filters);
                 if (attempt == 1 || e.scores.pass() || excess < bestExcess) { // a pass always wins

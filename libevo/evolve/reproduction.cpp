@@ -2,6 +2,7 @@
 
 #include <QHash>
 
+#include <algorithm>
 #include <cmath>
 
 namespace evo {
@@ -38,6 +39,37 @@ std::vector<std::vector<int>> crossoverUnits(const SearchSpace& space)
     return units;
 }
 
+std::vector<bool> frozenGenes(const SearchSpace& space, const QStringList& frozenJoints)
+{
+    std::vector<bool> frozen(space.genes.size(), false);
+    if (frozenJoints.isEmpty())
+        return frozen;
+    auto isFrozen = [&](const ChannelRef& ref) { return frozenJoints.contains(ref.joint); };
+    std::vector<QStringList> names(space.deformers.size()); // attribute names, per deformer
+    for (size_t d = 0; d < space.deformers.size(); ++d)
+        names[d] = attributeNames(space.deformers[d]);
+    for (size_t g = 0; g < space.genes.size(); ++g) {
+        const Gene& gene = space.genes[g];
+        if (gene.deformer < 0 || gene.deformer >= int(space.deformers.size()))
+            continue;
+        const Deformer& deformer = space.deformers[size_t(gene.deformer)];
+        const int attribute = int(names[size_t(gene.deformer)].indexOf(gene.attribute));
+        if (attribute < 0)
+            continue;
+        const std::vector<ChannelRef> channels = deformerChannels(deformer);
+        int own = -1; // the one channel a per-channel attribute deforms
+        if (std::holds_alternative<ScaleOffsetDeformer>(deformer))
+            own = attribute / 2;
+        else if (const auto* x = std::get_if<DisplacementDeformer>(&deformer))
+            own = attribute / x->coefficientsPerChannel();
+        if (own >= 0)
+            frozen[g] = own < int(channels.size()) && isFrozen(channels[size_t(own)]);
+        else
+            frozen[g] = !channels.empty() && std::all_of(channels.begin(), channels.end(), isFrozen);
+    }
+    return frozen;
+}
+
 double reflectIntoRange(double value, double lo, double hi)
 {
     const double width = hi - lo;
@@ -52,14 +84,23 @@ double reflectIntoRange(double value, double lo, double hi)
     return lo + t;
 }
 
-Genome mutate(const SearchSpace& space, const Genome& genome, const GaSettings& settings, Rng& rng)
+Genome mutate(const SearchSpace& space, const Genome& genome, const GaSettings& settings, Rng& rng,
+              const std::vector<bool>* frozen)
 {
+    std::vector<bool> computed;
+    if (!frozen && !settings.frozenJoints.isEmpty()) {
+        computed = frozenGenes(space, settings.frozenJoints);
+        frozen = &computed;
+    }
     Genome child = genome;
     for (size_t g = 0; g < child.size(); ++g) {
         const Gene& gene = space.genes[g];
         if (!rng.chance(settings.mutationProbability))
             continue;
         const double step = rng.uniform(-1.0, 1.0) * settings.mutationAmount * (gene.maximum - gene.minimum);
+        // A frozen gene's draws are made and discarded, so the other genes get the same numbers.
+        if (frozen && g < frozen->size() && (*frozen)[g])
+            continue;
         child[g] = reflectIntoRange(child[g] + step, gene.minimum, gene.maximum);
     }
     return child;
@@ -67,12 +108,12 @@ Genome mutate(const SearchSpace& space, const Genome& genome, const GaSettings& 
 
 Genome makeChild(const SearchSpace& space, const std::vector<std::vector<int>>& units,
                  const std::vector<const Genome*>& parents, const GaSettings& settings, Rng& rng,
-                 std::vector<int>* chosenParents)
+                 std::vector<int>* chosenParents, const std::vector<bool>* frozen)
 {
     if (parents.size() == 1) {
         if (chosenParents)
             *chosenParents = {0};
-        return mutate(space, *parents.front(), settings, rng);
+        return mutate(space, *parents.front(), settings, rng, frozen);
     }
     const int a = int(rng.below(parents.size()));
     int b = int(rng.below(parents.size() - 1));
@@ -89,7 +130,7 @@ Genome makeChild(const SearchSpace& space, const std::vector<std::vector<int>>& 
         for (int g : unit)
             child[size_t(g)] = (*from[current])[size_t(g)];
     }
-    return mutate(space, child, settings, rng);
+    return mutate(space, child, settings, rng, frozen);
 }
 
 } // namespace evo

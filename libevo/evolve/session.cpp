@@ -57,6 +57,11 @@ Status EvolutionSession::restore(std::vector<Generation> generations, std::vecto
 
 Result<EvolutionSession::Job> EvolutionSession::makeJob(const std::vector<int>& selected, const QStringList& fromLibrary) const
 {
+    const Skeleton& skeleton = mEvaluator.phenotyper().input().skeleton;
+    for (const QString& joint : ga.frozenJoints) {
+        if (skeleton.findJoint(joint) < 0)
+            return Error{QString(), 0, QStringLiteral("no joint named \"%1\" to freeze").arg(joint)};
+    }
     Job job;
     job.ga = ga;
     job.filters = filters;

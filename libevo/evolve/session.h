@@ -44,7 +44,8 @@ public:
     };
     // The first generation (mutated clones of the default genome) when none exists, or the
     // children of the selected individuals of the current generation and the named library
-    // entries. Errors name a bad index or an unknown library entry.
+    // entries. Errors name a bad index, an unknown library entry or a frozen joint
+    // (ga.frozenJoints) the skeleton does not have.
     Result<Job> makeJob(const std::vector<int>& selected, const QStringList& fromLibrary = {}) const;
     Result<Generation> run(Job& job, const BreedControl& control = {}) const;
     // Adds the generation as a child of its parent generation and makes it current; the

@@ -17,8 +17,11 @@ QJsonValue finiteOrNull(double v)
 
 QJsonObject gaJson(const GaSettings& g)
 {
-    return {{"populationSize", g.populationSize}, {"crossoverProbability", g.crossoverProbability},
-            {"mutationProbability", g.mutationProbability}, {"mutationAmount", g.mutationAmount}, {"elitism", g.elitism}};
+    QJsonObject o{{"populationSize", g.populationSize}, {"crossoverProbability", g.crossoverProbability},
+                  {"mutationProbability", g.mutationProbability}, {"mutationAmount", g.mutationAmount}, {"elitism", g.elitism}};
+    if (!g.frozenJoints.isEmpty()) // only when set, so files without frozen joints stay as they were
+        o[QStringLiteral("frozenJoints")] = QJsonArray::fromStringList(g.frozenJoints);
+    return o;
 }
 
 QJsonObject filtersJson(const FilterSettings& f)
@@ -93,6 +96,12 @@ public:
         g.mutationProbability = number(o, path, "mutationProbability");
         g.mutationAmount = number(o, path, "mutationAmount");
         g.elitism = boolean(o, path, "elitism");
+        if (const QJsonValue v = o[QLatin1String("frozenJoints")]; !v.isUndefined()) { // optional: none frozen
+            const QString fp = member(path, "frozenJoints");
+            const QJsonArray joints = JsonReader::array(v, fp);
+            for (qsizetype k = 0; k < joints.size() && !failed(); ++k)
+                g.frozenJoints << JsonReader::string(joints[k], element(fp, k));
+        }
         return g;
     }
     FilterSettings filters(const QJsonObject& o, const QString& path, int jointCount)

@@ -13,6 +13,9 @@ namespace evo {
 //              "dispersed"}]}
 //   library:  {"entries": [{"name", "tags", "genome", "values"}]} (values: the baked motion,
 //              frame-major, in the project clip's layout)
+// A "ga" object has "populationSize", "crossoverProbability", "mutationProbability",
+// "mutationAmount", "elitism" and, only when some joints are frozen, "frozenJoints": [names]
+// (missing: none frozen).
 // A ground level of NaN ("estimate it from each clip") and a tolerance of infinity ("no
 // limit") are written as null.
 

@@ -17,12 +17,16 @@
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 
+#include <QCursor>
 #include <QImage>
+#include <QMouseEvent>
 #include <QtGlobal>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <span>
 
 namespace evo {
 
@@ -34,6 +38,22 @@ const QVector3D kKeyDirection = QVector3D(0.35f, -1.0f, -0.5f).normalized();
 constexpr float kKeyIntensity = 0.7f;
 const QVector3D kFillDirection = QVector3D(-0.6f, -0.4f, 0.7f).normalized();
 constexpr float kFillIntensity = 0.3f;
+
+// Picking: a ray hits a bone passing within its radius plus this much (body heights) plus
+// kPickPixels on screen at the bone's distance.
+constexpr double kPickSlack = 0.01;
+constexpr double kPickPixels = 3.0;
+// A press and release of one button closer than this (Manhattan, logical pixels) is a click.
+constexpr double kClickSlop = 4.0;
+
+Eigen::Matrix4d toEigen(const QMatrix4x4& m)
+{
+    Eigen::Matrix4d e;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            e(r, c) = m(r, c);
+    return e;
+}
 
 // How Qt3D's per-vertex-colour shader lights a surface facing up: c * (1 + kUpDiffuse).
 float upDiffuse()
@@ -155,6 +175,10 @@ void addLight(Qt3DCore::QNode* parent, const QVector3D& direction, float intensi
 } // namespace
 
 struct Qt3DCharacterScene::Character {
+    int index = -1; // in the vector given to setCharacters()
+    Skeleton skeleton; // kept to rebuild the mesh when the sketchbook mode changes
+    MeshStyle style;
+    std::vector<double> sketchFrames;
     CharacterMesh mesh;
     std::shared_ptr<const Poses> poses;
     Eigen::Vector3d offset;
@@ -163,6 +187,114 @@ struct Qt3DCharacterScene::Character {
     Qt3DCore::QBuffer* vertices = nullptr;
     QByteArray vertexBytes; // reused each frame; detaches only while Qt3D still holds the last one
 };
+
+// Turns the render window's mouse events into SceneInteraction calls. It only watches: Qt3D's
+// orbit controller sees every event too (left drag moves, right drag turns the camera).
+class Qt3DCharacterScene::MouseFilter final : public QObject {
+public:
+    MouseFilter(Qt3DCharacterScene& scene, QObject* parent)
+        : QObject(parent)
+        , mScene(scene)
+    {
+    }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void hover(QPointF pos, QPoint globalPos);
+
+    Qt3DCharacterScene& mScene;
+    Qt::MouseButton mPressed = Qt::NoButton; // the only button held, while it may still be a click
+    QPointF mPressPos;
+    bool mMoved = false;
+    bool mDoubleClicked = false; // the current press is the second of a double click
+    QPointF mHoverPos = QPointF(-1e9, -1e9);
+    SceneHit mHover;
+};
+
+bool Qt3DCharacterScene::MouseFilter::eventFilter(QObject* watched, QEvent* event)
+{
+    const SceneInteraction& callbacks = mScene.mInteraction;
+    switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+        const auto* e = static_cast<QMouseEvent*>(event);
+        const bool single = e->buttons() == e->button() && (e->button() == Qt::LeftButton || e->button() == Qt::RightButton);
+        mPressed = single ? e->button() : Qt::NoButton; // two buttons held zoom: no click
+        mPressPos = e->position();
+        mMoved = false;
+        mDoubleClicked = false;
+        break;
+    }
+    case QEvent::MouseButtonDblClick: {
+        const auto* e = static_cast<QMouseEvent*>(event);
+        if (e->button() == Qt::LeftButton && mPressed == Qt::LeftButton) {
+            mDoubleClicked = true;
+            if (auto f = callbacks.doubleClicked)
+                f(mScene.pick(e->position().toPoint()));
+        }
+        break;
+    }
+    case QEvent::MouseMove: {
+        const auto* e = static_cast<QMouseEvent*>(event);
+        if (e->buttons() == Qt::NoButton)
+            hover(e->position(), e->globalPosition().toPoint());
+        else if ((e->position() - mPressPos).manhattanLength() > kClickSlop)
+            mMoved = true;
+        break;
+    }
+    case QEvent::MouseButtonRelease: {
+        const auto* e = static_cast<QMouseEvent*>(event);
+        if (e->button() != mPressed)
+            break;
+        mPressed = Qt::NoButton;
+        if (mMoved || (e->position() - mPressPos).manhattanLength() > kClickSlop)
+            break;
+        if (e->button() == Qt::LeftButton && !mDoubleClicked) {
+            if (auto f = callbacks.clicked)
+                f(mScene.pick(e->position().toPoint()), e->modifiers());
+        } else if (e->button() == Qt::RightButton) {
+            if (auto f = callbacks.contextMenu)
+                f(mScene.pick(e->position().toPoint()), e->globalPosition().toPoint());
+        }
+        break;
+    }
+    case QEvent::Leave:
+        mHoverPos = QPointF(-1e9, -1e9);
+        if (mHover != SceneHit{}) {
+            mHover = {};
+            if (auto f = callbacks.hovered)
+                f(mHover, QCursor::pos());
+        }
+        break;
+    default:
+        break;
+    }
+    return QObject::eventFilter(watched, event);
+}
+
+void Qt3DCharacterScene::MouseFilter::hover(QPointF pos, QPoint globalPos)
+{
+    if (!mScene.mInteraction.hovered)
+        return;
+    const SceneHit hit = mScene.pick(pos.toPoint());
+    if (pos == mHoverPos && hit == mHover)
+        return;
+    mHoverPos = pos;
+    mHover = hit;
+    if (auto f = mScene.mInteraction.hovered)
+        f(hit, globalPos);
+}
+
+QColor markColour(CharacterMark mark)
+{
+    switch (mark) {
+    case CharacterMark::Replaced: return QColor(70, 140, 230);
+    case CharacterMark::BestEffort: return QColor(220, 60, 60);
+    case CharacterMark::None: break;
+    }
+    return {};
+}
 
 std::unique_ptr<CharacterScene> createCharacterScene(QWidget* parent)
 {
@@ -223,6 +355,9 @@ Qt3DCharacterScene::Qt3DCharacterScene(QWidget* parent)
 
     rebuildGround();
     mWindow->setRootEntity(mRoot);
+
+    mMouseFilter = new MouseFilter(*this, mWindow);
+    mWindow->installEventFilter(mMouseFilter);
 }
 
 Qt3DCharacterScene::~Qt3DCharacterScene()
@@ -248,21 +383,118 @@ void Qt3DCharacterScene::setCharacters(const std::vector<CharacterInstance>& cha
             continue;
         }
         auto c = std::make_unique<Character>();
-        c->mesh = CharacterMesh(*in.skeleton, in.colour, in.highlighted);
+        c->index = int(i);
+        c->skeleton = *in.skeleton;
+        c->style.colour = in.colour;
+        c->style.jointColours = in.jointColours;
+        c->style.highlighted = in.highlighted;
+        c->style.markColour = markColour(in.mark);
+        c->sketchFrames = sketchFrames(in.poses->frameCount);
         c->poses = in.poses;
         c->offset = in.offset;
-        c->bounds = c->mesh.bounds(*in.poses, in.offset);
-        c->vertexBytes = QByteArray(qsizetype(c->mesh.vertexCount()) * CharacterMesh::kFloatsPerVertex * qsizetype(sizeof(float)), Qt::Uninitialized);
-        c->mesh.writeVertices(*c->poses, mTime, c->offset, reinterpret_cast<float*>(c->vertexBytes.data()));
-        const std::vector<float>& colours = c->mesh.colours();
-        const QByteArray colourBytes(reinterpret_cast<const char*>(colours.data()), qsizetype(colours.size() * sizeof(float)));
-        const MeshNodes nodes = makeMesh(mRoot, mMaterial, Qt3DRender::QGeometryRenderer::Triangles,
-                                         c->mesh.vertexCount(), c->vertexBytes, colourBytes, c->mesh.indices(), true);
-        c->entity = nodes.entity;
-        c->vertices = nodes.vertices;
+        buildMesh(*c);
         mCharacters.push_back(std::move(c));
     }
     rebuildGround();
+}
+
+// (Re)creates the character's mesh and entity for the current mode: animated (a stream buffer
+// rewritten by setTime()) or sketchbook (every sketch pose, written once).
+void Qt3DCharacterScene::buildMesh(Character& c)
+{
+    delete c.entity;
+    c.style.poseCount = mSketchbook ? int(c.sketchFrames.size()) : 1;
+    c.mesh = CharacterMesh(c.skeleton, c.style);
+    c.bounds = c.mesh.bounds(*c.poses, c.offset);
+    c.vertexBytes = QByteArray(qsizetype(c.mesh.vertexCount()) * CharacterMesh::kFloatsPerVertex * qsizetype(sizeof(float)), Qt::Uninitialized);
+    auto* out = reinterpret_cast<float*>(c.vertexBytes.data());
+    if (mSketchbook)
+        c.mesh.writePoses(*c.poses, c.sketchFrames, c.offset, out);
+    else
+        c.mesh.writeVertices(*c.poses, mTime, c.offset, out);
+    const std::vector<float>& colours = c.mesh.colours();
+    const QByteArray colourBytes(reinterpret_cast<const char*>(colours.data()), qsizetype(colours.size() * sizeof(float)));
+    const MeshNodes nodes = makeMesh(mRoot, mMaterial, Qt3DRender::QGeometryRenderer::Triangles, c.mesh.vertexCount(),
+                                     c.vertexBytes, colourBytes, c.mesh.indices(), !mSketchbook);
+    c.entity = nodes.entity;
+    c.vertices = nodes.vertices;
+}
+
+void Qt3DCharacterScene::setSketchbook(bool on)
+{
+    if (on == mSketchbook)
+        return;
+    mSketchbook = on;
+    if (!mContainer)
+        return;
+    for (auto& c : mCharacters)
+        buildMesh(*c);
+}
+
+const Qt3DCharacterScene::Character* Qt3DCharacterScene::find(int index) const
+{
+    for (const auto& c : mCharacters)
+        if (c->index == index)
+            return c.get();
+    return nullptr;
+}
+
+int Qt3DCharacterScene::meshVertexCount(int index) const
+{
+    const Character* c = find(index);
+    return c ? c->mesh.vertexCount() : 0;
+}
+
+QWindow* Qt3DCharacterScene::renderWindow() const
+{
+    return mContainer ? mWindow : nullptr;
+}
+
+Ray Qt3DCharacterScene::viewRay(QPointF widgetPos) const
+{
+    if (!mContainer)
+        return {};
+    const Qt3DRender::QCamera* camera = mWindow->camera();
+    return viewportRay(toEigen(camera->viewMatrix()), toEigen(camera->projectionMatrix()),
+                       Eigen::Vector2d(mWindow->width(), mWindow->height()), Eigen::Vector2d(widgetPos.x(), widgetPos.y()));
+}
+
+QPointF Qt3DCharacterScene::project(const Eigen::Vector3d& scenePoint) const
+{
+    if (!mContainer)
+        return {qQNaN(), qQNaN()};
+    const Qt3DRender::QCamera* camera = mWindow->camera();
+    const Eigen::Vector2d p = projectToViewport(toEigen(camera->viewMatrix()), toEigen(camera->projectionMatrix()),
+                                                Eigen::Vector2d(mWindow->width(), mWindow->height()), scenePoint);
+    return {p.x(), p.y()};
+}
+
+SceneHit Qt3DCharacterScene::pick(QPoint widgetPos) const
+{
+    if (!mContainer || mCharacters.empty() || mWindow->width() <= 0 || mWindow->height() <= 0)
+        return {};
+    const Ray ray = viewRay(QPointF(widgetPos) + QPointF(0.5, 0.5)); // the pixel's centre
+    const double fov = mWindow->camera()->fieldOfView() * std::numbers::pi / 180.0;
+    const double perDistance = kPickPixels * 2.0 * std::tan(0.5 * fov) / mWindow->height();
+    SceneHit best;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& c : mCharacters) {
+        const PickTolerance tolerance{kPickSlack * c->mesh.bodyHeight(), perDistance};
+        Eigen::AlignedBox3d box = c->bounds;
+        const double grow = tolerance.at((box.center() - ray.origin).norm() + box.diagonal().norm());
+        box.min().array() -= grow;
+        box.max().array() += grow;
+        if (!rayHitsBox(ray, box))
+            continue;
+        const std::span<const double> frames = mSketchbook ? std::span<const double>(c->sketchFrames)
+                                                           : std::span<const double>(&mTime, 1);
+        const MeshHit hit = c->mesh.hit(*c->poses, frames, c->offset, ray, tolerance);
+        if (hit.hit() && hit.along < nearest) {
+            nearest = hit.along;
+            best = {c->index, hit.joint};
+        }
+    }
+    return best;
 }
 
 void Qt3DCharacterScene::setTime(double frame)
@@ -275,6 +507,8 @@ void Qt3DCharacterScene::updateMeshes()
 {
     if (!mContainer)
         return;
+    if (mSketchbook)
+        return; // drawn once, in buildMesh()
     for (auto& c : mCharacters) {
         // data() detaches if Qt3D still shares the previous frame's array; otherwise it is reused.
         c->mesh.writeVertices(*c->poses, mTime, c->offset, reinterpret_cast<float*>(c->vertexBytes.data()));
@@ -346,11 +580,25 @@ void Qt3DCharacterScene::rebuildGround()
 
 void Qt3DCharacterScene::frameAll()
 {
-    if (!mContainer)
+    if (!mContainer || mCharacters.empty())
         return;
     Eigen::AlignedBox3d box;
     for (const auto& c : mCharacters)
         box.extend(c->bounds);
+    frameBox(box, mCharacters.front()->mesh.forward());
+}
+
+void Qt3DCharacterScene::frameCharacter(int index)
+{
+    if (!mContainer)
+        return;
+    if (const Character* c = find(index))
+        frameBox(c->bounds, c->mesh.forward());
+}
+
+// Moves the camera to fit `box`; the first time from a three-quarter view of `facing`.
+void Qt3DCharacterScene::frameBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& facing)
+{
     if (box.isEmpty())
         return;
     Qt3DRender::QCamera* camera = mWindow->camera();
@@ -358,7 +606,7 @@ void Qt3DCharacterScene::frameAll()
     // `toCamera` points from the view centre to the eye.
     Eigen::Vector3d toCamera;
     if (!mHaveDirection) {
-        const Eigen::Vector3d f = mCharacters.front()->mesh.forward();
+        const Eigen::Vector3d f = facing;
         const Eigen::Vector3d side = f.cross(Eigen::Vector3d::UnitY());
         toCamera = f + 0.75 * side + 0.45 * Eigen::Vector3d::UnitY();
         mHaveDirection = true;

@@ -1,8 +1,10 @@
 #pragma once
 
 #include "ui/render/characterscene.h"
+#include "ui/render/charactermesh.h"
 
 #include <QByteArray>
+#include <QPointF>
 #include <QPointer>
 #include <QWidget>
 
@@ -23,13 +25,18 @@ class QPerVertexColorMaterial;
 class Qt3DWindow;
 }
 
+class QWindow;
+
 namespace evo {
 
 // CharacterScene drawn with Qt3D: a Qt3DWindow embedded with QWidget::createWindowContainer.
 // Every character is one entity whose single mesh (CharacterMesh) is rebuilt on the CPU on
 // each setTime() and uploaded with one QBuffer::setData(); one entity per bone does not keep
-// up (750 entities ran at ~6 fps on software OpenGL). Qt3D needs a real window system (xcb);
-// the offscreen platform renders nothing.
+// up (750 entities ran at ~6 fps on software OpenGL). In sketchbook mode the mesh holds every
+// sketch pose and is written once, when built. Picking is done on the CPU against the same
+// bones (Qt3D's object picker misses CPU-updated buffers); mouse events are read with an event
+// filter on the Qt3D window. Qt3D needs a real window system (xcb); the offscreen platform
+// renders nothing.
 class Qt3DCharacterScene final : public CharacterScene {
 public:
     explicit Qt3DCharacterScene(QWidget* parent = nullptr);
@@ -41,6 +48,20 @@ public:
     QWidget* widget() override { return mContainer; }
     void frameAll() override;
     void captureImage(std::function<void(QImage)> done) override;
+    SceneHit pick(QPoint widgetPos) const override;
+    void setInteraction(SceneInteraction interaction) override { mInteraction = std::move(interaction); }
+    void setSketchbook(bool on) override;
+    bool sketchbook() const override { return mSketchbook; }
+    void frameCharacter(int index) override;
+
+    // The view ray through a widget point, and where a scene point appears in the widget (NaN
+    // behind the camera), from the camera's current view and projection matrices.
+    Ray viewRay(QPointF widgetPos) const;
+    QPointF project(const Eigen::Vector3d& scenePoint) const;
+    // The window Qt3D draws in and mouse events go to (inside widget()).
+    QWindow* renderWindow() const;
+    // Vertices in the mesh of the character with this index (0 when it is not shown).
+    int meshVertexCount(int index) const;
 
     int characterCount() const { return int(mCharacters.size()); }
     // Qt3D frames since construction (a QFrameAction's ticks): about 60 a second while idle,
@@ -54,9 +75,13 @@ public:
 
 private:
     struct Character;
+    class MouseFilter;
+    void buildMesh(Character& c);
     void rebuildGround();
     void updateMeshes();
     void requestCaptures();
+    void frameBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& facing);
+    const Character* find(int index) const;
 
     // A new Qt3D window draws its first frames before its shaders and buffers are loaded: blank.
     // Captures asked for earlier wait until this many frames have run.
@@ -71,9 +96,12 @@ private:
     Qt3DRender::QRenderCapture* mCapture = nullptr;
     std::vector<std::unique_ptr<Character>> mCharacters;
     std::vector<std::function<void(QImage)>> mPendingCaptures;
+    SceneInteraction mInteraction;
+    MouseFilter* mMouseFilter = nullptr; // owned by mWindow
     double mTime = 0.0;
     qint64 mFrames = 0;
     bool mHaveDirection = false;
+    bool mSketchbook = false;
 };
 
 } // namespace evo
