@@ -48,10 +48,10 @@ void HistoryPanel::setHistory(const EvolutionSession* session, const std::functi
             replaced += ind.tries > 1 && !ind.bestEffort;
             bestEffort += ind.bestEffort;
         }
+        const QString parents = g.parents.size() == 1 ? tr("1 parent") : tr("%1 parents").arg(g.parents.size());
         const QString text = g.parentGeneration < 0
-                                 ? tr("Generation %1 — %2 clones").arg(g.id).arg(g.individuals.size())
-                                 : tr("Generation %1 — %2 from %n parent(s)", nullptr, int(g.parents.size()))
-                                       .arg(g.id).arg(g.individuals.size());
+                                 ? tr("Generation %1\n%2 clones of the input").arg(g.id).arg(g.individuals.size())
+                                 : tr("Generation %1\n%2 from %3").arg(g.id).arg(g.individuals.size()).arg(parents);
         const bool hasParent = g.parentGeneration >= 0 && g.parentGeneration < int(items.size()) && items[size_t(g.parentGeneration)];
         auto* item = hasParent ? new QTreeWidgetItem(items[size_t(g.parentGeneration)]) : new QTreeWidgetItem(mTree);
         item->setText(0, text);

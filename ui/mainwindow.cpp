@@ -444,6 +444,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
     }
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    mPopulation->saveLayout();
     setView(View::Editor); // the layout is saved with the editor's docks showing
     settings.setValue(QStringLiteral("window/state"), saveState());
     QFile::remove(autosavePath()); // a clean exit: nothing to recover

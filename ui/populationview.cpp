@@ -39,8 +39,9 @@ namespace evo {
 namespace {
 
 const QColor kBodyColour(224, 138, 60);
+const QColor kSelectedColour(255, 196, 80); // with the ring: clear at a glance
 const QColor kBestEffortColour(150, 120, 120);
-const QColor kFrozenJointColour(80, 120, 190); // a joint whose mutation is off
+const QColor kFrozenJointColour(110, 175, 255); // a joint whose mutation is off
 
 // Merge ids for settings edits: one undo step per field while it is being stepped.
 constexpr int kGaMerge = 100;
@@ -324,8 +325,12 @@ void PopulationView::hideEvent(QHideEvent* event)
 {
     for (QAction* a : mViewActions)
         a->setEnabled(false);
-    QSettings().setValue(QStringLiteral("population/state"), saveState());
     QMainWindow::hideEvent(event);
+}
+
+void PopulationView::saveLayout() const
+{
+    QSettings().setValue(QStringLiteral("population/state"), saveState());
 }
 
 void PopulationView::warn(const QString& message)
@@ -456,8 +461,8 @@ void PopulationView::updateInfo()
         text += QLatin1Char(' ')
                 + (mSelected.empty() && fromLibrary.isEmpty()
                        ? tr("Click the characters you like, then Breed (N).")
-                       : tr("%n selected", nullptr, int(mSelected.size()))
-                             + (fromLibrary.isEmpty() ? QString() : tr(" + %n from the library", nullptr, int(fromLibrary.size())))
+                       : tr("%1 selected").arg(mSelected.size())
+                             + (fromLibrary.isEmpty() ? QString() : tr(" + %1 from the library").arg(fromLibrary.size()))
                              + tr(": one mutates, two or more mate."));
     }
     if (!mSessionProblem.isEmpty())
@@ -515,7 +520,8 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
         CharacterInstance c;
         c.skeleton = &skeleton;
         c.poses = mPoses[size_t(i)];
-        c.colour = ind.bestEffort ? kBestEffortColour : kBodyColour;
+        c.highlighted = std::binary_search(mSelected.begin(), mSelected.end(), i);
+        c.colour = c.highlighted ? kSelectedColour : ind.bestEffort ? kBestEffortColour : kBodyColour;
         c.jointColours = jointColours;
         c.mark = ind.bestEffort ? CharacterMark::BestEffort : ind.tries > 1 ? CharacterMark::Replaced : CharacterMark::None;
         const Eigen::Vector3d corner((i % columns - 0.5 * columns) * cell.x(), 0, (i / columns - 0.5 * rows) * cell.z());
@@ -523,7 +529,6 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
         // Centred in its cell horizontally; the feet stay where the clip puts them vertically.
         c.offset = corner + 0.5 * cell - Eigen::Vector3d(box.center().x(), 0.5 * cell.y(), box.center().z());
         c.offset.y() = 0;
-        c.highlighted = std::binary_search(mSelected.begin(), mSelected.end(), i);
         characters.push_back(c);
     }
     return characters;
@@ -543,9 +548,7 @@ QIcon PopulationView::thumbnail(int generation)
         return *it;
     const Phenotyper& phenotyper = mSession->evaluator().phenotyper();
     const Poses poses = computePoses(clipWith(phenotyper.input(), phenotyper.applyValid(genome)), true);
-    SketchStyle style;
-    style.background = Qt::transparent;
-    const QIcon icon(QPixmap::fromImage(poseImage(phenotyper.input().skeleton, poses, poses.frameCount / 3, QSize(80, 80), style)));
+    const QIcon icon(QPixmap::fromImage(poseImage(phenotyper.input().skeleton, poses, poses.frameCount / 3, QSize(80, 80))));
     mThumbnails.insert(key, icon);
     return icon;
 }

@@ -95,6 +95,10 @@ public:
     // What hovering a character shows: its filter scores and how it was bred.
     QString describe(int individual) const;
 
+    // Remembers the docks' layout for the next start (the main window calls it when it closes:
+    // while being destroyed the layout is already gone).
+    void saveLayout() const;
+
     GaPanel* gaPanel() const { return mGa; }
     FilterPanel* filterPanel() const { return mFilters; }
     HistoryPanel* historyPanel() const { return mHistory; }

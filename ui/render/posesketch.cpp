@@ -524,6 +524,7 @@ QImage sketchImage(const Skeleton& skeleton, const Poses& poses, QSize size, con
     QImage image(size, QImage::Format_ARGB32_Premultiplied);
     if (image.isNull())
         return image;
+    image.fill(style.background); // a translucent background must not leave the memory showing
     QPainter p(&image);
     drawSketch(p, QRectF(QPointF(0, 0), QSizeF(size)), skeleton, poses, style, label);
     return image;
@@ -534,6 +535,7 @@ QImage poseImage(const Skeleton& skeleton, const Poses& poses, int frame, QSize 
     QImage image(size, QImage::Format_ARGB32_Premultiplied);
     if (image.isNull())
         return image;
+    image.fill(style.background); // a translucent background must not leave the memory showing
     QPainter p(&image);
     drawPose(p, QRectF(QPointF(0, 0), QSizeF(size)), skeleton, poses, frame, style);
     return image;
