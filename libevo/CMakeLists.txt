@@ -22,6 +22,10 @@ set(EVO_SOURCES
   io/assimpformat.cpp
   io/assimpscene.cpp
   io/assimpiosystem.cpp
+  io/fbxformat.cpp
+  io/fbxwriter.cpp
+  io/gltfformat.cpp
+  io/gltfwriter.cpp
   io/jsonreport.cpp
   io/projectfile.cpp
   io/jsonreader.cpp
@@ -42,6 +46,8 @@ set(EVO_SOURCES
   evolve/session.cpp
   io/sessionfile.cpp
   evolve/benchmark.cpp
+  evolve/amplify.cpp
+  io/amplifyfolder.cpp
 )
 list(TRANSFORM EVO_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 set(EVO_SOURCES "${EVO_SOURCES}" CACHE INTERNAL "libevo sources")

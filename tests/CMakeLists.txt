@@ -8,7 +8,7 @@ if(NOT EXISTS "${EVO_SHARED_MOTIONS}/SOURCES.md")
   message(FATAL_ERROR "The shared motions are missing: expected ${EVO_SHARED_MOTIONS} (set EVO_SHARED_MOTIONS)")
 endif()
 
-add_library(evo_testsupport STATIC support/testdata.cpp support/testdata.h)
+add_library(evo_testsupport STATIC support/testdata.cpp support/testdata.h support/blender.cpp support/blender.h)
 target_include_directories(evo_testsupport PUBLIC "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(evo_testsupport PUBLIC
   EVO_SHARED_MOTIONS="${EVO_SHARED_MOTIONS}"
@@ -46,7 +46,12 @@ evo_add_test(test_deform SOURCES
   deform/test_deformers.cpp
   deform/test_searchspace.cpp)
 evo_add_test(test_resources SOURCES resources/test_sample.cpp)
-evo_add_test(test_cli SOURCES app/test_cli.cpp LIBS Qt6::Core LABELS cli)
+evo_add_test(test_bvh_interop SOURCES io/test_bvh_interop.cpp LABELS interop)
+evo_add_test(test_gltf SOURCES io/test_gltfwriter.cpp)
+evo_add_test(test_gltf_interop SOURCES io/test_gltf_interop.cpp LABELS interop)
+evo_add_test(test_fbx SOURCES io/test_fbxwriter.cpp)
+evo_add_test(test_fbx_interop SOURCES io/test_fbx_interop.cpp LABELS interop)
+evo_add_test(test_cli SOURCES app/test_cli.cpp LIBS Qt6::Core Qt6::Gui LABELS cli)
 add_dependencies(test_cli motionevo-cli)
 
 add_subdirectory(bench)
@@ -58,6 +63,7 @@ evo_add_test(test_collision SOURCES filters/test_selfcollision.cpp filters/test_
 evo_add_test(test_balance SOURCES filters/test_balance.cpp filters/test_convexhull.cpp motion/test_massmodel.cpp)
 evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_dispersion.cpp evolve/test_session.cpp
   evolve/test_frozenjoints.cpp)
+evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp)
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_editor ui/test_editor.cpp)
@@ -79,3 +85,9 @@ gtest_discover_tests(test_population DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui 
 add_executable(test_posesketch ui/render/test_posesketch.cpp)
 target_link_libraries(test_posesketch PRIVATE evo_testsupport evo_ui GTest::gtest)
 gtest_discover_tests(test_posesketch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+add_executable(test_sheet ui/render/test_sheet.cpp)
+target_link_libraries(test_sheet PRIVATE evo_testsupport evo_sketch GTest::gtest)
+gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+add_executable(test_export ui/test_export.cpp)
+target_link_libraries(test_export PRIVATE evo_testsupport evo_ui GTest::gtest)
+gtest_discover_tests(test_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

@@ -4,6 +4,8 @@ add_library(evo_ui STATIC
   curveview.cpp curveview.h
   document.cpp document.h
   evolutionpanels.cpp evolutionpanels.h
+  exportdialog.cpp exportdialog.h
+  exportjob.cpp exportjob.h
   genepanel.cpp genepanel.h
   historypanels.cpp historypanels.h
   mainwindow.cpp mainwindow.h
@@ -12,13 +14,22 @@ add_library(evo_ui STATIC
 target_include_directories(evo_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(evo_ui PUBLIC evo Qt6::Widgets Qt6::Concurrent)
 
+# evo_sketch: the character geometry and the QPainter pose drawings (Qt Gui only, no widgets, no
+# Qt3D), shared by the app and `motionevo-cli sheet`.
+add_library(evo_sketch STATIC
+  render/charactermesh.cpp render/charactermesh.h
+  render/posesketch.cpp render/posesketch.h
+  render/sheet.cpp render/sheet.h
+)
+target_include_directories(evo_sketch PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(evo_sketch PUBLIC evo Qt6::Gui)
+target_link_libraries(evo_ui PUBLIC evo_sketch)
+
 # ui/render: the 3D character view (Qt3D behind the CharacterScene interface).
 find_package(Qt6 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras 3DInput 3DLogic)
 target_sources(evo_ui PRIVATE
-  render/charactermesh.cpp render/charactermesh.h
   render/characterscene.h
   render/playback.cpp render/playback.h
-  render/posesketch.cpp render/posesketch.h
   render/qt3dcharacterscene.cpp render/qt3dcharacterscene.h
 )
 target_link_libraries(evo_ui PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic)

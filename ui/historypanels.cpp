@@ -114,7 +114,9 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent)
         const QString name = item->data(kNameRole).toString();
         const QString text = item->text().trimmed();
         if (text != name) {
-            emit renameRequested(name, text); // the owner refuses or applies, then calls setLibrary()
+            // The owner refuses or applies, then calls setLibrary(), which rebuilds the list: once
+            // the item editor that made this change has closed.
+            QMetaObject::invokeMethod(this, [this, name, text] { emit renameRequested(name, text); }, Qt::QueuedConnection);
             return;
         }
         emit parentsChanged();

@@ -127,7 +127,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     progress->setMaximumWidth(160);
     auto* cancel = new QPushButton(tr("Cancel"), mBusy);
     connect(cancel, &QPushButton::clicked, this, [this] {
-        if (mPopulation->isBreeding()) {
+        if (mPopulation->isBusy()) {
             mPopulation->cancel();
             return;
         }
@@ -220,6 +220,15 @@ void MainWindow::createMenus()
     deformers->addAction(tr("&Pin Current Pose of Selected Channels"), this, &MainWindow::pinCurrentPose)
         ->setToolTip(tr("Every child of the displacement deformers on these channels will meet this pose at this frame"));
 
+    // The designer's commands: enabled while the population view is shown.
+    QMenu* population = menuBar()->addMenu(tr("&Population"));
+    population->addActions(mPopulation->viewActions());
+    file->insertSeparator(quit);
+    for (QAction* a : mPopulation->viewActions())
+        if (a->text().startsWith(tr("Export")))
+            file->insertAction(quit, a);
+    file->insertSeparator(quit);
+
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     auto* views = new QActionGroup(this);
     mEditorAction = viewMenu->addAction(tr("&Editor"), this, [this] { setView(View::Editor); });
@@ -258,17 +267,19 @@ void MainWindow::setView(View view)
     mViewShown = true;
     // The editor's docks belong to the editor: the population view has docks of its own and
     // needs the room. Which of them the user had closed is remembered across the switch.
+    // isHidden(), not isVisible(): before the window is shown every dock is invisible, while one
+    // the designer closed (or restoreState() put back closed) is hidden.
     if (view == View::Population) {
         mEditorDocksVisible.clear();
         for (QDockWidget* dock : mEditorDocks) {
-            if (dock->isVisible() || !isVisible())
+            if (!dock->isHidden())
                 mEditorDocksVisible << dock;
             dock->hide();
         }
     } else {
-        for (QDockWidget* dock : mEditorDocks)
-            if (mEditorDocksVisible.isEmpty() || mEditorDocksVisible.contains(dock))
-                dock->show();
+        for (QDockWidget* dock : mEditorDocksVisible)
+            dock->show();
+        mEditorDocksVisible.clear();
     }
     mViews->setCurrentIndex(view == View::Editor ? 0 : 1);
     (view == View::Editor ? mEditorAction : mPopulationAction)->setChecked(true);

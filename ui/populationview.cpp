@@ -7,13 +7,17 @@
 #include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
 #include "ui/render/posesketch.h"
+#include "ui/render/sheet.h"
 
 #include "libevo/io/sessionfile.h"
 #include "libevo/motion/bodyparts.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
@@ -22,6 +26,7 @@
 #include <QMessageBox>
 #include <QPointer>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
 #include <QToolBar>
@@ -55,6 +60,35 @@ Eigen::AlignedBox3d sceneBounds(const Poses& poses, const Eigen::Matrix3d& axes)
     for (const Eigen::Vector3d& p : poses.positions)
         box.extend(axes * p);
     return box;
+}
+
+// The poses with the root's travel over the ground taken out (the up axis kept), so a clip that
+// walks away stays in its cell of the grid; the poses themselves when it travels less than
+// half a body height.
+std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, int up, double bodyHeight)
+{
+    if (poses->frameCount == 0 || poses->jointCount == 0)
+        return poses;
+    std::vector<Eigen::Vector3d> travel(size_t(poses->frameCount));
+    double farthest = 0.0;
+    for (int f = 0; f < poses->frameCount; ++f) {
+        Eigen::Vector3d d = poses->position(f, 0) - poses->position(0, 0);
+        d[up] = 0.0;
+        travel[size_t(f)] = d;
+        farthest = std::max(farthest, d.norm());
+    }
+    if (farthest < 0.5 * bodyHeight)
+        return poses;
+    auto out = std::make_shared<Poses>(*poses);
+    for (int f = 0; f < out->frameCount; ++f) {
+        for (int j = 0; j < out->jointCount; ++j) {
+            const size_t k = size_t(f) * size_t(out->jointCount) + size_t(j);
+            out->positions[k] -= travel[size_t(f)];
+            if (k < out->endSites.size())
+                out->endSites[k] -= travel[size_t(f)]; // NaN (no End Site) stays NaN
+        }
+    }
+    return out;
 }
 
 Clip clipWith(const Clip& input, Motion motion)
@@ -284,10 +318,15 @@ void PopulationView::createActions()
             playLibraryEntry({});
         else if (mFocus >= 0)
             enlarge(-1);
-        else if (isBreeding())
+        else if (isBusy())
             cancel();
     });
     action(tr("Save to Library"), QKeySequence(Qt::Key_L), [this] { emit mLibrary->saveRequested(); });
+    action(tr("Export Motions…"), QKeySequence(Qt::CTRL | Qt::Key_E), [this] { exportMotions(); });
+    action(tr("Export Contact Sheet…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] {
+        if (Status s = exportContactSheet(); !s)
+            QMessageBox::warning(this, tr("Export Contact Sheet"), s.error().message);
+    });
     mSketchAction = action(tr("Sketchbook"), QKeySequence(Qt::Key_K), [this] { setSketchbook(mSketchAction->isChecked()); });
     mSketchAction->setCheckable(true);
     mSketchAction->setToolTip(tr("Draw every 4th frame of each character along its path, like seed 1's figure 4 (K)"));
@@ -305,6 +344,8 @@ void PopulationView::showEvent(QShowEvent* event)
     QMainWindow::showEvent(event);
     for (QAction* a : mViewActions)
         a->setEnabled(true);
+    for (QDockWidget* dock : std::exchange(mFloatingDocks, {}))
+        dock->show();
     if (!mLayoutRestored) {
         // First start: the grid is what the designer looks at, so the docks start compact (dock
         // sizes can only be set once the window is laid out).
@@ -325,6 +366,13 @@ void PopulationView::hideEvent(QHideEvent* event)
 {
     for (QAction* a : mViewActions)
         a->setEnabled(false);
+    // Floating docks are windows of their own: they leave with the view and come back with it.
+    mFloatingDocks.clear();
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        if (dock->isFloating() && dock->isVisible()) {
+            mFloatingDocks << dock;
+            dock->hide();
+        }
     QMainWindow::hideEvent(event);
 }
 
@@ -399,10 +447,16 @@ void PopulationView::refresh(bool force)
             mFocus = -1;
         }
         mPoses.clear();
+        mGridPoses.clear();
         if (current >= 0) {
             const Clip& input = mSession->evaluator().phenotyper().input();
             for (int i = 0; i < int(genomes.size()); ++i)
                 mPoses.push_back(std::make_shared<const Poses>(computePoses(clipWith(input, mSession->motionOf(i)), true)));
+            const int up = upAxis(input.skeleton);
+            const double h = bodyHeight(input.skeleton);
+            mGridPoses.clear();
+            for (const auto& poses : mPoses)
+                mGridPoses.push_back(inPlace(poses, up, h));
         }
         mShownGenomes = std::move(genomes);
         mShownGeneration = current;
@@ -426,14 +480,17 @@ void PopulationView::refresh(bool force)
 void PopulationView::syncList()
 {
     const QSignalBlocker blocker(mList);
-    mList->clear();
-    if (!mSession || mSession->current() < 0)
+    const int count = mSession && mSession->current() >= 0 ? int(mSession->currentGeneration().individuals.size()) : 0;
+    if (mList->count() != count)
+        mList->clear(); // otherwise updated in place: the current row and the scroll position stay
+    if (count == 0)
         return;
     const Generation& g = mSession->currentGeneration();
     for (int i = 0; i < int(g.individuals.size()); ++i) {
         const Individual& ind = g.individuals[size_t(i)];
         const QString mark = ind.elite ? tr(" — kept") : ind.bestEffort ? tr(" — best effort") : ind.tries > 1 ? tr(" — replaced") : QString();
-        auto* item = new QListWidgetItem(tr("#%1%2").arg(i).arg(mark), mList);
+        QListWidgetItem* item = i < mList->count() ? mList->item(i) : new QListWidgetItem(mList);
+        item->setText(tr("#%1%2").arg(i).arg(mark));
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
         item->setCheckState(std::binary_search(mSelected.begin(), mSelected.end(), i) ? Qt::Checked : Qt::Unchecked);
         item->setToolTip(describe(i));
@@ -441,6 +498,8 @@ void PopulationView::syncList()
             item->setForeground(QColor(200, 70, 70));
         else if (ind.tries > 1)
             item->setForeground(QColor(70, 120, 210));
+        else
+            item->setData(Qt::ForegroundRole, QVariant());
     }
 }
 
@@ -500,13 +559,15 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
     if (mSession->current() < 0 || mPoses.empty())
         return characters;
 
-    // Cells as large as the largest character over all its frames (a walk travels), so that
-    // neighbours never overlap; each character's box starts at its cell's corner.
+    // Animated, characters walk in place (a clip that travels far would otherwise make every
+    // cell, and so every character, small); the sketchbook draws the path. Cells are as large
+    // as the largest character over all its frames, so neighbours never overlap.
+    const auto& shown = mScene->sketchbook() ? mPoses : mGridPoses;
     const Eigen::Matrix3d axes = sceneAxes(upAxis(skeleton));
     const double h = bodyHeight(skeleton);
     std::vector<Eigen::AlignedBox3d> boxes;
     Eigen::Vector3d cell(0.8 * h, 0, 0.8 * h);
-    for (const auto& poses : mPoses) {
+    for (const auto& poses : shown) {
         boxes.push_back(sceneBounds(*poses, axes));
         cell = cell.cwiseMax(boxes.back().sizes());
     }
@@ -519,7 +580,7 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
         const Individual& ind = g.individuals[size_t(i)];
         CharacterInstance c;
         c.skeleton = &skeleton;
-        c.poses = mPoses[size_t(i)];
+        c.poses = shown[size_t(i)];
         c.highlighted = std::binary_search(mSelected.begin(), mSelected.end(), i);
         c.colour = c.highlighted ? kSelectedColour : ind.bestEffort ? kBestEffortColour : kBodyColour;
         c.jointColours = jointColours;
@@ -685,8 +746,143 @@ void PopulationView::breed()
 
 void PopulationView::cancel()
 {
-    if (mWatcher.isRunning())
+    if (mWatcher.isRunning() || mExportWatcher.isRunning())
         mCancel->store(true);
+}
+
+QString PopulationView::projectName() const
+{
+    const QString path = mDocument->filePath();
+    return path.isEmpty() ? tr("untitled") : QFileInfo(path).completeBaseName();
+}
+
+std::vector<ExportItem> PopulationView::exportItems(ExportRequest::Source source) const
+{
+    std::vector<ExportItem> items;
+    if (!mSession)
+        return items;
+    const Clip& input = mSession->evaluator().phenotyper().input();
+    auto individual = [&](int i) {
+        ExportItem item;
+        item.generation = mSession->current();
+        item.index = i;
+        item.name = tr("g%1-%2").arg(item.generation).arg(i);
+        item.clip = clipWith(input, mSession->motionOf(i));
+        items.push_back(std::move(item));
+    };
+    switch (source) {
+    case ExportRequest::Source::Selection:
+        if (mSession->current() >= 0)
+            for (int i : mSelected)
+                individual(i);
+        break;
+    case ExportRequest::Source::Generation:
+        if (mSession->current() >= 0)
+            for (int i = 0; i < int(mSession->currentGeneration().individuals.size()); ++i)
+                individual(i);
+        break;
+    case ExportRequest::Source::Library:
+        for (int k = 0; k < int(mSession->library().size()); ++k) {
+            const LibraryEntry& entry = mSession->library()[size_t(k)];
+            ExportItem item;
+            item.index = k;
+            item.name = entry.name;
+            item.clip = clipWith(input, entry.motion);
+            items.push_back(std::move(item));
+        }
+        break;
+    }
+    return items;
+}
+
+void PopulationView::exportMotions()
+{
+    if (!mSession || isBusy())
+        return;
+    const int generation = mSession->current() >= 0 ? int(mSession->currentGeneration().individuals.size()) : 0;
+    ExportDialog dialog(int(mSelected.size()), int(mSession->library().size()), generation, projectName(), this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    if (Status s = startExport(dialog.request()); !s)
+        QMessageBox::warning(this, tr("Export"), s.error().message);
+}
+
+Status PopulationView::startExport(const ExportRequest& request, Existing existing)
+{
+    if (isBusy())
+        return Error{QString(), 0, tr("wait for the current job to finish, or cancel it")};
+    if (request.folder.isEmpty())
+        return Error{QString(), 0, tr("choose a folder to export to")};
+    ExportPlan plan = planExport(exportItems(request.source), request, projectName());
+    if (plan.items.empty())
+        return Error{QString(), 0, tr("there is nothing to export: select individuals, save to the library or breed first")};
+    bool replace = existing == Existing::Replace;
+    if (existing == Existing::Ask && !plan.existing.isEmpty()) {
+        QMessageBox box(QMessageBox::Question, tr("Export"),
+                        tr("%1 of the %2 files exist already in %3.").arg(plan.existing.size()).arg(plan.paths.size()).arg(request.folder),
+                        QMessageBox::Cancel, this);
+        box.setInformativeText(tr("Replace them, or keep them and write only the others?"));
+        QPushButton* replaceButton = box.addButton(tr("Replace"), QMessageBox::DestructiveRole);
+        QPushButton* keepButton = box.addButton(tr("Keep Existing"), QMessageBox::AcceptRole);
+        box.setDefaultButton(keepButton);
+        box.exec();
+        if (box.clickedButton() != replaceButton && box.clickedButton() != keepButton)
+            return Ok{}; // the designer cancelled: nothing written
+        replace = box.clickedButton() == replaceButton;
+    }
+    mCancel->store(false);
+    const int total = int(plan.items.size());
+    emit busyChanged(true, tr("Exporting %1 motions to %2…").arg(total).arg(request.folder));
+    auto cancel = mCancel;
+    QPointer<PopulationView> self(this);
+    const QString folder = request.folder;
+    mExportWatcher.setFuture(QtConcurrent::run([plan = std::move(plan), replace, cancel, self] {
+        return runExport(plan, replace, cancel.get(), [self](int done, int all) {
+            QMetaObject::invokeMethod(qApp, [self, done, all] {
+                if (self)
+                    emit self->progress(done, all);
+            });
+        });
+    }));
+    disconnect(&mExportWatcher, nullptr, this, nullptr);
+    connect(&mExportWatcher, &QFutureWatcherBase::finished, this, [this, folder, total] {
+        mLastExport = mExportWatcher.result();
+        const ExportOutcome& o = mLastExport;
+        QString message = o.cancelled ? tr("Export cancelled: %1 of %2 files written to %3").arg(o.written).arg(total).arg(folder)
+                                      : tr("Exported %1 files to %2").arg(o.written).arg(folder);
+        if (o.skipped > 0)
+            message += tr("; %1 existing files kept").arg(o.skipped);
+        if (!o.errors.isEmpty())
+            message += tr("; %1 failed: %2").arg(o.errors.size()).arg(o.errors.front());
+        emit busyChanged(false, message);
+    });
+    return Ok{};
+}
+
+Status PopulationView::exportContactSheet(QString path)
+{
+    std::vector<ExportItem> items = exportItems(mSelected.empty() ? ExportRequest::Source::Generation : ExportRequest::Source::Selection);
+    if (items.empty())
+        return Error{QString(), 0, tr("there is no generation to draw yet: breed first")};
+    if (path.isEmpty()) {
+        QSettings settings;
+        const QString suggestion = QDir(settings.value(QStringLiteral("export/folder"), QDir::homePath()).toString())
+                                       .filePath(tr("%1 generation %2.png").arg(projectName()).arg(mSession->current()));
+        path = QFileDialog::getSaveFileName(this, tr("Export Contact Sheet"), suggestion, tr("PNG images (*.png)"));
+        if (path.isEmpty())
+            return Ok{};
+        if (!path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
+            path += QLatin1String(".png");
+    }
+    std::vector<SheetMotion> motions;
+    for (ExportItem& item : items)
+        motions.push_back({tr("generation %1 #%2").arg(item.generation).arg(item.index), std::move(item.clip)});
+    const QImage sheet = drawSheet(motions);
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || !sheet.save(&file, "PNG") || !file.commit())
+        return Error{path, 0, tr("cannot write the picture: %1").arg(file.errorString())};
+    emit busyChanged(false, tr("Contact sheet of %1 motions saved to %2").arg(motions.size()).arg(path));
+    return Ok{};
 }
 
 void PopulationView::back()
@@ -718,14 +914,16 @@ Status PopulationView::saveSelectionToLibrary(const QString& name)
         return Error{QString(), 0, tr("select the individuals to save first")};
     if (name.isEmpty())
         return Error{QString(), 0, tr("a library motion needs a name")};
+    // Tried on a copy first so that a refused name saves nothing; then added in place, since a
+    // running breed reads the session's evaluator (assigning the copy would replace it).
     EvolutionSession edited = *mSession;
     const QStringList tags{tr("generation %1").arg(mSession->current())};
-    for (size_t k = 0; k < mSelected.size(); ++k) {
-        const QString entry = mSelected.size() == 1 ? name : QStringLiteral("%1 %2").arg(name).arg(k + 1);
-        if (Status s = edited.addToLibrary(mSelected[k], entry, tags); !s)
+    auto entry = [&](size_t k) { return mSelected.size() == 1 ? name : QStringLiteral("%1 %2").arg(name).arg(k + 1); };
+    for (size_t k = 0; k < mSelected.size(); ++k)
+        if (Status s = edited.addToLibrary(mSelected[k], entry(k), tags); !s)
             return s;
-    }
-    *mSession = std::move(edited);
+    for (size_t k = 0; k < mSelected.size(); ++k)
+        (void)mSession->addToLibrary(mSelected[k], entry(k), tags);
     commitSession(mSelected.size() == 1 ? tr("Save “%1” to the library").arg(name)
                                         : tr("Save %1 motions to the library").arg(mSelected.size()));
     mLibrary->setLibrary(mSession.get());
@@ -777,6 +975,7 @@ QStringList PopulationView::libraryParents() const
 void PopulationView::playLibraryEntry(const QString& name)
 {
     mPlayingLibrary = name;
+    mFocus = -1; // one motion alone, then the whole grid again
     refresh(false);
     mScene->frameAll();
 }
@@ -839,6 +1038,7 @@ void PopulationView::setSketchbook(bool on)
 {
     mSketchAction->setChecked(on);
     mScene->setSketchbook(on);
+    updateCharacters(); // the sketch follows the path; the animated grid walks in place
     if (mFocus >= 0)
         mScene->frameCharacter(mFocus);
     else

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "libevo/evolve/session.h"
+#include "ui/exportjob.h"
 
 #include <QFutureWatcher>
 #include <QHash>
@@ -12,6 +13,7 @@
 #include <memory>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -54,14 +56,33 @@ public:
     void selectNone();
     void invertSelection();
     bool isBreeding() const { return mWatcher.isRunning(); }
+    bool isExporting() const { return mExportWatcher.isRunning(); }
+    bool isBusy() const { return isBreeding() || isExporting(); }
     // The grid's 3D view, for pictures of the window (QWidget::grab() cannot see it).
     CharacterScene* scene() const { return mScene.get(); }
 
     // Breeds from the selection and the library entries checked as parents (the first
     // generation when there is none yet); the grid keeps playing meanwhile. cancel() stops it
-    // and keeps the current generation.
+    // and keeps the current generation (and stops an export between files).
     void breed();
     void cancel();
+
+    // Export (issue 7): the motions a source names, baked, ready to write.
+    std::vector<ExportItem> exportItems(ExportRequest::Source source) const;
+    // Asks what to export and where (ExportDialog), then exports.
+    void exportMotions();
+    // Writes the request's files in the background with progress and Cancel. Existing files:
+    // `ask` asks whether to replace them or keep them (a Cancel there stops); otherwise they are
+    // replaced when `replaceExisting` and kept when not. Refused for an empty source.
+    enum class Existing { Ask, Replace, Keep };
+    Status startExport(const ExportRequest& request, Existing existing = Existing::Ask);
+    // The last export's result (after isExporting() turns false).
+    const ExportOutcome& lastExport() const { return mLastExport; }
+    // A contact sheet (every 4th frame along the path, labelled) of the selection, or of the
+    // whole generation when nothing is selected, saved as PNG; asks where when `path` is empty.
+    Status exportContactSheet(QString path = {});
+    // The view's commands (for the main window's menus), enabled while the view is shown.
+    QList<QAction*> viewActions() const { return mViewActions; }
     // Back to the generation the current one was bred from; backstep() to any.
     void back();
     Status backstep(int generation);
@@ -133,6 +154,7 @@ private:
     void syncList();
     void setFrozen(QStringList joints, const QString& text);
     void warn(const QString& message);
+    QString projectName() const;
 
     Document* mDocument;
     PlaybackController* mPlayback;
@@ -151,13 +173,15 @@ private:
     QSlider* mTimeline = nullptr;
     QAction* mSketchAction = nullptr;
     QList<QAction*> mViewActions; // shortcuts live only while the view is shown
+    QList<QDockWidget*> mFloatingDocks; // hidden with the view
 
     std::vector<int> mSelected;
     int mFocus = -1;
     QString mPlayingLibrary;
     std::vector<Genome> mShownGenomes; // the genomes mPoses were computed for
     int mShownGeneration = -1;
-    std::vector<std::shared_ptr<const Poses>> mPoses;
+    std::vector<std::shared_ptr<const Poses>> mPoses;     // every frame as the clip moves
+    std::vector<std::shared_ptr<const Poses>> mGridPoses; // walking in place, unless sketching
     std::shared_ptr<const Poses> mLibraryPoses;
     QHash<QByteArray, QIcon> mThumbnails;
     bool mApplying = false;      // our own setEvolution(): the session already has it
@@ -171,6 +195,8 @@ private:
         EvolutionSession::Job job; // with its generator advanced by the breeding
     };
     QFutureWatcher<Outcome> mWatcher;
+    QFutureWatcher<ExportOutcome> mExportWatcher;
+    ExportOutcome mLastExport;
     std::shared_ptr<std::atomic<bool>> mCancel;
 };
 

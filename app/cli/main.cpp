@@ -3,19 +3,29 @@
 
 #include "libevo/deform/starterspace.h"
 #include "libevo/evolve/benchmark.h"
+#include "libevo/io/amplifyfolder.h"
 #include "libevo/io/filterreport.h"
 #include "libevo/io/jsonreport.h"
 #include "libevo/io/pipeline.h"
 #include "libevo/io/motionformat.h"
 #include "libevo/io/projectfile.h"
+#include "ui/render/sheet.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QGuiApplication>
+#include <QImage>
+#include <QSaveFile>
+#include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 
 #include <cstdio>
+#include <cstring>
+#include <memory>
+#include <mutex>
 
 namespace {
 
@@ -97,13 +107,34 @@ constexpr const char* kUsage =
     "                               --collision-tolerance, --skate-tolerance)\n"
     "  evolve P.motionevo --generations N --population P --select K --filters a,b --seed S --out DIR\n"
     "                               breed N generations with a scripted selection\n"
+    "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb]\n"
+    "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] --out DIR\n"
+    "                               breed N variants around the library motions (or the\n"
+    "                               current generation) into DIR with a manifest.json\n"
+    "  sheet FILE_OR_DIR --out sheet.png [--columns N] [--cell WxH] [--limit N]\n"
+    "                               contact sheet: every 4th frame of each motion along its path\n"
+    "                               (a file, a project's library, or a folder of files)\n"
     "  bench [P.motionevo] [--json] time one generation of 25 (bundled sample by default)\n";
 
 } // namespace
 
 int main(int argc, char* argv[])
 {
-    QCoreApplication app(argc, argv);
+    // `sheet` draws text, which needs a QGuiApplication; it needs no display (offscreen).
+    bool drawing = false;
+    for (int i = 1; i < argc; ++i)
+        drawing = drawing || std::strcmp(argv[i], "sheet") == 0;
+    if (drawing && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (drawing) {
+        // stderr is for our errors: Qt's note that it made a runtime folder itself is noise here.
+        qInstallMessageHandler([](QtMsgType type, const QMessageLogContext& context, const QString& message) {
+            if (!message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+                std::fprintf(stderr, "%s\n", qUtf8Printable(qFormatLogMessage(type, context, message)));
+        });
+    }
+    std::unique_ptr<QCoreApplication> application(drawing ? new QGuiApplication(argc, argv) : new QCoreApplication(argc, argv));
+    QCoreApplication& app = *application;
     QCoreApplication::setApplicationName(QStringLiteral("motionevo-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MOTIONEVO_VERSION));
 
@@ -128,8 +159,22 @@ int main(int argc, char* argv[])
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Parents picked per generation."), QStringLiteral("K"), QStringLiteral("3"));
     const QCommandLineOption filterList(QStringLiteral("filters"), QStringLiteral("Filters on: balance,collision,skate,dispersion."), QStringLiteral("list"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("S"), QStringLiteral("1"));
+    const QCommandLineOption count(QStringLiteral("count"), QStringLiteral("Variants to breed."), QStringLiteral("N"));
+    const QCommandLineOption fromLibrary(QStringLiteral("from-library"), QStringLiteral("Breed from the library motions."));
+    const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("Output format: bvh, fbx or glb."),
+                                    QStringLiteral("format"), QStringLiteral("bvh"));
+    const QCommandLineOption shard(QStringLiteral("shard"), QStringLiteral("Write only shard i of n (1-based)."), QStringLiteral("i/n"));
+    const QCommandLineOption timing(QStringLiteral("timing"), QStringLiteral("Per-variant start offset and speed ratio."),
+                                    QStringLiteral("offset=F,speed=A:B"));
+    const QCommandLineOption columns(QStringLiteral("columns"), QStringLiteral("Contact sheet columns (0: as square as fits)."),
+                                     QStringLiteral("N"), QStringLiteral("0"));
+    const QCommandLineOption cell(QStringLiteral("cell"), QStringLiteral("Contact sheet cell size in pixels."), QStringLiteral("WxH"),
+                                  QStringLiteral("320x220"));
+    const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Most motions on a contact sheet."), QStringLiteral("N"),
+                                   QStringLiteral("100"));
     parser.addOptions({take, out, genome, json, balanceTolerance, supportScale, collisionTolerance, skateTolerance,
-                       generations, population, select, filterList, seed});
+                       generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
+                       columns, cell, limit});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
     parser.process(app);
 
@@ -269,6 +314,133 @@ int main(int argc, char* argv[])
             printError(s.error().toString());
             return 1;
         }
+        return 0;
+    }
+    if (command == QLatin1String("amplify")) {
+        if (args.size() != 2 || !parser.isSet(out) || !parser.isSet(count))
+            return usage("expected P.motionevo, --count N and --out DIR");
+        evo::AmplifyOptions options;
+        if (!integer(count, options.count))
+            return 2;
+        options.fromLibrary = parser.isSet(fromLibrary);
+        if (parser.isSet(filterList))
+            options.enabledFilters = parser.value(filterList).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        bool seeded = false;
+        options.seed = parser.value(seed).toULongLong(&seeded);
+        if (!seeded) {
+            printError(QStringLiteral("--seed: \"%1\" is not a whole number from 0 to 18446744073709551615").arg(parser.value(seed)));
+            return 2;
+        }
+        if (parser.isSet(shard)) {
+            const QStringList parts = parser.value(shard).split(QLatin1Char('/'));
+            bool okIndex = false, okCount = false;
+            if (parts.size() == 2) {
+                options.shardIndex = parts[0].toInt(&okIndex);
+                options.shardCount = parts[1].toInt(&okCount);
+            }
+            if (!okIndex || !okCount || options.shardCount < 1 || options.shardIndex < 1 || options.shardIndex > options.shardCount) {
+                printError(QStringLiteral("--shard: \"%1\" is not i/n with 1 ≤ i ≤ n (shard i of n, e.g. 2/4)").arg(parser.value(shard)));
+                return 2;
+            }
+        }
+        if (parser.isSet(timing)) {
+            // "offset=F,speed=A:B", either part optional; speed=A alone is the fixed ratio A.
+            const QString text = parser.value(timing);
+            bool ok = !text.isEmpty();
+            for (const QString& part : text.split(QLatin1Char(','))) {
+                const QString key = part.section(QLatin1Char('='), 0, 0).trimmed();
+                const QString value = part.section(QLatin1Char('='), 1);
+                bool a = false, b = true;
+                if (key == QLatin1String("offset")) {
+                    options.timing.maxOffset = value.toDouble(&a);
+                } else if (key == QLatin1String("speed")) {
+                    const QStringList range = value.split(QLatin1Char(':'));
+                    options.timing.minSpeed = range[0].toDouble(&a);
+                    options.timing.maxSpeed = range.size() == 2 ? range[1].toDouble(&b) : options.timing.minSpeed;
+                    b = b && range.size() <= 2;
+                }
+                ok = ok && a && b;
+            }
+            if (!ok) {
+                printError(QStringLiteral("--timing: \"%1\" is not offset=F,speed=A:B (F a fraction of the clip, A:B speed ratios)")
+                               .arg(text));
+                return 2;
+            }
+        }
+        const auto project = loadProject(args[1]);
+        if (!project)
+            return 1;
+        evo::AmplifyOutput output;
+        output.outDir = parser.value(out);
+        output.format = parser.value(format);
+        output.projectName = QFileInfo(args[1]).fileName();
+        // At most one progress line every half second, from whichever worker reports.
+        std::mutex progressLock;
+        QElapsedTimer clock, sinceLine;
+        clock.start();
+        sinceLine.start();
+        evo::BreedControl control;
+        control.progress = [&](int done, int total) {
+            const std::lock_guard lock(progressLock);
+            if (sinceLine.elapsed() < 500 || done == total)
+                return;
+            sinceLine.restart();
+            std::fprintf(stderr, "amplify: %d/%d variants\n", done, total);
+        };
+        const auto report = evo::amplifyToFolder(*project, options, output, control);
+        if (!report) {
+            printError(report.error().toString());
+            return 1;
+        }
+        const int written = report->endVariant - report->firstVariant;
+        const double seconds = double(clock.elapsed()) / 1000.0;
+        std::fprintf(stderr, "amplify: %d variants (%d best effort, %d rejected tries) in %.1f s, shard %d/%d, to %s\n", written,
+                     report->bestEffort, report->rejected, seconds, options.shardIndex, options.shardCount,
+                     qUtf8Printable(QDir::toNativeSeparators(output.outDir)));
+        printLine(QJsonDocument(QJsonObject{{"variants", written},
+                                            {"first", report->firstVariant + 1},
+                                            {"last", report->endVariant},
+                                            {"best_effort", report->bestEffort},
+                                            {"rejected", report->rejected},
+                                            {"dispersed", report->dispersed},
+                                            {"seconds", seconds},
+                                            {"manifest", QDir(output.outDir).filePath(evo::manifestFileName(options.shardIndex, options.shardCount))}})
+                      .toJson(QJsonDocument::Compact));
+        return 0;
+    }
+    if (command == QLatin1String("sheet")) {
+        if (args.size() != 2 || !parser.isSet(out))
+            return usage("expected: sheet FILE_OR_DIR --out sheet.png");
+        bool ok = false;
+        const int columnCount = parser.value(columns).toInt(&ok);
+        if (!ok || columnCount < 0 || columnCount > 1000)
+            return usage("--columns: expected a number from 0 to 1000");
+        const QStringList size = parser.value(cell).split(QLatin1Char('x'));
+        const int width = size.value(0).toInt(&ok), height = ok ? size.value(1).toInt(&ok) : 0;
+        if (size.size() != 2 || !ok || width < 40 || height < 40 || width > 4000 || height > 4000)
+            return usage("--cell: expected WIDTHxHEIGHT in pixels, each from 40 to 4000 (e.g. 320x220)");
+        const int most = parser.value(limit).toInt(&ok);
+        if (!ok || most < 1 || most > 10000)
+            return usage("--limit: expected a number from 1 to 10000");
+        QStringList warnings;
+        auto motions = evo::gatherSheetMotions(args[1], most, &warnings);
+        for (const QString& w : warnings)
+            std::fprintf(stderr, "sheet: %s\n", qUtf8Printable(w));
+        if (!motions) {
+            printError(motions.error().toString());
+            return 1;
+        }
+        const QImage image = evo::drawSheet(motions.value(), QSize(width, height), columnCount);
+        QSaveFile file(parser.value(out));
+        if (image.isNull() || !file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit()) {
+            printError(QStringLiteral("%1: cannot write the picture (%2)").arg(parser.value(out), file.errorString()));
+            return 1;
+        }
+        printLine(QJsonDocument(QJsonObject{{"motions", int(motions.value().size())},
+                                            {"width", image.width()},
+                                            {"height", image.height()},
+                                            {"out", parser.value(out)}})
+                      .toJson(QJsonDocument::Compact));
         return 0;
     }
     if (command == QLatin1String("bench")) {

@@ -13,6 +13,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <memory>
 
 namespace {
 
@@ -24,9 +25,12 @@ void whenPopulated(evo::MainWindow& window, const std::function<void()>& then)
         then();
         return;
     }
-    QObject::connect(population, &evo::PopulationView::busyChanged, &window, [then](bool busy, const QString&) {
-        if (!busy)
+    auto fired = std::make_shared<bool>(false); // once: later messages (a warning) must not repeat it
+    QObject::connect(population, &evo::PopulationView::busyChanged, &window, [then, fired](bool busy, const QString&) {
+        if (!busy && !*fired) {
+            *fired = true;
             then();
+        }
     });
     population->breed();
 }

@@ -26,6 +26,34 @@ bool Generation::operator==(const Generation& o) const
            && ga == o.ga && rngState == o.rngState && rejected == o.rejected && dispersed == o.dispersed;
 }
 
+TriedChild breedUntilPass(const IndividualEvaluator& evaluator, const std::vector<std::vector<int>>& units,
+                          const std::vector<const Genome*>& parents, const GaSettings& ga, const std::vector<bool>& frozen,
+                          const FilterSettings& filters, Rng& rng, const std::function<bool()>& cancelled)
+{
+    const SearchSpace& space = evaluator.phenotyper().space();
+    TriedChild best;
+    double bestExcess = 0.0;
+    for (int attempt = 1; attempt <= std::max(1, filters.maxTries); ++attempt) {
+        if (cancelled && cancelled())
+            break;
+        std::vector<int> chosen;
+        Genome genome = makeChild(space, units, parents, ga, rng, &chosen, &frozen);
+        Evaluated e = evaluator.evaluate(genome, filters);
+        const double excess = e.scores.excess(filters);
+        const bool pass = e.scores.pass();
+        if (attempt == 1 || pass || excess < bestExcess) { // a pass always wins
+            bestExcess = excess;
+            best.genome = std::move(genome);
+            best.parents = std::move(chosen);
+            best.evaluated = std::move(e);
+        }
+        best.tries = attempt;
+        if (pass)
+            break;
+    }
+    return best;
+}
+
 Result<Generation> breedGeneration(const IndividualEvaluator& evaluator, const std::vector<Parent>& parents,
                                    const GaSettings& ga, const FilterSettings& filters, Rng& rng,
                                    const BreedControl& control)
@@ -62,7 +90,6 @@ Result<Generation> breedGeneration(const IndividualEvaluator& evaluator, const s
     for (const Parent& p : parents)
         parentGenomes.push_back(&p.genome);
     const bool dispersing = extra > 0;
-    const int maxTries = std::max(1, filters.maxTries);
     std::atomic<int> done{0};
     const int total = int(places.size());
     auto cancelled = [&] { return control.cancel && control.cancel->load(); };
@@ -79,24 +106,13 @@ Result<Generation> breedGeneration(const IndividualEvaluator& evaluator, const s
             if (dispersing)
                 place.cloud = pointCloud(e.poses, filters.dispersion.joints, evaluator.upAxis());
         } else {
-            double bestExcess = 0.0;
-            for (int attempt = 1; attempt <= maxTries && !cancelled(); ++attempt) {
-                std::vector<int> chosen;
-                Genome genome = makeChild(space, units, parentGenomes, ga, local, &chosen, &frozen);
-                Evaluated e = evaluator.evaluate(genome, filters);
-                const double excess = e.scores.excess(filters);
-                if (attempt == 1 || e.scores.pass() || excess < bestExcess) { // a pass always wins
-                    bestExcess = excess;
-                    place.result.genome = std::move(genome);
-                    place.result.parents = std::move(chosen);
-                    place.result.scores = e.scores;
-                    if (dispersing)
-                        place.cloud = pointCloud(e.poses, filters.dispersion.joints, evaluator.upAxis());
-                }
-                place.result.tries = attempt;
-                if (e.scores.pass())
-                    break;
-            }
+            TriedChild child = breedUntilPass(evaluator, units, parentGenomes, ga, frozen, filters, local, cancelled);
+            place.result.genome = std::move(child.genome);
+            place.result.parents = std::move(child.parents);
+            place.result.scores = child.evaluated.scores;
+            place.result.tries = child.tries;
+            if (dispersing && child.tries > 0)
+                place.cloud = pointCloud(child.evaluated.poses, filters.dispersion.joints, evaluator.upAxis());
             place.result.bestEffort = !place.result.scores.pass();
         }
         const int now = ++done;

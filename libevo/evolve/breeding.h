@@ -15,6 +15,20 @@ struct BreedControl {
     int threads = 0;
 };
 
+// One child of `parents` (makeChild with `frozen` genes), bred again while it fails an enabled
+// filter, up to max(1, filters.maxTries) children; the least bad (smallest
+// FilterScores::excess) is kept and a pass always wins. `cancelled`, when given, is polled
+// before each try: then it stops with what it has (tries = 0 when nothing was bred).
+struct TriedChild {
+    Genome genome;
+    std::vector<int> parents; // indices into `parents`
+    Evaluated evaluated;      // its motion, poses and scores
+    int tries = 0;
+};
+TriedChild breedUntilPass(const IndividualEvaluator& evaluator, const std::vector<std::vector<int>>& units,
+                          const std::vector<const Genome*>& parents, const GaSettings& ga, const std::vector<bool>& frozen,
+                          const FilterSettings& filters, Rng& rng, const std::function<bool()>& cancelled = {});
+
 // Breeds one generation (seed 1 §3, §4.4–4.5): `ga.populationSize` places; with elitism the
 // parents fill the first places unchanged; every other place gets a child of the parents
 // (makeChild), evaluated, and while it fails an enabled filter bred again up to

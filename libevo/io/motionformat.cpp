@@ -2,6 +2,8 @@
 
 #include "libevo/io/assimpformat.h"
 #include "libevo/io/bvhformat.h"
+#include "libevo/io/fbxformat.h"
+#include "libevo/io/gltfformat.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -17,8 +19,10 @@ Status MotionFormat::write(QIODevice&, const Clip&, const QString& fileName) con
 const std::vector<const MotionFormat*>& motionFormats()
 {
     static const BvhFormat bvh;
+    static const GltfFormat gltf; // before Assimp: it claims .gltf/.glb first, so they can be written
+    static const FbxFormat fbx; // before Assimp: it claims .fbx first, so FBX can be written
     static const AssimpFormat assimp;
-    static const std::vector<const MotionFormat*> all{&bvh, &assimp};
+    static const std::vector<const MotionFormat*> all{&bvh, &gltf, &fbx, &assimp};
     return all;
 }
 
@@ -33,11 +37,13 @@ const MotionFormat* formatForPath(const QString& path)
 }
 
 namespace {
-QString knownExtensions()
+QString knownExtensions(bool writable = false)
 {
     QStringList all;
     for (const MotionFormat* format : motionFormats())
-        all += format->extensions();
+        if (!writable || format->canWrite())
+            all += format->extensions();
+    all.removeDuplicates(); // glTF and FBX are read by the Assimp format too
     return all.join(QStringLiteral(", "));
 }
 } // namespace
@@ -60,8 +66,8 @@ Status writeMotionFile(const QString& path, const Clip& clip)
 {
     const MotionFormat* format = formatForPath(path);
     if (!format || !format->canWrite()) {
-        return Error{path, 0, QStringLiteral("cannot write \"%1\" files; writable: bvh")
-                                  .arg(QFileInfo(path).suffix())};
+        return Error{path, 0, QStringLiteral("cannot write \"%1\" files; writable: %2")
+                                  .arg(QFileInfo(path).suffix(), knownExtensions(true))};
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))

@@ -1,13 +1,16 @@
 // motionevo-cli's contract: JSON on stdout, errors on stderr, exit code ≠ 0 on error.
 
 #include "libevo/io/projectfile.h"
+#include "libevo/io/sessionfile.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -121,11 +124,12 @@ TEST(Cli, ErrorsGoToStderrWithANonZeroExitCode)
     EXPECT_EQ(unknown.exitCode, 2);
     EXPECT_TRUE(unknown.err.startsWith("motionevo-cli: unknown command\n"));
 
+    // Collada is read (through Assimp) but not written.
     const CliRun convertBad = cli({QStringLiteral("convert"), test::sharedMotion(QStringLiteral("mass_run.bvh")),
-                                dir.filePath(QStringLiteral("out.fbx"))});
+                                dir.filePath(QStringLiteral("out.dae"))});
     EXPECT_EQ(convertBad.exitCode, 1);
-    EXPECT_TRUE(convertBad.err.contains("cannot write \"fbx\" files")) << convertBad.err.constData();
-    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("out.fbx"))));
+    EXPECT_TRUE(convertBad.err.contains("cannot write \"dae\" files; writable: bvh, gltf, glb, fbx")) << convertBad.err.constData();
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("out.dae"))));
 }
 
 TEST(Cli, InitGenesPhenotypeAndConvertAProject)
@@ -289,4 +293,167 @@ TEST(Cli, BenchTimesEveryFilterOnTheSample)
     EXPECT_EQ(o[QStringLiteral("genes")].toInt(), 14);
     for (const char* key : {"phenotype_ms", "none_ms", "balance_ms", "collision_ms", "skate_ms", "dispersion_ms", "all_ms"})
         EXPECT_GT(o[QLatin1String(key)].toDouble(), 0.0) << key; // figures, not limits: they go in the README
+}
+
+namespace {
+
+QByteArray fileBytes(const QString& path)
+{
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << qPrintable(path);
+    return f.readAll();
+}
+
+CliRun amplify(const QStringList& extra)
+{
+    return cli(QStringList{QStringLiteral("amplify"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo")} + extra);
+}
+
+} // namespace
+
+TEST(Cli, AmplifyWritesVariantsAManifestAndAProgressSummary)
+{
+    QTemporaryDir dir;
+    const QString whole = dir.filePath(QStringLiteral("whole")), shard = dir.filePath(QStringLiteral("shard"));
+    const QStringList common{QStringLiteral("--count"), QStringLiteral("30"), QStringLiteral("--filters"),
+                             QStringLiteral("balance,collision"), QStringLiteral("--seed"), QStringLiteral("5")};
+    const CliRun r = amplify(common + QStringList{QStringLiteral("--out"), whole});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    const QJsonObject summary = json(r.out);
+    EXPECT_EQ(summary[QStringLiteral("variants")].toInt(), 30);
+    EXPECT_EQ(summary[QStringLiteral("first")].toInt(), 1);
+    EXPECT_EQ(summary[QStringLiteral("last")].toInt(), 30);
+    EXPECT_EQ(summary[QStringLiteral("manifest")].toString(), whole + QStringLiteral("/manifest.json"));
+    const QList<QByteArray> lines = r.err.trimmed().split('\n');
+    EXPECT_TRUE(lines.last().startsWith("amplify: 30 variants (")) << r.err.constData();
+    EXPECT_TRUE(lines.last().contains("shard 1/1")) << r.err.constData();
+    const QStringList files = QDir(whole).entryList({QStringLiteral("variant_*.bvh")}, QDir::Files, QDir::Name);
+    ASSERT_EQ(files.size(), 30);
+    EXPECT_EQ(files.first(), QStringLiteral("variant_01.bvh"));
+    const QJsonObject manifest = json(fileBytes(whole + QStringLiteral("/manifest.json")));
+    EXPECT_EQ(manifest[QStringLiteral("count")].toInt(), 30);
+    EXPECT_EQ(manifest[QStringLiteral("seed")].toString(), QStringLiteral("5"));
+    EXPECT_EQ(manifest[QStringLiteral("project")].toString(), QStringLiteral("walk.motionevo"));
+    EXPECT_EQ(manifest[QStringLiteral("variants")].toArray().size(), 30);
+    EXPECT_EQ(test::loadOrFail(whole + QStringLiteral("/variant_17.bvh")).clip.motion.frameCount(), 32);
+
+    // Shard 2 of 2 is the second block: variants 26 … 30, the same bytes.
+    const CliRun second = amplify(common + QStringList{QStringLiteral("--shard"), QStringLiteral("2/2"), QStringLiteral("--out"), shard});
+    ASSERT_EQ(second.exitCode, 0) << second.err.constData();
+    const QStringList shardFiles = QDir(shard).entryList({QStringLiteral("variant_*.bvh")}, QDir::Files, QDir::Name);
+    EXPECT_EQ(shardFiles, files.mid(25));
+    for (const QString& f : shardFiles)
+        EXPECT_EQ(fileBytes(shard + QLatin1Char('/') + f), fileBytes(whole + QLatin1Char('/') + f)) << qPrintable(f);
+    const QJsonObject part = json(fileBytes(shard + QStringLiteral("/manifest.shard-2-of-2.json")));
+    EXPECT_EQ(part[QStringLiteral("shard")].toString(), QStringLiteral("2/2"));
+    QJsonArray tail;
+    const QJsonArray all = manifest[QStringLiteral("variants")].toArray();
+    for (qsizetype k = 25; k < all.size(); ++k)
+        tail.append(all[k]);
+    EXPECT_EQ(part[QStringLiteral("variants")].toArray(), tail);
+}
+
+TEST(Cli, AmplifyBreedsFromTheLibraryWithTimingVariety)
+{
+    QTemporaryDir dir;
+    auto project = loadProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"));
+    ASSERT_TRUE(project.ok());
+    auto session = openSession(project.value());
+    ASSERT_TRUE(session.ok());
+    ASSERT_TRUE(session->breed({}).ok());
+    ASSERT_TRUE(session->addToLibrary(1, QStringLiteral("lope")).ok());
+    ASSERT_TRUE(session->addToLibrary(9, QStringLiteral("strut")).ok());
+    storeSession(session.value(), project.value());
+    const QString path = dir.filePath(QStringLiteral("crowd.motionevo"));
+    ASSERT_TRUE(saveProject(path, project.value()).ok());
+
+    const QString out = dir.filePath(QStringLiteral("out"));
+    const CliRun r = cli({QStringLiteral("amplify"), path, QStringLiteral("--from-library"), QStringLiteral("--count"),
+                          QStringLiteral("12"), QStringLiteral("--timing"), QStringLiteral("offset=0.5,speed=0.8:1.25"),
+                          QStringLiteral("--out"), out});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    const QJsonObject manifest = json(fileBytes(out + QStringLiteral("/manifest.json")));
+    EXPECT_EQ(manifest[QStringLiteral("parents")].toArray(),
+              (QJsonArray{QStringLiteral("library:lope"), QStringLiteral("library:strut")}));
+    const QJsonArray variants = manifest[QStringLiteral("variants")].toArray();
+    ASSERT_EQ(variants.size(), 12);
+    for (const QJsonValue value : variants) {
+        const QJsonObject v = value.toObject();
+        for (const QJsonValue p : v[QStringLiteral("parents")].toArray())
+            EXPECT_TRUE(p.toString() == QStringLiteral("library:lope") || p.toString() == QStringLiteral("library:strut"));
+        const QJsonObject t = v[QStringLiteral("timing")].toObject();
+        const double speed = t[QStringLiteral("speed")].toDouble();
+        EXPECT_GE(speed, 0.8);
+        EXPECT_LE(speed, 1.25);
+        EXPECT_GE(t[QStringLiteral("offset")].toInt(), 0);
+        EXPECT_LT(t[QStringLiteral("offset")].toInt(), 0.5 * t[QStringLiteral("frames")].toInt());
+        const Clip clip = test::loadOrFail(out + QLatin1Char('/') + v[QStringLiteral("file")].toString()).clip;
+        EXPECT_EQ(clip.motion.frameCount(), std::lround(32 / speed));
+        EXPECT_EQ(t[QStringLiteral("frames")].toInt(), clip.motion.frameCount());
+    }
+}
+
+TEST(Cli, AmplifyRefusesBadArgumentsWithClearMessages)
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("x"));
+    const QStringList base{QStringLiteral("--count"), QStringLiteral("10"), QStringLiteral("--out"), out};
+    const CliRun library = amplify(base + QStringList{QStringLiteral("--from-library")});
+    EXPECT_EQ(library.exitCode, 1);
+    EXPECT_EQ(library.err, "motionevo-cli: the library is empty: there are no library motions to breed from\n");
+    const CliRun shard = amplify(base + QStringList{QStringLiteral("--shard"), QStringLiteral("3/2")});
+    EXPECT_EQ(shard.exitCode, 2);
+    EXPECT_EQ(shard.err, "motionevo-cli: --shard: \"3/2\" is not i/n with 1 ≤ i ≤ n (shard i of n, e.g. 2/4)\n");
+    const CliRun garbled = amplify(base + QStringList{QStringLiteral("--shard"), QStringLiteral("two")});
+    EXPECT_EQ(garbled.exitCode, 2);
+    EXPECT_TRUE(garbled.err.startsWith("motionevo-cli: --shard: \"two\" is not i/n")) << garbled.err.constData();
+    const CliRun filter = amplify(base + QStringList{QStringLiteral("--filters"), QStringLiteral("balance,beauty")});
+    EXPECT_EQ(filter.exitCode, 1);
+    EXPECT_EQ(filter.err, "motionevo-cli: unknown filter \"beauty\"; expected balance, collision, skate or dispersion\n");
+    const CliRun format = amplify(base + QStringList{QStringLiteral("--format"), QStringLiteral("obj")});
+    EXPECT_EQ(format.exitCode, 1);
+    EXPECT_EQ(format.err, "motionevo-cli: unknown format \"obj\"; expected bvh, fbx or glb\n");
+    const CliRun timing = amplify(base + QStringList{QStringLiteral("--timing"), QStringLiteral("offset=lots")});
+    EXPECT_EQ(timing.exitCode, 2);
+    EXPECT_EQ(timing.err,
+              "motionevo-cli: --timing: \"offset=lots\" is not offset=F,speed=A:B (F a fraction of the clip, A:B speed ratios)\n");
+    const CliRun speed = amplify(base + QStringList{QStringLiteral("--timing"), QStringLiteral("speed=3:2")});
+    EXPECT_EQ(speed.exitCode, 1);
+    EXPECT_EQ(speed.err, "motionevo-cli: the speed range must be A:B with 0.1 ≤ A ≤ B ≤ 10, not 3:2\n");
+    const CliRun noCount = amplify({QStringLiteral("--out"), out});
+    EXPECT_EQ(noCount.exitCode, 2);
+    EXPECT_TRUE(noCount.err.startsWith("motionevo-cli: expected P.motionevo, --count N and --out DIR\n"));
+    EXPECT_FALSE(QDir(out).exists() && !QDir(out).isEmpty()); // nothing written by any of them
+}
+
+TEST(Cli, SheetDrawsAFolderOfVariantsWithoutADisplay)
+{
+    QTemporaryDir dir;
+    const QString variants = dir.filePath(QStringLiteral("variants"));
+    const CliRun amplify = cli({QStringLiteral("amplify"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"), QStringLiteral("--count"),
+                                QStringLiteral("5"), QStringLiteral("--out"), variants});
+    ASSERT_EQ(amplify.exitCode, 0) << amplify.err.constData();
+
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY")); // no display: the sheet is drawn offscreen
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    p.setProcessEnvironment(env);
+    const QString png = dir.filePath(QStringLiteral("sheet.png"));
+    p.start(QStringLiteral(EVO_CLI_PATH), {QStringLiteral("sheet"), variants, QStringLiteral("--out"), png, QStringLiteral("--columns"),
+                                           QStringLiteral("2"), QStringLiteral("--cell"), QStringLiteral("200x150")});
+    ASSERT_TRUE(p.waitForFinished(60000));
+    ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().constData();
+    const QJsonObject o = json(p.readAllStandardOutput());
+    EXPECT_EQ(o.value(QStringLiteral("motions")).toInt(), 5); // manifest.json is not a motion
+    EXPECT_EQ(o.value(QStringLiteral("width")).toInt(), 400);
+    EXPECT_EQ(o.value(QStringLiteral("height")).toInt(), 450);
+    EXPECT_EQ(QImage(png).size(), QSize(400, 450));
+
+    const CliRun badCell = cli({QStringLiteral("sheet"), variants, QStringLiteral("--out"), png, QStringLiteral("--cell"), QStringLiteral("9x9")});
+    EXPECT_EQ(badCell.exitCode, 2);
+    EXPECT_TRUE(badCell.err.startsWith("motionevo-cli: --cell: expected WIDTHxHEIGHT in pixels")) << badCell.err.constData();
+    const CliRun nothing = cli({QStringLiteral("sheet"), dir.filePath(QStringLiteral("none")), QStringLiteral("--out"), png});
+    EXPECT_EQ(nothing.exitCode, 1);
+    EXPECT_TRUE(nothing.err.contains("none: no such file or folder")) << nothing.err.constData();
 }

@@ -9,3 +9,8 @@ add_executable(bench_deform bench_deform.cpp)
 target_link_libraries(bench_deform PRIVATE evo_testsupport benchmark::benchmark)
 add_test(NAME bench_deform_smoke COMMAND bench_deform --benchmark_min_time=0.01)
 set_tests_properties(bench_deform_smoke PROPERTIES LABELS bench)
+
+add_executable(bench_amplify bench_amplify.cpp)
+target_link_libraries(bench_amplify PRIVATE evo_testsupport benchmark::benchmark)
+add_test(NAME bench_amplify_smoke COMMAND bench_amplify --benchmark_min_time=0.01)
+set_tests_properties(bench_amplify_smoke PROPERTIES LABELS bench)

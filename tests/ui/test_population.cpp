@@ -16,9 +16,11 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QGroupBox>
 #include <QListWidget>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
@@ -385,6 +387,214 @@ TEST(Population, MinutesOfPlaybackNeitherLeakNorStall)
     EXPECT_GT(scene->frameCount() - framesBefore, 100) << "Qt3D stopped drawing";
     EXPECT_EQ(scene->time(), playback->frame()); // the last frame set is the one shown
     EXPECT_NEAR(playback->frame(), std::fmod(3599 * 0.5, f.doc->input().motion.frameCount()), 1e-9);
+}
+
+// Saving to the library while the next generation is bred must not disturb the breed: the
+// job reads the session's evaluator on another thread, so the same generation comes out.
+TEST(Population, SavingToTheLibraryWhileBreedingGivesTheSameGeneration)
+{
+    auto bredWith = [](bool saveMeanwhile) {
+        Fixture f;
+        f.view->gaPanel()->findChild<QSpinBox*>()->setValue(100);
+        EXPECT_TRUE(f.breed());
+        f.view->setSelection({1, 2});
+        f.view->breed();
+        EXPECT_TRUE(f.view->isBreeding());
+        if (saveMeanwhile) {
+            // The running job holds references into the session's evaluator: it stays in place.
+            const Gene* genes = f.view->session()->evaluator().phenotyper().space().genes.data();
+            EXPECT_TRUE(f.view->saveSelectionToLibrary(QStringLiteral("Keep")).ok());
+            EXPECT_EQ(f.view->session()->evaluator().phenotyper().space().genes.data(), genes);
+        }
+        EXPECT_TRUE(QTest::qWaitFor([&f] { return !f.view->isBreeding(); }, 60000));
+        QApplication::processEvents();
+        EXPECT_EQ(f.view->session()->library().size(), saveMeanwhile ? 2u : 0u);
+        return f.view->session()->generations();
+    };
+    const std::vector<Generation> quiet = bredWith(false);
+    const std::vector<Generation> busy = bredWith(true);
+    ASSERT_EQ(quiet.size(), 2u);
+    ASSERT_EQ(busy.size(), 2u);
+    EXPECT_EQ(busy[1], quiet[1]);
+}
+
+// Checking an individual far down the list keeps the list where it is: the current row and
+// the scroll position survive (a rebuilt list jumped back to the top).
+TEST(Population, CheckingAnIndividualInTheListKeepsItsPlace)
+{
+    Fixture f;
+    f.view->gaPanel()->findChild<QSpinBox*>()->setValue(100);
+    ASSERT_TRUE(f.breed());
+    auto* list = f.view->findChild<QListWidget*>();
+    ASSERT_EQ(list->count(), 100);
+    list->setCurrentRow(90);
+    list->scrollToBottom();
+    QApplication::processEvents();
+    const int scrolled = list->verticalScrollBar()->value();
+    ASSERT_GT(scrolled, 0);
+    list->item(90)->setCheckState(Qt::Checked);
+    QApplication::processEvents();
+    EXPECT_EQ(f.view->selection(), std::vector<int>{90});
+    EXPECT_EQ(list->currentRow(), 90);
+    EXPECT_EQ(list->verticalScrollBar()->value(), scrolled);
+    EXPECT_EQ(list->item(90)->checkState(), Qt::Checked);
+    f.view->setSelection({3});
+    EXPECT_EQ(list->item(90)->checkState(), Qt::Unchecked);
+    EXPECT_EQ(list->item(3)->checkState(), Qt::Checked);
+}
+
+// An editor dock the designer closed (restored closed at start, or closed before switching to
+// the population view) stays closed when the window opens on, or comes back to, the editor.
+TEST(Population, ClosedEditorDocksStayClosed)
+{
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    auto* genes = window.findChild<QDockWidget*>(QStringLiteral("genes"));
+    auto* channels = window.findChild<QDockWidget*>(QStringLiteral("channels"));
+    ASSERT_NE(genes, nullptr);
+    ASSERT_NE(channels, nullptr);
+    genes->hide(); // as restoreState() does for a dock closed in the last session
+    window.setView(MainWindow::View::Editor);
+    window.show();
+    EXPECT_TRUE(genes->isHidden());
+    EXPECT_TRUE(channels->isVisible());
+    window.setView(MainWindow::View::Population);
+    EXPECT_TRUE(channels->isHidden());
+    window.setView(MainWindow::View::Editor);
+    EXPECT_TRUE(genes->isHidden());
+    EXPECT_TRUE(channels->isVisible());
+
+    // Opening on the population view, before the window is shown.
+    MainWindow other;
+    ASSERT_TRUE(other.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    auto* otherGenes = other.findChild<QDockWidget*>(QStringLiteral("genes"));
+    otherGenes->hide();
+    other.setView(MainWindow::View::Population);
+    other.show();
+    other.setView(MainWindow::View::Editor);
+    EXPECT_TRUE(otherGenes->isHidden());
+    EXPECT_TRUE(other.findChild<QDockWidget*>(QStringLiteral("channels"))->isVisible());
+}
+
+// Back from playing a library motion, the camera frames what enlarged() says: the grid.
+TEST(Population, PlayingALibraryMotionLeavesTheEnlargedCharacter)
+{
+    Fixture f;
+    ASSERT_TRUE(f.breed());
+    f.view->setSelection({4});
+    ASSERT_TRUE(f.view->saveSelectionToLibrary(QStringLiteral("Four")).ok());
+    f.view->enlarge(12);
+    f.view->playLibraryEntry(QStringLiteral("Four"));
+    f.view->playLibraryEntry({});
+    EXPECT_EQ(f.view->enlarged(), -1);
+}
+
+// Renaming in the library's list by typing: the letters (N breeds, K sketches, L saves) go into
+// the name, Enter renames as one undo step, Escape cancels the edit and leaves the view alone.
+TEST(Population, TypingALibraryNameInTheListRenamesIt)
+{
+    Fixture f;
+    ASSERT_TRUE(f.breed());
+    f.view->setSelection({4});
+    ASSERT_TRUE(f.view->saveSelectionToLibrary(QStringLiteral("Four")).ok());
+    QListWidget* list = f.view->libraryPanel()->list();
+    ASSERT_EQ(list->count(), 1);
+    f.window.activateWindow();
+    list->setFocus();
+    list->setCurrentRow(0);
+    list->editItem(list->item(0));
+    QApplication::processEvents();
+    QWidget* editor = QApplication::focusWidget();
+    ASSERT_NE(editor, nullptr);
+    ASSERT_NE(editor, list);
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(editor, QStringLiteral("Nkl"));
+    // The list is rebuilt only once its editor has closed (no "closeEditor called with an
+    // editor that does not belong to this view").
+    static int closeEditorWarnings = 0;
+    closeEditorWarnings = 0;
+    const QtMessageHandler previous = qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString& message) {
+        closeEditorWarnings += message.contains(QStringLiteral("closeEditor"));
+    });
+    QTest::keyClick(editor, Qt::Key_Return);
+    EXPECT_TRUE(QTest::qWaitFor([&f] { return f.view->session()->library()[0].name != QStringLiteral("Four"); }, 2000));
+    qInstallMessageHandler(previous);
+    EXPECT_EQ(closeEditorWarnings, 0);
+    EXPECT_FALSE(f.view->isBreeding());
+    EXPECT_FALSE(f.view->sketchbook());
+    EXPECT_EQ(f.view->session()->generations().size(), 1u);
+    ASSERT_EQ(f.view->session()->library().size(), 1u);
+    EXPECT_EQ(f.view->session()->library()[0].name, QStringLiteral("Nkl"));
+    EXPECT_EQ(f.doc->undoStack()->undoText(), QStringLiteral("Rename “Four” to “Nkl”"));
+    EXPECT_EQ(list->item(0)->text(), QStringLiteral("Nkl"));
+
+    f.view->enlarge(7);
+    list->editItem(list->item(0));
+    QApplication::processEvents();
+    editor = QApplication::focusWidget();
+    QTest::keyClicks(editor, QStringLiteral("x"));
+    QTest::keyClick(editor, Qt::Key_Escape);
+    QApplication::processEvents();
+    EXPECT_EQ(f.view->session()->library()[0].name, QStringLiteral("Nkl"));
+    EXPECT_EQ(f.view->enlarged(), 7);
+}
+
+// Real clicks: a check box in the Individuals list, then a generation in the history tree
+// (both lists are rebuilt while their own signal is being handled).
+TEST(Population, ClickingTheListsSelectsAndSteps)
+{
+    Fixture f;
+    ASSERT_TRUE(f.breed());
+    f.view->setSelection({2});
+    ASSERT_TRUE(f.breed());
+    auto* list = f.view->findChild<QListWidget*>();
+    const QRect row = list->visualItemRect(list->item(5));
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, QPoint(row.left() + row.height() / 2 + 2, row.center().y()));
+    QApplication::processEvents();
+    EXPECT_EQ(f.view->selection(), std::vector<int>{5});
+    QTreeWidget* tree = f.view->historyPanel()->tree();
+    const QRect root = tree->visualItemRect(tree->topLevelItem(0));
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, root.center());
+    QApplication::processEvents();
+    EXPECT_EQ(f.view->session()->current(), 0);
+    EXPECT_TRUE(f.view->selection().empty());
+}
+
+TEST(Population, ExportTheSelectionAndAContactSheet)
+{
+    Fixture f;
+    ASSERT_TRUE(f.breed());
+    f.view->setSelection({3, 8});
+    QTemporaryDir dir;
+    ExportRequest request;
+    request.source = ExportRequest::Source::Selection;
+    request.folder = dir.filePath(QStringLiteral("walks"));
+    request.extension = QStringLiteral("bvh");
+    request.pattern = QStringLiteral("{name}");
+    ASSERT_TRUE(f.view->startExport(request, PopulationView::Existing::Keep).ok());
+    EXPECT_TRUE(f.view->isBusy());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !f.view->isBusy(); }, 20000));
+    QApplication::processEvents();
+    EXPECT_EQ(f.view->lastExport().written, 2);
+    for (int i : {3, 8}) {
+        const Clip back = test::loadOrFail(dir.filePath(QStringLiteral("walks/g0-%1.bvh").arg(i))).clip;
+        EXPECT_EQ(back.motion, f.view->session()->motionOf(i));
+    }
+    // The same again keeps both files.
+    ASSERT_TRUE(f.view->startExport(request, PopulationView::Existing::Keep).ok());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !f.view->isBusy(); }, 20000));
+    QApplication::processEvents();
+    EXPECT_EQ(f.view->lastExport().written, 0);
+    EXPECT_EQ(f.view->lastExport().skipped, 2);
+    // An empty library is refused with a reason.
+    request.source = ExportRequest::Source::Library;
+    EXPECT_FALSE(f.view->startExport(request, PopulationView::Existing::Keep).ok());
+
+    // A contact sheet of the two selected: 2 columns of 320 × 220 cells.
+    const QString sheet = dir.filePath(QStringLiteral("sheet.png"));
+    ASSERT_TRUE(f.view->exportContactSheet(sheet).ok());
+    const QImage image(sheet);
+    EXPECT_EQ(image.size(), QSize(640, 220));
 }
 
 int main(int argc, char** argv)

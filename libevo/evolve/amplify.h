@@ -1,0 +1,136 @@
+#pragma once
+
+#include "libevo/evolve/breeding.h"
+#include "libevo/evolve/session.h"
+
+#include <QStringList>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace evo {
+
+// Crowd amplification (issue 7): many variants bred around a project's parents, filtered,
+// optionally dispersed and retimed, handed one by one to a sink (io/amplifyfolder.h writes
+// them as files with a manifest). The engine half: no file formats here.
+//
+// Determinism. Variants are bred in fixed blocks of kAmplifyBlock: block b holds variants
+// b·B … b·B + B − 1 (0-based) and has its own generator, seeded from (seed, b) only
+// (amplifyBlockSeed()). A block always breeds all B places (plus dispersion's extra
+// candidates) even when the count ends inside it, and dispersion chooses within the block.
+// So variant k is a pure function of the session's parents, GA and filter settings, the
+// timing bounds, the seed and k: the same in every run that reaches k, with 1 thread or many,
+// sharded or not.
+//
+// Sharding. With n shards of a count of N (ceil(N / B) blocks), shard i (1-based, 1 ≤ i ≤ n)
+// takes the contiguous blocks floor((i − 1)·blocks / n) … floor(i·blocks / n) − 1; the shards
+// together cover every variant once. A shard may be empty when n exceeds the blocks.
+constexpr int kAmplifyBlock = 25;
+
+// Per-variant timing for crowds, drawn from the variant's own generator (a stream apart
+// from its breeding, so switching timing on or off never changes a genome).
+//   speed: a ratio r uniform in [minSpeed, maxSpeed] (1 = as bred); the variant is resampled
+//          to round(F / r) frames at the same frame time (see applyTiming);
+//   offset: a start frame floor(u · maxOffset · M), u uniform in [0, 1), M the resampled
+//          frame count: whole frames in [0, maxOffset · M); maxOffset is a fraction of the
+//          clip in [0, 1] (0 = none, 1 = anywhere in the cycle).
+struct TimingVariety {
+    double maxOffset = 0.0;
+    double minSpeed = 1.0;
+    double maxSpeed = 1.0;
+
+    bool enabled() const { return maxOffset > 0.0 || minSpeed != 1.0 || maxSpeed != 1.0; }
+    bool operator==(const TimingVariety&) const = default;
+};
+
+struct AmplifyOptions {
+    int count = 100; // variants in the whole run, 1 … kAmplifyMaxCount
+    // Parents: the library motions' genomes ("library:<name>"; an error when the library is
+    // empty), or else the individuals of the current generation ("g<id>:<i>"): those listed in
+    // `selection`, or all of them when it is empty (a project file stores no selection). With
+    // no generation yet: the default genome ("default"), mutation only.
+    bool fromLibrary = false;
+    std::vector<int> selection;
+    // The filters switched on, by name ("balance", "collision", "skate", "dispersion"; the
+    // others off), with the session's thresholds and maxTries. nullopt: the session's filter
+    // settings as they are (stored in the project, else FilterSettings::defaults).
+    std::optional<QStringList> enabledFilters;
+    std::uint64_t seed = 1;
+    int shardIndex = 1; // 1-based, 1 … shardCount
+    int shardCount = 1;
+    TimingVariety timing;
+};
+constexpr int kAmplifyMaxCount = 10000000;
+
+// One variant as the manifest records it (the motion goes to the sink only).
+struct AmplifiedVariant {
+    int index = 0;            // 0-based k in the whole run
+    std::uint64_t seed = 0;   // its place's generator seed: Rng(seed) drives its tries
+    Genome genome;
+    std::vector<int> parents; // indices into AmplifyReport::parents
+    FilterScores scores;      // of the bred motion, before timing (what the filters judged)
+    int tries = 1;            // children bred for it (1 = the first passed)
+    bool bestEffort = false;  // every try failed an enabled filter: the least bad was kept
+    int offset = 0;           // start frame, in the resampled frames
+    double speed = 1.0;       // the drawn speed ratio
+    int frames = 0;           // frame count of the timed motion
+};
+
+struct AmplifyReport {
+    std::vector<Parent> parents;
+    FilterSettings filters;               // as used
+    int count = 0;                        // of the whole run
+    int firstVariant = 0, endVariant = 0; // this shard's variants: [firstVariant, endVariant)
+    std::vector<AmplifiedVariant> variants; // this shard's, in index order
+    int rejected = 0;   // tries that failed a filter, over this shard's variants
+    int bestEffort = 0; // variants kept although failing
+    int dispersed = 0;  // candidates dropped by dispersion, over this shard's blocks
+};
+
+// Receives each variant with its timed motion (the input clip's channel layout and frame
+// time). Called from worker threads, several at once, in no particular order; an error stops
+// the run and is returned by amplify().
+using VariantSink = std::function<Status(const AmplifiedVariant&, const Motion&)>;
+
+// Breeds this shard's variants (see above) and hands each to `sink`. Every variant is a child
+// of the parents (makeChild with the session's GA settings, elitism ignored, frozen joints
+// kept), evaluated with the filters and bred again while it fails, up to maxTries, keeping
+// the least bad (as breedGeneration does); with dispersion on, each block breeds
+// extraCandidates(dispersion, B) more and keeps the B most spread (maxMinSubset, measured from
+// the parents). `control.progress(done, total)` counts this shard's variants (from worker
+// threads); `control.cancel` is polled between tries and gives an Error "cancelled" (the
+// variants already sunk stay sunk). Errors (before any work) name a bad count, shard, timing,
+// filter name, selection index or frozen joint, or an empty library.
+Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOptions& options, const VariantSink& sink,
+                              const BreedControl& control = {});
+
+// The generator seed of block `block` of a run seeded with `seed`.
+std::uint64_t amplifyBlockSeed(std::uint64_t seed, int block);
+// Shard `index` of `shards` (1-based) of a run of `count` variants: its variants
+// [first, end), whole blocks (see above). Preconditions: count ≥ 0, 1 ≤ index ≤ shards.
+struct VariantRange {
+    int first = 0, end = 0;
+};
+VariantRange shardVariants(int count, int index, int shards);
+
+// Switches on exactly the named filters ("balance", "collision", "skate", "dispersion"),
+// keeping thresholds; an error names an unknown one.
+Status enableFilters(FilterSettings& settings, const QStringList& names);
+
+// A looping clip retimed (crowd timing). `speed` r > 0 resamples it to M = max(1, round(F / r))
+// frames at the same frame time: frame k samples the source at s = k·F / M, so one cycle stays
+// one cycle (the actual ratio F / M is r within half a frame per cycle). Channels are
+// interpolated linearly; a rotation channel's next value is first unwrapped to within 180°
+// of the previous one (Euler angles through ±180° turn the short way). Then `offset`
+// (clamped to 0 … M − 1) rotates the frames: frame f is frame (f + offset) mod M.
+// The loop assumption: frame F would be frame 0 again, moved on by the cycle's travel — the
+// root's position channels on the two ground axes (those other than `upAxis`) advance by
+// (last − first) + (last − second last) per cycle; every other channel simply repeats. So a
+// walk cycle keeps walking forward across the wrap instead of jumping back; a clip that does
+// not loop gets a jump at the wrap. speed 1 and offset 0 (or a speed that is not a positive
+// number) return the motion unchanged.
+Motion applyTiming(const Motion& motion, const Skeleton& skeleton, int upAxis, double speed, int offset);
+
+} // namespace evo

@@ -1,0 +1,161 @@
+#include "libevo/io/amplifyfolder.h"
+
+#include "libevo/io/jsonreader.h"
+#include "libevo/io/motionformat.h"
+#include "libevo/io/sessionfile.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <filesystem>
+#include <system_error>
+
+namespace evo {
+
+namespace {
+
+QJsonArray sources(const std::vector<Parent>& parents, const std::vector<int>& indices)
+{
+    QJsonArray out;
+    for (int i : indices)
+        out.append(parents[size_t(i)].source);
+    return out;
+}
+
+QStringList enabledNames(const FilterSettings& f)
+{
+    QStringList names;
+    if (f.balance.enabled)
+        names << QStringLiteral("balance");
+    if (f.collision.enabled)
+        names << QStringLiteral("collision");
+    if (f.skate.enabled)
+        names << QStringLiteral("skate");
+    if (f.dispersion.enabled)
+        names << QStringLiteral("dispersion");
+    return names;
+}
+
+// Writes one variant under a temporary name in the same folder, then renames it over `path`:
+// atomic per file like writeMotionFile(), but without its flush to disk (QSaveFile syncs every
+// file; ten thousand syncs cost far more than the breeding, and a crowd folder is rebuilt from
+// its seed rather than recovered).
+Status writeVariant(const MotionFormat& format, const QString& path, const Clip& clip)
+{
+    const QString temporary = QFileInfo(path).dir().filePath(QLatin1Char('.') + QFileInfo(path).fileName() + QStringLiteral(".part"));
+    QFile file(temporary);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return Error{path, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
+    Status written = format.write(file, clip, path);
+    file.close();
+    if (written && file.error() != QFileDevice::NoError)
+        written = Error{path, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
+    if (!written) {
+        file.remove();
+        return written;
+    }
+    std::error_code error;
+    std::filesystem::rename(std::filesystem::path(temporary.toStdU16String()), std::filesystem::path(path.toStdU16String()), error);
+    if (error) {
+        file.remove();
+        return Error{path, 0, QStringLiteral("cannot save: %1").arg(QString::fromStdString(error.message()))};
+    }
+    return Ok{};
+}
+
+} // namespace
+
+QString variantFileName(int index, int count, const QString& format)
+{
+    const int width = int(QString::number(count).size());
+    return QStringLiteral("variant_%1.%2").arg(index + 1, width, 10, QLatin1Char('0')).arg(format.toLower());
+}
+
+QString manifestFileName(int shardIndex, int shardCount)
+{
+    if (shardCount <= 1)
+        return QStringLiteral("manifest.json");
+    return QStringLiteral("manifest.shard-%1-of-%2.json").arg(shardIndex).arg(shardCount);
+}
+
+QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output)
+{
+    const QString format = output.format.toLower();
+    QJsonArray variants;
+    for (const AmplifiedVariant& v : report.variants) {
+        const QJsonObject scores{{"balance", v.scores.balance},     {"collision", v.scores.collision},
+                                 {"skate", v.scores.skate},         {"pass", v.scores.pass()},
+                                 {"tries", v.tries},                {"bestEffort", v.bestEffort}};
+        variants.append(QJsonObject{{"file", variantFileName(v.index, report.count, format)},
+                                    {"genome", numbersJson(v.genome)},
+                                    {"parents", sources(report.parents, v.parents)},
+                                    {"seed", QString::number(v.seed)},
+                                    {"scores", scores},
+                                    {"timing", QJsonObject{{"offset", v.offset}, {"speed", v.speed}, {"frames", v.frames}}}});
+    }
+    QJsonArray parents;
+    for (const Parent& p : report.parents)
+        parents.append(p.source);
+    QJsonObject o{{"project", output.projectName},
+                  {"count", report.count},
+                  {"seed", QString::number(options.seed)},
+                  {"format", format},
+                  {"block", kAmplifyBlock},
+                  {"filters", QJsonArray::fromStringList(enabledNames(report.filters))},
+                  {"timing", QJsonObject{{"maxOffset", options.timing.maxOffset},
+                                         {"minSpeed", options.timing.minSpeed},
+                                         {"maxSpeed", options.timing.maxSpeed}}},
+                  {"parents", parents},
+                  {"variants", variants}};
+    if (options.shardCount > 1)
+        o[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(options.shardIndex).arg(options.shardCount);
+    return QJsonDocument(o).toJson(QJsonDocument::Indented);
+}
+
+Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const AmplifyOptions& options,
+                                      const AmplifyOutput& output, const BreedControl& control)
+{
+    const QString format = output.format.toLower();
+    if (!QStringList{QStringLiteral("bvh"), QStringLiteral("fbx"), QStringLiteral("glb")}.contains(format))
+        return Error{QString(), 0, QStringLiteral("unknown format \"%1\"; expected bvh, fbx or glb").arg(output.format)};
+    const MotionFormat* writer = formatForPath(QStringLiteral("variant.") + format);
+    if (!writer || !writer->canWrite())
+        return Error{QString(), 0, QStringLiteral("this build cannot write %1 files").arg(format)};
+    const QDir dir(output.outDir);
+    if (!dir.mkpath(QStringLiteral(".")))
+        return Error{output.outDir, 0, QStringLiteral("cannot create the output folder")};
+
+    const Clip& input = session.evaluator().phenotyper().input();
+    const int count = options.count;
+    const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
+        const QString name = variantFileName(v.index, count, format);
+        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion};
+        return writeVariant(*writer, dir.filePath(name), clip);
+    };
+    auto report = amplify(session, options, sink, control);
+    if (!report)
+        return report;
+    const QString manifest = dir.filePath(manifestFileName(options.shardIndex, options.shardCount));
+    QSaveFile file(manifest);
+    if (!file.open(QIODevice::WriteOnly))
+        return Error{manifest, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
+    file.write(amplifyManifest(report.value(), options, output));
+    if (!file.commit())
+        return Error{manifest, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
+    return report;
+}
+
+Result<AmplifyReport> amplifyToFolder(const Project& project, const AmplifyOptions& options, const AmplifyOutput& output,
+                                      const BreedControl& control)
+{
+    auto session = openSession(project);
+    if (!session)
+        return session.error();
+    return amplifyToFolder(session.value(), options, output, control);
+}
+
+} // namespace evo

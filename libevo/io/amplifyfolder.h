@@ -1,0 +1,49 @@
+#pragma once
+
+#include "libevo/evolve/amplify.h"
+#include "libevo/io/projectfile.h"
+
+#include <QByteArray>
+#include <QString>
+
+namespace evo {
+
+// `motionevo-cli amplify` and the GUI's crowd export: evolve/amplify.h's variants written to
+// a folder, one motion file per variant as it is bred (in parallel, not gathered in memory),
+// then the shard's manifest. The files of a variant are byte-identical in every run that
+// writes it (sharded or not, any thread count); existing files of the same names are replaced.
+struct AmplifyOutput {
+    QString outDir;
+    QString format = QStringLiteral("bvh"); // "bvh", "fbx" or "glb" (case-insensitive)
+    QString projectName;                    // the manifest's "project", e.g. "walk.motionevo"
+};
+
+// "variant_<k + 1>.<format>", the number zero-padded to as many digits as `count` has
+// (variant 0 of 10000 is "variant_00001.bvh"). `index` is 0-based.
+QString variantFileName(int index, int count, const QString& format);
+// "manifest.json" for an unsharded run, else "manifest.shard-<i>-of-<n>.json".
+QString manifestFileName(int shardIndex, int shardCount);
+
+// The manifest (JSON, indented):
+//   {"project", "count", "seed", "format", "block": 25, ["shard": "i/n" when sharded,]
+//    "filters": [names on], "timing": {"maxOffset", "minSpeed", "maxSpeed"},
+//    "parents": [sources],
+//    "variants": [{"file", "genome": [...], "parents": [sources], "seed",
+//                  "scores": {"balance", "collision", "skate", "pass", "tries", "bestEffort"},
+//                  "timing": {"offset": frames, "speed": ratio, "frames": count}}]}
+// 64-bit seeds are decimal strings (JSON numbers are doubles). Scores are the bred motion's,
+// before timing. Merge rule: the shards' manifests have the same fields but "shard", and
+// their "variants" concatenated in shard order are the unsharded run's "variants".
+QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output);
+
+// Amplifies and writes: the output folder is created; a format this build cannot write, or
+// not one of the three, is refused before any work ("unknown format \"obj\"; expected bvh,
+// fbx or glb"). Errors of amplify() and of writing (naming the file) are returned; files
+// written before an error or a cancel stay, and no manifest is written then.
+Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const AmplifyOptions& options,
+                                      const AmplifyOutput& output, const BreedControl& control = {});
+// The same for a project: its session (openSession) first.
+Result<AmplifyReport> amplifyToFolder(const Project& project, const AmplifyOptions& options, const AmplifyOutput& output,
+                                      const BreedControl& control = {});
+
+} // namespace evo

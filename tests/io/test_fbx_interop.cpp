@@ -1,0 +1,122 @@
+// Exported FBX read back by Blender (an independent reader): the bone heads Blender sees equal
+// the world positions MotionEvo computes, frame by frame, up to the one uniform scale the FBX
+// unit factor brings (Blender turns our centimetres into metres: 0.01). Label `interop`.
+//
+// What Blender makes of our files: one armature; one pose bone per joint plus one per End Site
+// (our "<joint>_end" leaf LimbNodes, kept as bones since "Ignore Leaf Bones" is off by default);
+// keys start at frame 1 (its default animation offset) and the dump reads the action's range.
+
+#include "tests/support/blender.h"
+#include "tests/support/testdata.h"
+
+#include "libevo/io/fbxwriter.h"
+#include "libevo/motion/bodyparts.h"
+#include "libevo/motion/forwardkinematics.h"
+
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace evo;
+
+namespace {
+
+struct Input {
+    const char* label;
+    const char* path; // relative to the shared motions, or absolute
+    const char* take;
+};
+
+// The sample (ZXY), CMU (ZYX, 120 fps as .0083333 s; the long clip shows the drift of Blender
+// converting key times with its whole-number scene rate, 120 for 120.0005: 2e-4 of the body
+// height by frame 2,500), MASS (ZXY, root OFFSET, 21 End Sites), MakeHuman (XYZ, Z up, 24 fps),
+// Blender's own CMU FBX (non-root translation curves, a skeleton 2,000 units tall) and the Fox GLB
+// as our importer reads them.
+const Input kInputs[] = {
+    {"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""},
+    {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
+    {"cmu_01_01_long", "cmu_01_01_long.bvh", ""},
+    {"mass_walk", "mass_walk.bvh", ""},
+    {"makehuman_walk1", "makehuman_walk1.bvh", ""},
+    {"cmu_07_01_walk_blender_fbx", "cmu_07_01_walk_blender.fbx", ""},
+    {"khronos_fox_Walk", "khronos_fox.glb", "Walk"},
+};
+
+void PrintTo(const Input& input, std::ostream* os) { *os << input.label; }
+
+class FbxInterop : public ::testing::TestWithParam<Input> {};
+
+std::string inputName(const ::testing::TestParamInfo<Input>& info) { return info.param.label; }
+
+} // namespace
+
+TEST_P(FbxInterop, BlenderSeesTheSameJointPositions)
+{
+    if (!test::haveBlender())
+        GTEST_SKIP() << "Blender is not installed (tests/run installs it)";
+    const Input& input = GetParam();
+    const QString source = QFileInfo(QString::fromUtf8(input.path)).isAbsolute() ? QString::fromUtf8(input.path)
+                                                                                  : test::sharedMotion(QString::fromUtf8(input.path));
+    const Clip clip = test::loadOrFail(source, QString::fromUtf8(input.take)).clip;
+    ASSERT_GT(clip.skeleton.jointCount(), 0);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QString::fromUtf8(input.label) + QStringLiteral(".fbx"));
+    ASSERT_TRUE(writeMotionFile(path, clip).ok());
+
+    const double fps = 1.0 / clip.motion.frameTime();
+    auto scene = test::blenderRead(path, fps);
+    ASSERT_TRUE(scene.ok()) << scene.error().message.toStdString();
+    ASSERT_EQ(scene.value().armatures.size(), 1u);
+    const test::BlenderArmature& armature = scene.value().armatures[0];
+    // Blender sets the scene rate from the file's TimeMode / CustomFrameRate.
+    EXPECT_NEAR(scene.value().fps, fps, 1e-5 * fps);
+    ASSERT_EQ(int(armature.positions.size()), clip.motion.frameCount());
+
+    // Blender's bones by name: joints, and "<joint>_end" for End Sites.
+    const Skeleton& s = clip.skeleton;
+    const Poses poses = computePoses(clip, true);
+    std::vector<std::pair<int, bool>> target; // per Blender bone: joint, is End Site
+    for (const QString& bone : armature.bones) {
+        int joint = s.findJoint(bone);
+        bool end = false;
+        if (joint < 0 && bone.endsWith(QStringLiteral("_end"))) {
+            joint = s.findJoint(bone.chopped(4));
+            end = joint >= 0 && s.joint(joint).endSite.has_value();
+            ASSERT_TRUE(end) << "Blender bone " << bone.toStdString() << " is not a joint or End Site";
+        }
+        ASSERT_GE(joint, 0) << "Blender bone " << bone.toStdString() << " is not a joint";
+        target.emplace_back(joint, end);
+    }
+    EXPECT_EQ(armature.bones.size(), s.jointCount() + s.endSiteCount()) << "Blender dropped or added bones";
+
+    auto ours = [&](int frame, size_t bone) -> const Eigen::Vector3d& {
+        const auto [joint, end] = target[bone];
+        const size_t i = size_t(frame) * size_t(poses.jointCount) + size_t(joint);
+        return end ? poses.endSites[i] : poses.positions[i];
+    };
+    // The one uniform scale, by least squares over every bone and frame.
+    double dot = 0.0, norm = 0.0;
+    for (int f = 0; f < poses.frameCount; ++f)
+        for (size_t b = 0; b < target.size(); ++b) {
+            dot += armature.positions[size_t(f)][b].dot(ours(f, b));
+            norm += ours(f, b).squaredNorm();
+        }
+    ASSERT_GT(norm, 0.0);
+    const double scale = dot / norm;
+    const double power = std::pow(10.0, std::round(std::log10(scale)));
+    EXPECT_NEAR(scale / power, 1.0, 1e-4) << "Blender's scale " << scale << " is not a power of ten";
+    EXPECT_EQ(power, 0.01) << "UnitScaleFactor 1 (centimetres) read into Blender's metres";
+
+    double worst = 0.0;
+    for (int f = 0; f < poses.frameCount; ++f)
+        for (size_t b = 0; b < target.size(); ++b)
+            worst = std::max(worst, (armature.positions[size_t(f)][b] / power - ours(f, b)).norm());
+    const double height = bodyHeight(s);
+    EXPECT_LE(worst, 1e-3 * height) << "largest bone head difference in file units (body height " << height << ")";
+    std::printf("%s: %d bones, %d frames, scale %g, worst %.3g file units = %.2g of the body height\n", input.label,
+                int(armature.bones.size()), poses.frameCount, scale, worst, worst / height);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, FbxInterop, ::testing::ValuesIn(kInputs), inputName);

@@ -1,0 +1,77 @@
+#include "tests/support/blender.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+
+namespace evo::test {
+
+namespace {
+
+QString dumpScript()
+{
+    return QStringLiteral(EVO_SHARED_MOTIONS "/../tools/blender_dump.py");
+}
+
+} // namespace
+
+bool haveBlender()
+{
+    return !QStandardPaths::findExecutable(QStringLiteral("blender")).isEmpty() && QFileInfo::exists(dumpScript());
+}
+
+Result<BlenderScene> blenderRead(const QString& path, double fps)
+{
+    QTemporaryDir dir;
+    const QString json = dir.filePath(QStringLiteral("dump.json"));
+    QProcess blender;
+    // A clean environment: another Python first on PATH would make Blender's embedded Python
+    // lose Debian's NumPy (see ../shared/tools/README.md).
+    QProcessEnvironment env;
+    env.insert(QStringLiteral("PATH"), QStringLiteral("/usr/bin:/bin"));
+    env.insert(QStringLiteral("HOME"), dir.path());
+    blender.setProcessEnvironment(env);
+    blender.setProcessChannelMode(QProcess::MergedChannels);
+    blender.start(QStringLiteral("blender"),
+                  {QStringLiteral("-b"), QStringLiteral("--factory-startup"), QStringLiteral("--python"), dumpScript(),
+                   QStringLiteral("--"), QFileInfo(path).absoluteFilePath(), json, QStringLiteral("--fps"),
+                   QString::number(fps, 'g', 17)});
+    if (!blender.waitForFinished(180000)) {
+        blender.kill();
+        return Error{path, 0, QStringLiteral("Blender did not finish within 3 minutes")};
+    }
+    const QString log = QString::fromUtf8(blender.readAll());
+    QFile file(json);
+    if (blender.exitCode() != 0 || !file.open(QIODevice::ReadOnly))
+        return Error{path, 0, QStringLiteral("Blender could not import it:\n%1").arg(log.right(3000))};
+    const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+    BlenderScene scene;
+    scene.fps = root.value(QStringLiteral("fps")).toDouble();
+    for (const QJsonValue& a : root.value(QStringLiteral("armatures")).toArray()) {
+        const QJsonObject o = a.toObject();
+        BlenderArmature armature;
+        armature.name = o.value(QStringLiteral("name")).toString();
+        for (const QJsonValue& b : o.value(QStringLiteral("bones")).toArray())
+            armature.bones << b.toString();
+        for (const QJsonValue& f : o.value(QStringLiteral("positions")).toArray()) {
+            std::vector<Eigen::Vector3d> frame;
+            for (const QJsonValue& p : f.toArray()) {
+                const QJsonArray xyz = p.toArray();
+                frame.emplace_back(xyz.at(0).toDouble(), xyz.at(1).toDouble(), xyz.at(2).toDouble());
+            }
+            armature.positions.push_back(std::move(frame));
+        }
+        scene.armatures.push_back(std::move(armature));
+    }
+    if (scene.armatures.empty())
+        return Error{path, 0, QStringLiteral("Blender found no armature in it:\n%1").arg(log.right(3000))};
+    return scene;
+}
+
+} // namespace evo::test

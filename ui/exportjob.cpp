@@ -1,0 +1,52 @@
+#include "ui/exportjob.h"
+
+#include "libevo/io/motionformat.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+namespace evo {
+
+ExportPlan planExport(std::vector<ExportItem> items, const ExportRequest& request, const QString& project)
+{
+    ExportPlan plan;
+    const QDir folder(request.folder);
+    for (const QString& name : exportFileNames(request.pattern, project, items, request.extension)) {
+        const QString path = folder.filePath(name);
+        plan.paths << path;
+        if (QFileInfo::exists(path))
+            plan.existing << path;
+    }
+    plan.items = std::move(items);
+    return plan;
+}
+
+ExportOutcome runExport(const ExportPlan& plan, bool overwrite, const std::atomic<bool>* cancel,
+                        const std::function<void(int, int)>& progress)
+{
+    ExportOutcome outcome;
+    const int total = int(plan.items.size());
+    if (total > 0 && !QDir().mkpath(QFileInfo(plan.paths.front()).absolutePath())) {
+        outcome.errors << QStringLiteral("%1: cannot create the folder").arg(QFileInfo(plan.paths.front()).absolutePath());
+        return outcome;
+    }
+    for (int i = 0; i < total; ++i) {
+        if (cancel && cancel->load()) {
+            outcome.cancelled = true;
+            break;
+        }
+        const QString& path = plan.paths[i];
+        if (!overwrite && QFileInfo::exists(path)) {
+            ++outcome.skipped;
+        } else if (Status s = writeMotionFile(path, plan.items[size_t(i)].clip); !s) {
+            outcome.errors << QStringLiteral("%1: %2").arg(path, s.error().message);
+        } else {
+            ++outcome.written;
+        }
+        if (progress)
+            progress(i + 1, total);
+    }
+    return outcome;
+}
+
+} // namespace evo

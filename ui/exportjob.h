@@ -1,0 +1,36 @@
+#pragma once
+
+#include "ui/exportdialog.h"
+
+#include <QStringList>
+
+#include <atomic>
+#include <functional>
+#include <vector>
+
+namespace evo {
+
+// The files an export would write: each item's path in `folder` (exportFileNames()), and which
+// of them exist already (the view asks before replacing any).
+struct ExportPlan {
+    std::vector<ExportItem> items;
+    QStringList paths;
+    QStringList existing; // paths that exist now
+};
+ExportPlan planExport(std::vector<ExportItem> items, const ExportRequest& request, const QString& project);
+
+// What an export did.
+struct ExportOutcome {
+    int written = 0;
+    int skipped = 0;     // existing files kept
+    bool cancelled = false;
+    QStringList errors;  // one per file that could not be written ("path: reason")
+};
+
+// Writes the plan's files (each atomically, writeMotionFile); existing files are replaced only
+// when `overwrite`, otherwise kept and counted as skipped. Safe on a worker thread; polls
+// `cancel` between files (files already written stay) and calls `progress` after each.
+ExportOutcome runExport(const ExportPlan& plan, bool overwrite, const std::atomic<bool>* cancel = nullptr,
+                        const std::function<void(int done, int total)>& progress = {});
+
+} // namespace evo
