@@ -26,6 +26,7 @@ add_subdirectory(libevo)
 add_subdirectory(ui)
 add_subdirectory(resources)
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(EVO_BUILD_TESTS)
   enable_testing()

@@ -16,6 +16,7 @@ set(EVO_SOURCES
   deform/searchspace.cpp
   deform/starterspace.cpp
   io/motionformat.cpp
+  io/atomicsave.cpp
   io/bvhformat.cpp
   io/bvhreader.cpp
   io/bvhwriter.cpp

@@ -51,6 +51,10 @@ evo_add_test(test_gltf SOURCES io/test_gltfwriter.cpp)
 evo_add_test(test_gltf_interop SOURCES io/test_gltf_interop.cpp LABELS interop)
 evo_add_test(test_fbx SOURCES io/test_fbxwriter.cpp)
 evo_add_test(test_fbx_interop SOURCES io/test_fbx_interop.cpp LABELS interop)
+# The Debian package (cpack from this build tree), label package.
+evo_add_test(test_package SOURCES packaging/test_package.cpp LIBS Qt6::Core Qt6::Gui LABELS package)
+target_compile_definitions(test_package PRIVATE EVO_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(test_package motionevo motionevo-cli)
 evo_add_test(test_cli SOURCES app/test_cli.cpp LIBS Qt6::Core Qt6::Gui LABELS cli)
 add_dependencies(test_cli motionevo-cli)
 
@@ -58,6 +62,9 @@ add_subdirectory(bench)
 if(EVO_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_subdirectory(fuzz)
 endif()
+# The project and Assimp fuzzers' regression inputs and seeds, read by the plain build.
+evo_add_test(test_fuzz_regressions SOURCES io/test_fuzz_regressions.cpp)
+target_compile_definitions(test_fuzz_regressions PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
 evo_add_test(test_collision SOURCES filters/test_selfcollision.cpp filters/test_obb.cpp)
 evo_add_test(test_balance SOURCES filters/test_balance.cpp filters/test_convexhull.cpp motion/test_massmodel.cpp)
@@ -91,3 +98,30 @@ gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIR
 add_executable(test_export ui/test_export.cpp)
 target_link_libraries(test_export PRIVATE evo_testsupport evo_ui GTest::gtest)
 gtest_discover_tests(test_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# Faults and limits (issue 8): atomic saves under injected faults and kills. The helper runs
+# as a child process that the test SIGKILLs mid-save.
+add_executable(evo_savehelper support/savehelper.cpp)
+target_link_libraries(evo_savehelper PRIVATE evo_testsupport)
+evo_add_test(test_atomicsave SOURCES io/test_atomicsave.cpp LABELS faults)
+target_compile_definitions(test_atomicsave PRIVATE EVO_SAVEHELPER_PATH="$<TARGET_FILE:evo_savehelper>")
+add_dependencies(test_atomicsave evo_savehelper)
+
+# Autosave recovery: starts the real motionevo under X, SIGKILLs it, recovers in-process.
+add_executable(test_recovery ui/test_recovery.cpp)
+target_link_libraries(test_recovery PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+target_compile_definitions(test_recovery PRIVATE EVO_APP_PATH="$<TARGET_FILE:motionevo>")
+add_dependencies(test_recovery motionevo)
+gtest_discover_tests(test_recovery DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;faults" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+
+# Limits: big generated inputs read, deformed and posed in a child process that reports its
+# peak memory.
+add_executable(evo_loadhelper support/loadhelper.cpp)
+target_link_libraries(evo_loadhelper PRIVATE evo)
+evo_add_test(test_limits SOURCES io/test_limits.cpp LABELS limits)
+target_compile_definitions(test_limits PRIVATE EVO_LOADHELPER_PATH="$<TARGET_FILE:evo_loadhelper>")
+add_dependencies(test_limits evo_loadhelper)
+# The population view's size guard, under X (the view draws).
+add_executable(test_largeclip ui/test_largeclip.cpp)
+target_link_libraries(test_largeclip PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_largeclip DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;limits" ENVIRONMENT QT_QPA_PLATFORM=xcb)

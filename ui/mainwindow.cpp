@@ -157,9 +157,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     updateRecentMenu();
 
+    // Autosaves every minute. MOTIONEVO_AUTOSAVE_SECONDS (a whole number > 0) shortens the
+    // interval for tests that kill the process and recover (tests/ui/test_recovery.cpp); it is
+    // read once here and is not a user option.
+    bool intervalSet = false;
+    const int autosaveSeconds = qEnvironmentVariableIntValue("MOTIONEVO_AUTOSAVE_SECONDS", &intervalSet);
     auto* timer = new QTimer(this);
     connect(timer, &QTimer::timeout, this, &MainWindow::autosave);
-    timer->start(60 * 1000);
+    timer->start((intervalSet && autosaveSeconds > 0 ? autosaveSeconds : 60) * 1000);
     updateTitle();
 }
 

@@ -9,6 +9,7 @@
 #include "ui/render/posesketch.h"
 #include "ui/render/sheet.h"
 
+#include "libevo/core/limits.h"
 #include "libevo/io/sessionfile.h"
 #include "libevo/motion/bodyparts.h"
 
@@ -52,13 +53,14 @@ const QColor kFrozenJointColour(110, 175, 255); // a joint whose mutation is off
 constexpr int kGaMerge = 100;
 constexpr int kFilterMerge = 200;
 
-// The box of every joint over every frame, in scene axes, relative to where the character
-// stands (no offset).
-Eigen::AlignedBox3d sceneBounds(const Poses& poses, const Eigen::Matrix3d& axes)
+// The box of every drawn joint over every frame, in scene axes, relative to where the
+// character stands (no offset).
+Eigen::AlignedBox3d sceneBounds(const Poses& poses, const Eigen::Matrix3d& axes, const std::vector<bool>& helper)
 {
     Eigen::AlignedBox3d box;
-    for (const Eigen::Vector3d& p : poses.positions)
-        box.extend(axes * p);
+    for (size_t k = 0; k < poses.positions.size(); ++k)
+        if (!helper[k % helper.size()])
+            box.extend(axes * poses.positions[k]);
     return box;
 }
 
@@ -386,12 +388,36 @@ void PopulationView::warn(const QString& message)
     emit busyChanged(false, message);
 }
 
+namespace {
+// Why the clip is too long for the population view (limits::kPopulationFrameJoints), or empty.
+QString tooLongToEvolve(const Clip& clip)
+{
+    const std::int64_t frames = clip.motion.frameCount(), joints = clip.skeleton.jointCount();
+    if (frames * joints <= limits::kPopulationFrameJoints)
+        return {};
+    return PopulationView::tr("This clip is too long to evolve: %1 frames × %2 joints; the population view shows 25 "
+                              "characters of up to %3 frame·joints (%4 frames of this skeleton). Trim the clip in "
+                              "the editor or a motion editor and open it again.")
+        .arg(frames)
+        .arg(joints)
+        .arg(limits::kPopulationFrameJoints)
+        .arg(limits::kPopulationFrameJoints / std::max<std::int64_t>(joints, 1));
+}
+} // namespace
+
 void PopulationView::reloadSession()
 {
     cancel();
     mWatcher.waitForFinished();
     const Project& project = mDocument->project();
     mSessionProblem.clear();
+    // Too long a clip for 25 characters' poses is refused before anything is computed.
+    if (!tooLongToEvolve(project.input).isEmpty()) {
+        mSession = nullptr;
+        mTimeline->setRange(0, std::max(0, project.input.motion.frameCount() - 1));
+        refresh(false);
+        return;
+    }
     auto opened = openSession(project, 1);
     if (!opened) {
         // A history that no longer fits the search space (genes were added or removed): a new
@@ -506,7 +532,9 @@ void PopulationView::syncList()
 void PopulationView::updateInfo()
 {
     QString text;
-    if (!mSession) {
+    if (const QString tooLong = tooLongToEvolve(mDocument->project().input); !mSession && !tooLong.isEmpty()) {
+        text = tooLong;
+    } else if (!mSession) {
         text = tr("This project cannot be evolved: its search space does not fit its clip.");
     } else if (!mPlayingLibrary.isEmpty()) {
         text = tr("Playing the library motion “%1”. Esc or double-click returns to the grid.").arg(mPlayingLibrary);
@@ -567,8 +595,9 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
     const double h = bodyHeight(skeleton);
     std::vector<Eigen::AlignedBox3d> boxes;
     Eigen::Vector3d cell(0.8 * h, 0, 0.8 * h);
+    const std::vector<bool> helper = rigHelperJoints(skeleton);
     for (const auto& poses : shown) {
-        boxes.push_back(sceneBounds(*poses, axes));
+        boxes.push_back(sceneBounds(*poses, axes, helper));
         cell = cell.cwiseMax(boxes.back().sizes());
     }
     cell += Eigen::Vector3d(0.45 * h, 0, 0.45 * h);

@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QImage>
 #include <QElapsedTimer>
 #include <QTimer>
@@ -43,6 +44,8 @@ int main(int argc, char* argv[])
     QApplication::setOrganizationName(QStringLiteral("MotionEvo"));
     QApplication::setApplicationName(QStringLiteral("MotionEvo"));
     QApplication::setApplicationVersion(QStringLiteral(MOTIONEVO_VERSION));
+    QApplication::setDesktopFileName(QStringLiteral("org.motionevo.motionevo")); // the installed .desktop entry
+    QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("motionevo"), QIcon(QStringLiteral(":/icons/motionevo.png"))));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Interactive evolutionary design of motion variants."));

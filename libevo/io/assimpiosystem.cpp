@@ -67,9 +67,11 @@ QString AssimpIoSystem::resolve(const char* file) const
     return QFileInfo(name).isAbsolute() ? name : mFolder.filePath(name);
 }
 
+// Referenced files must be regular files: a glTF buffer URI naming a device or a pipe
+// ("/dev/zero", a FIFO) would otherwise be read until memory runs out, or forever.
 bool AssimpIoSystem::Exists(const char* file) const
 {
-    return mMainName == file || QFileInfo::exists(resolve(file));
+    return mMainName == file || QFileInfo(resolve(file)).isFile();
 }
 
 Assimp::IOStream* AssimpIoSystem::Open(const char* file, const char* mode)
@@ -78,7 +80,10 @@ Assimp::IOStream* AssimpIoSystem::Open(const char* file, const char* mode)
         return nullptr;
     if (mMainName == file)
         return new BufferStream(mMain);
-    QFile f(resolve(file));
+    const QString path = resolve(file);
+    if (!QFileInfo(path).isFile())
+        return nullptr;
+    QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
         return nullptr;
     return new BufferStream(f.readAll());

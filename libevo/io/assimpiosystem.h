@@ -10,7 +10,8 @@ namespace evo {
 
 // Lets Assimp read the main file from bytes we already hold (the QIODevice the caller gave
 // us) and any file it references (glTF buffers, textures) from the main file's folder.
-// Read-only: opening for writing fails.
+// Read-only: opening for writing fails. Only regular files open: a reference to a device, a
+// pipe or a folder does not exist for Assimp.
 class AssimpIoSystem final : public Assimp::IOSystem {
 public:
     AssimpIoSystem(QByteArray mainBytes, const QString& mainPath);

@@ -137,7 +137,7 @@ public:
     // The node's local transform at `tick` of the animation (its own matrix when not animated).
     Trs local(const aiNode* node, double tick) const
     {
-        Trs rest = decompose(toEigen(node->mTransformation));
+        Trs rest = mRest.value(node);
         const aiNodeAnim* c = channel(node);
         if (!c)
             return rest;
@@ -190,6 +190,8 @@ private:
     void collect(const aiNode* node, const aiNode* parent)
     {
         mParent.insert(node, parent);
+        // Decomposed once here, not at every frame a joint is sampled at.
+        mRest.insert(node, decompose(toEigen(node->mTransformation)));
         const QString name = nodeName(node);
         if (!mByName.contains(name))
             mByName.insert(name, node);
@@ -199,6 +201,7 @@ private:
 
     QHash<QString, const aiNode*> mByName;
     QHash<const aiNode*, const aiNode*> mParent;
+    QHash<const aiNode*, Trs> mRest; // each node's own transform, decomposed
     QHash<const aiNode*, const aiNodeAnim*> mChannels;
     QSet<const aiNode*> mBones;
 };

@@ -1,13 +1,13 @@
 #include "libevo/io/motionformat.h"
 
 #include "libevo/io/assimpformat.h"
+#include "libevo/io/atomicsave.h"
 #include "libevo/io/bvhformat.h"
 #include "libevo/io/fbxformat.h"
 #include "libevo/io/gltfformat.h"
 
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 namespace evo {
 
@@ -64,21 +64,17 @@ Result<LoadedClip> readMotionFile(const QString& path, ReadOptions options)
 
 Status writeMotionFile(const QString& path, const Clip& clip)
 {
+    return writeMotionFile(path, clip, SaveFaults{});
+}
+
+Status writeMotionFile(const QString& path, const Clip& clip, const SaveFaults& faults)
+{
     const MotionFormat* format = formatForPath(path);
     if (!format || !format->canWrite()) {
         return Error{path, 0, QStringLiteral("cannot write \"%1\" files; writable: %2")
                                   .arg(QFileInfo(path).suffix(), knownExtensions(true))};
     }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
-    if (Status s = format->write(file, clip, path); !s) {
-        file.cancelWriting();
-        return s;
-    }
-    if (!file.commit())
-        return Error{path, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
-    return Ok{};
+    return saveAtomically(path, [&](QIODevice& file) { return format->write(file, clip, path); }, faults);
 }
 
 } // namespace evo

@@ -12,6 +12,8 @@ class QIODevice;
 
 namespace evo {
 
+struct SaveFaults;
+
 struct ReadOptions {
     // How errors name the input: usually its path. Readers that follow references to other
     // files (glTF buffers) resolve them relative to this path.
@@ -54,5 +56,7 @@ const MotionFormat* formatForPath(const QString& path);
 Result<LoadedClip> readMotionFile(const QString& path, ReadOptions options = {});
 // Writes atomically (QSaveFile): on any error the previous file is left untouched.
 Status writeMotionFile(const QString& path, const Clip& clip);
+// The same with faults injected (tests only; libevo/io/atomicsave.h).
+Status writeMotionFile(const QString& path, const Clip& clip, const SaveFaults& faults);
 
 } // namespace evo

@@ -1,5 +1,6 @@
 #include "libevo/io/projectfile.h"
 
+#include "libevo/io/atomicsave.h"
 #include "libevo/io/bvhformat.h"
 #include "libevo/io/jsonreader.h"
 
@@ -7,7 +8,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
-#include <QSaveFile>
 #include <QSet>
 
 #include <algorithm>
@@ -361,22 +361,25 @@ Result<Project> loadProject(const QString& path)
 
 Status saveProject(const QString& path, const Project& project)
 {
+    return saveProject(path, project, SaveFaults{});
+}
+
+Status saveProject(const QString& path, const Project& project, const SaveFaults& faults)
+{
     const QByteArray text = writeProject(project);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
-    // A short write without an error set (the disk or the file size limit stopped it part-way)
-    // would otherwise commit a truncated file.
-    if (const qint64 written = file.write(text); written != text.size()) {
-        const QString reason = file.error() != QFileDevice::NoError
-            ? file.errorString()
-            : QStringLiteral("only %1 of %2 bytes were written").arg(std::max<qint64>(written, 0)).arg(text.size());
-        file.cancelWriting();
-        return Error{path, 0, QStringLiteral("cannot write: %1").arg(reason)};
-    }
-    if (!file.commit())
-        return Error{path, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
-    return Ok{};
+    return saveAtomically(path, [&](QIODevice& file) -> Status {
+        // A short write without an error set (the disk or the file size limit stopped it part-way)
+        // would otherwise commit a truncated file.
+        if (const qint64 written = file.write(text); written != text.size()) {
+            const auto* onDisk = qobject_cast<const QFileDevice*>(&file);
+            const bool failed = onDisk ? onDisk->error() != QFileDevice::NoError : written < 0;
+            const QString reason = failed
+                ? file.errorString()
+                : QStringLiteral("only %1 of %2 bytes were written").arg(std::max<qint64>(written, 0)).arg(text.size());
+            return Error{path, 0, QStringLiteral("cannot write: %1").arg(reason)};
+        }
+        return Ok{};
+    }, faults);
 }
 
 } // namespace evo

@@ -10,6 +10,8 @@
 
 namespace evo {
 
+struct SaveFaults;
+
 // The .motionevo project (JSON, versioned): the input clip embedded, the search space, and
 // the designer's settings, history and library (kept as JSON objects until the evolution
 // issue gives them types; a project read and written keeps them unchanged).
@@ -38,5 +40,7 @@ Result<Project> loadProject(const QString& path);
 // Writes atomically (temporary file, flush, rename; QSaveFile): on any failure the previous
 // file is untouched.
 Status saveProject(const QString& path, const Project& project);
+// The same with faults injected (tests only; libevo/io/atomicsave.h).
+Status saveProject(const QString& path, const Project& project, const SaveFaults& faults);
 
 } // namespace evo

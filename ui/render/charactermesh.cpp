@@ -19,6 +19,9 @@ constexpr int kHeadSlices = 8;
 constexpr int kHeadRings = 5;      // rings between the poles
 constexpr int kHeadVertices = kHeadSlices * kHeadRings + 2;
 constexpr int kRingSegments = 32;
+// End Site bones are drawn at most this long (in body heights): some rigs (MASS) put a hand's
+// End Site a metre and a half away, which would draw a spear.
+constexpr double kMaxEndSite = 0.15;
 constexpr int kMarkVertices = 24;  // an octahedron, flat shaded: 8 faces of 3
 constexpr double kMarkLift = 0.12; // mark centre above the highest joint, in body heights
 constexpr double kMarkHalfHeight = 0.045;
@@ -84,9 +87,11 @@ struct CharacterMesh::Sampler {
     const Eigen::Vector3d& offset;
     bool haveEndSites;
 
-    Sampler(const Poses& p, double frame, const Eigen::Matrix3d& a, const Eigen::Vector3d& o)
+    double maxEndSite; // the longest End Site bone drawn (see kMaxEndSite)
+
+    Sampler(const Poses& p, double frame, const Eigen::Matrix3d& a, const Eigen::Vector3d& o, double bodyHeight)
         : poses(p), b(loopedFrame(p.frameCount, frame)), axes(a), offset(o),
-          haveEndSites(p.endSites.size() == p.positions.size())
+          haveEndSites(p.endSites.size() == p.positions.size()), maxEndSite(kMaxEndSite * bodyHeight)
     {
     }
     Eigen::Vector3d scene(const Eigen::Vector3d& p) const { return axes * p + offset; }
@@ -103,8 +108,11 @@ struct CharacterMesh::Sampler {
             const size_t i0 = size_t(b.first) * size_t(poses.jointCount) + size_t(joint);
             const size_t i1 = size_t(b.second) * size_t(poses.jointCount) + size_t(joint);
             const Eigen::Vector3d p = lerp(poses.endSites[i0], poses.endSites[i1], b.weight);
-            if (p.allFinite())
-                return scene(p);
+            if (p.allFinite()) {
+                const Eigen::Vector3d from = lerp(poses.position(b.first, joint), poses.position(b.second, joint), b.weight);
+                const double length = (p - from).norm();
+                return length > maxEndSite ? scene(from + (p - from) * (maxEndSite / length)) : scene(p);
+            }
         }
         return position(joint);
     }
@@ -284,6 +292,10 @@ CharacterMesh::CharacterMesh(const Skeleton& skeleton, const MeshStyle& style)
     const BodyLandmarks marks = bodyLandmarks(skeleton, parts);
     const RestPose rest = restPose(skeleton);
     const double h = mBodyHeight;
+    // On a humanoid, leaf joints of no body part are rig helpers (MASS "*_RIGMESH" joints sit
+    // off the body, a bone to them reads as a spear): not drawn.
+    mHelper = rigHelperJoints(skeleton);
+    const std::vector<bool>& helper = mHelper;
 
     // Facing: left minus right, crossed with up.
     for (const auto* pair : {&marks.legs, &marks.arms}) {
@@ -354,8 +366,9 @@ CharacterMesh::CharacterMesh(const Skeleton& skeleton, const MeshStyle& style)
             addTube(j, end, offset / length, std::min(radius, 0.45 * length), rgb);
         };
         for (int child : skeleton.children(j))
-            maybeAdd(child, skeleton.joint(child).offset);
-        if (joint.endSite)
+            if (!helper[size_t(child)])
+                maybeAdd(child, skeleton.joint(child).offset);
+        if (joint.endSite && !helper[size_t(j)])
             maybeAdd(-1, *joint.endSite);
     }
     if (mHead.joint >= 0) {
@@ -469,7 +482,7 @@ void CharacterMesh::writeVertices(const Poses& poses, double frame, const Eigen:
 {
     if (mVertexCount == 0)
         return;
-    const Sampler pose(poses, frame, mAxes, offset);
+    const Sampler pose(poses, frame, mAxes, offset, mBodyHeight);
     for (int k = 0; k < mPoseCount; ++k)
         writeFigure(pose, out + size_t(k) * size_t(mPoseVertexCount) * kFloatsPerVertex);
     writeExtras(pose, out);
@@ -482,8 +495,8 @@ void CharacterMesh::writePoses(const Poses& poses, std::span<const double> frame
         return;
     const size_t n = std::min(frames.size(), size_t(mPoseCount));
     for (size_t k = 0; k < n; ++k)
-        writeFigure(Sampler(poses, frames[k], mAxes, offset), out + k * size_t(mPoseVertexCount) * kFloatsPerVertex);
-    writeExtras(Sampler(poses, frames[n - 1], mAxes, offset), out);
+        writeFigure(Sampler(poses, frames[k], mAxes, offset, mBodyHeight), out + k * size_t(mPoseVertexCount) * kFloatsPerVertex);
+    writeExtras(Sampler(poses, frames[n - 1], mAxes, offset, mBodyHeight), out);
 }
 
 void CharacterMesh::headSphere(const Sampler& pose, Eigen::Vector3d& centre, Eigen::Vector3d& axis) const
@@ -614,7 +627,7 @@ MeshHit CharacterMesh::hit(const Poses& poses, std::span<const double> frames, c
         return best;
     int bone = -1; // the start joint of the hit bone
     for (size_t k = 0; k < frames.size(); ++k) {
-        const Sampler pose(poses, frames[k], mAxes, offset);
+        const Sampler pose(poses, frames[k], mAxes, offset, mBodyHeight);
         for (const Tube& tube : mTubes) {
             const RaySegmentApproach a = closestApproach(ray, pose.position(tube.joint), pose.endOf(tube.joint, tube.end));
             const double radius = tube.radius * (1.0 - a.segment * (1.0 - kTaper));
@@ -639,7 +652,7 @@ MeshHit CharacterMesh::hit(const Poses& poses, std::span<const double> frames, c
     if (best.pose < 0)
         return best;
 
-    const Sampler pose(poses, frames[size_t(best.pose)], mAxes, offset);
+    const Sampler pose(poses, frames[size_t(best.pose)], mAxes, offset, mBodyHeight);
     double nearest = kJointPickRadius * mBodyHeight;
     best.joint = bone;
     for (int j = 0; j < mJointCount; ++j)
@@ -650,14 +663,33 @@ MeshHit CharacterMesh::hit(const Poses& poses, std::span<const double> frames, c
     return best;
 }
 
+std::vector<bool> rigHelperJoints(const Skeleton& skeleton)
+{
+    const std::vector<JointPart> parts = bodyParts(skeleton);
+    const BodyLandmarks marks = bodyLandmarks(skeleton, parts);
+    const bool humanoid = marks.pelvis >= 0 && (marks.legs[0].upper >= 0 || marks.legs[1].upper >= 0);
+    std::vector<bool> helper(size_t(skeleton.jointCount()), false);
+    for (int j = 0; j < skeleton.jointCount(); ++j)
+        helper[size_t(j)] = humanoid && parts[size_t(j)].part == BodyPart::Other && skeleton.children(j).empty();
+    return helper;
+}
+
 Eigen::AlignedBox3d CharacterMesh::bounds(const Poses& poses, const Eigen::Vector3d& offset) const
 {
+    // What is drawn: every joint but rig helpers, End Sites as far as their bones are drawn.
     Eigen::AlignedBox3d box;
-    for (const Eigen::Vector3d& p : poses.positions)
-        box.extend(mAxes * p + offset);
-    for (const Eigen::Vector3d& p : poses.endSites)
-        if (p.allFinite())
-            box.extend(mAxes * p + offset);
+    const bool endSites = poses.endSites.size() == poses.positions.size();
+    for (size_t k = 0; k < poses.positions.size(); ++k) {
+        const size_t joint = k % size_t(std::max(1, poses.jointCount));
+        if (joint < mHelper.size() && mHelper[joint])
+            continue;
+        box.extend(mAxes * poses.positions[k] + offset);
+        if (endSites && poses.endSites[k].allFinite()) {
+            const Eigen::Vector3d d = poses.endSites[k] - poses.positions[k];
+            const double length = d.norm(), most = kMaxEndSite * mBodyHeight;
+            box.extend(mAxes * (poses.positions[k] + (length > most ? Eigen::Vector3d(d * (most / length)) : d)) + offset);
+        }
+    }
     if (box.isEmpty())
         return box;
     const double grow = std::max({mMaxRadius * (1.0 + kCap), mHead.radius, mRingFirstVertex >= 0 ? 0.36 * mBodyHeight : 0.0});

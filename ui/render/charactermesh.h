@@ -104,6 +104,10 @@ struct MeshStyle {
     int poseCount = 1;
 };
 
+// Joints that are not drawn: on a humanoid, leaf joints of no body part (rig helpers such as
+// MASS "*_RIGMESH" joints, which sit off the body). One flag per joint.
+std::vector<bool> rigHelperJoints(const Skeleton& skeleton);
+
 // The geometry of one character as a single triangle mesh rebuilt on the CPU every frame: a
 // tapered low-poly capsule per bone (joint to child joint, joint to End Site), a sphere for
 // the head, when highlighted a ring on the ground (y = 0) under the root, and when marked a
@@ -191,6 +195,7 @@ private:
     void headSphere(const Sampler& pose, Eigen::Vector3d& centre, Eigen::Vector3d& axis) const;
 
     int mJointCount = 0;
+    std::vector<bool> mHelper; // rigHelperJoints(): not drawn
     double mBodyHeight = 1.0;
     double mMaxRadius = 0.0;
     Eigen::Matrix3d mAxes = Eigen::Matrix3d::Identity();

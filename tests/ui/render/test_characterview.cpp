@@ -266,6 +266,34 @@ TEST(CharacterMesh, SampleStandsOnTheGroundAndFitsItsBounds)
     EXPECT_NEAR(mesh.forward().z(), 1.0, 1e-6);
 }
 
+TEST(CharacterMesh, RigHelpersAreNotDrawnAndNotInTheBounds)
+{
+    // MASS puts 16 "*_RIGMESH" helper joints off the body; the sample has none.
+    const Clip mass = test::loadOrFail(test::sharedMotion(QStringLiteral("mass_run.bvh"))).clip;
+    const std::vector<bool> helper = rigHelperJoints(mass.skeleton);
+    ASSERT_EQ(int(helper.size()), mass.skeleton.jointCount());
+    int helpers = 0;
+    for (int j = 0; j < mass.skeleton.jointCount(); ++j) {
+        EXPECT_EQ(helper[size_t(j)], mass.skeleton.joint(j).name.endsWith(QStringLiteral("_RIGMESH"))) << j;
+        helpers += helper[size_t(j)];
+    }
+    EXPECT_EQ(helpers, 16);
+    const Clip sample = test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
+    const std::vector<bool> none = rigHelperJoints(sample.skeleton);
+    EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
+
+    // The drawn box leaves the helpers out: every helper position of some frame is outside it.
+    const CharacterMesh mesh(mass.skeleton, QColor(200, 120, 60), false);
+    const Poses poses = computePoses(mass, true);
+    const Eigen::AlignedBox3d box = mesh.bounds(poses, Eigen::Vector3d::Zero());
+    int outside = 0;
+    for (int j = 0; j < mass.skeleton.jointCount(); ++j)
+        if (helper[size_t(j)])
+            outside += !box.contains(mesh.axes() * poses.position(0, j));
+    EXPECT_GT(outside, 0);
+    EXPECT_LT(box.sizes().y(), 1.6 * bodyHeight(mass.skeleton));
+}
+
 TEST(CharacterMesh, LoopsAndBlendsBetweenFrames)
 {
     const Sample& s = sample();

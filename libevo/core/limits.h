@@ -1,0 +1,18 @@
+#pragma once
+
+// Size limits, in one place, with the reason for each. Figures measured on the 2-core test
+// machine (tests/io/test_limits.cpp prints them; the README's reliability table lists them).
+
+#include <cstdint>
+
+namespace evo::limits {
+
+// The population view keeps world poses of every individual of a generation for the whole
+// clip: per frame and joint a position, a rotation and an end site (120 bytes), twice (as
+// animated and in place for the grid), so 25 individuals cost 6 kB per frame·joint. Above
+// this budget the view refuses the clip with a message to trim it: 200,000 frame·joints
+// (a 31-joint CMU skeleton up to 6,451 frames, 54 s at 120 fps) is about 1.2 GB of poses.
+// A 100,000-frame clip of that skeleton would need 18.6 GB.
+constexpr std::int64_t kPopulationFrameJoints = 200'000;
+
+} // namespace evo::limits
