@@ -34,7 +34,12 @@ public:
     const std::vector<double>& values() const { return mValues; }
     std::vector<double>& values() { return mValues; }
 
-    bool operator==(const Motion&) const = default;
+    // Same layout, frame time and values (however each was constructed).
+    bool operator==(const Motion& o) const
+    {
+        return mChannelCount == o.mChannelCount && frameCount() == o.frameCount() && mFrameTime == o.mFrameTime
+               && mValues == o.mValues;
+    }
 
 private:
     size_t index(int frame, int channel) const { return size_t(frame) * size_t(mChannelCount) + size_t(channel); }

@@ -37,20 +37,26 @@ target_compile_options(evo_fuzz PRIVATE -fsanitize=fuzzer-no-link,address,undefi
 set_source_files_properties("${PROJECT_SOURCE_DIR}/libevo/io/assimpscene.cpp" TARGET_DIRECTORY evo_fuzz
                             PROPERTIES COMPILE_OPTIONS "-O2;-fno-sanitize-coverage=trace-cmp")
 
-# evo_add_fuzz_test(NAME SECONDS MAX_LEN TIMEOUT [ARGS ...] [ENV VAR=value...] SEEDS dir...):
+# evo_add_fuzz_test(NAME SECONDS MAX_LEN TIMEOUT [FRESH] [ARGS ...] [ENV VAR=value...] SEEDS dir...):
 # the target NAME (NAME.cpp against evo_fuzz) and a ctest that runs it for SECONDS on a work
 # corpus in the build tree seeded from the SEEDS folders (read-only); one input taking more
-# than TIMEOUT seconds is a failure.
+# than TIMEOUT seconds is a failure. The work corpus grows from run to run unless FRESH: then
+# each run starts from the seeds again (libFuzzer first runs the whole corpus, however long
+# that takes, so a corpus of slow inputs would stretch every later run).
 function(evo_add_fuzz_test name seconds max_len timeout)
-  cmake_parse_arguments(ARG "" "" "ARGS;SEEDS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "FRESH" "" "ARGS;SEEDS;ENV" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE evo_fuzz)
   target_compile_options(${name} PRIVATE ${EVO_FUZZ_FLAGS})
   target_link_options(${name} PRIVATE ${EVO_FUZZ_FLAGS})
   set(work "${CMAKE_CURRENT_BINARY_DIR}/corpus_${name}")
   file(MAKE_DIRECTORY "${work}")
+  set(fresh)
+  if(ARG_FRESH)
+    set(fresh sh -c "rm -rf \"$0\" && mkdir -p \"$0\" && exec \"$@\"" "${work}")
+  endif()
   add_test(NAME ${name}
-    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 ${ARG_ENV}
+    COMMAND ${fresh} ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 ${ARG_ENV}
             $<TARGET_FILE:${name}> -max_total_time=${seconds} -max_len=${max_len} -rss_limit_mb=2048
             -timeout=${timeout} -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${ARG_ARGS}
             "${work}" ${ARG_SEEDS})
@@ -68,8 +74,10 @@ evo_add_fuzz_test(fuzz_project ${EVO_FUZZ_PROJECT_SECONDS} 262144 10
 # The Assimp import (FBX, glTF/GLB, Collada); the shared clips above 1 MiB are truncated.
 # One input may take 120 s: a clip near the importer's limits (1,000,000 frames) is sampled
 # for over a minute under the sanitizers (a 40,000-frame, 24-joint glTF: 23 s, see above).
-# Leaks inside Assimp itself are suppressed (assimp.lsan.supp says which).
-set(EVO_FUZZ_ASSIMP_SECONDS 45 CACHE STRING "Seconds fuzz_assimp runs in ctest")
-evo_add_fuzz_test(fuzz_assimp ${EVO_FUZZ_ASSIMP_SECONDS} 1048576 120
+# Such an input still running when the time is up lengthens the run (up to ~20 s seen), so
+# 35 s here keeps the three fuzz tests near 150 s. Leaks inside Assimp itself are suppressed
+# (assimp.lsan.supp says which).
+set(EVO_FUZZ_ASSIMP_SECONDS 35 CACHE STRING "Seconds fuzz_assimp runs in ctest")
+evo_add_fuzz_test(fuzz_assimp ${EVO_FUZZ_ASSIMP_SECONDS} 1048576 120 FRESH
   ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/assimp.lsan.supp:print_suppressions=0"
   SEEDS "${EVO_SHARED_MOTIONS}" "${CMAKE_CURRENT_SOURCE_DIR}/seeds-assimp" "${CMAKE_CURRENT_SOURCE_DIR}/regressions-assimp")

@@ -78,3 +78,15 @@ TEST(Clip, ValidateRejectsNonFiniteValuesAndBadFrameTimes)
     clip.motion.setFrameTime(0.0);
     EXPECT_EQ(clip.validate().error().message, QStringLiteral("the frame time 0 is not a positive number"));
 }
+
+TEST(Motion, EqualityIsAboutTheValuesNotTheConstructor)
+{
+    Motion zeros(3, 2, 0.5); // 2 frames of 3 zeros
+    const Motion taken(3, 0.5, std::vector<double>(6, 0.0));
+    EXPECT_EQ(zeros, taken);
+    zeros.setValue(1, 2, 1e-12);
+    EXPECT_NE(zeros, taken);
+    EXPECT_NE(Motion(3, 0.25, std::vector<double>(6, 0.0)), taken); // frame time counts
+    EXPECT_NE(Motion(2, 0.5, std::vector<double>(6, 0.0)), taken);  // so does the layout
+    EXPECT_NE(Motion(0, 4, 0.5), Motion(0, 5, 0.5));                 // and, without channels, the frame count
+}
