@@ -168,7 +168,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // The document is a child, destroyed after this window's own members: its undo stack says
+    // "clean changed" as it goes, which must not reach a half-destroyed window (found by UBSan).
+    mDocument->disconnect(this);
+}
 
 QString MainWindow::autosavePath()
 {

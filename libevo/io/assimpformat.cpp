@@ -11,6 +11,23 @@
 #include <QIODevice>
 #include <QRegularExpression>
 
+#include <stdexcept>
+#include <string>
+
+// Debian 12's Assimp 5.2.5 is built with its internal checks (ai_assert) on, and their handler
+// aborts the process: a malformed FBX can fail one deep in Assimp's converter (found by
+// fuzz_assimp: FBXConverter.cpp "out_idx != nullptr") and take the app down with the user's
+// work. Assimp calls this function through the PLT, so this definition in our program takes
+// its place: the failed check becomes an exception, which Assimp's importers catch (as they
+// catch their own DeadlyImportError, a std::runtime_error) and return as the error string (readMotionFile then reports it with the file name).
+namespace Assimp {
+void aiAssertViolation(const char* expression, const char* file, int line)
+{
+    throw std::runtime_error(std::string("Assimp's internal check failed: ") + expression + " (" + file + ":"
+                             + std::to_string(line) + ")");
+}
+} // namespace Assimp
+
 namespace evo {
 
 QStringList AssimpFormat::extensions() const

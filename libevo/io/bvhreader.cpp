@@ -242,9 +242,14 @@ private:
             return mIn.error(QStringLiteral("expected a joint name after ROOT or JOINT"));
         if (name.find_first_of("{}") != std::string_view::npos)
             return mIn.error(QStringLiteral("the joint name %1 contains a brace").arg(quoted(name)));
-        // Trimmed again as text: UTF-8 decoding drops a leading byte-order mark, and Unicode
-        // blanks (no-break spaces) are blanks too, so the name reads back as it was written.
-        joint.name = QString::fromUtf8(name.data(), qsizetype(name.size())).trimmed();
+        // Trimmed again as text: UTF-8 decoding drops one leading byte-order mark, so every
+        // leading one goes (with the blanks between them), and Unicode blanks (no-break
+        // spaces) are blanks too; the name then reads back as it was written.
+        joint.name = QString::fromUtf8(name.data(), qsizetype(name.size()));
+        qsizetype first = 0;
+        while (first < joint.name.size() && (joint.name[first] == QChar(0xFEFF) || joint.name[first].isSpace()))
+            ++first;
+        joint.name = joint.name.mid(first).trimmed();
         if (joint.name.isEmpty())
             return mIn.error(QStringLiteral("expected a joint name after ROOT or JOINT"));
         if (!braceOnLine) {

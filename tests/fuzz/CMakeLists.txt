@@ -11,13 +11,14 @@ target_compile_options(fuzz_bvh PRIVATE ${EVO_FUZZ_FLAGS})
 target_link_options(fuzz_bvh PRIVATE ${EVO_FUZZ_FLAGS})
 
 # ctest runs it for a bounded time on a corpus seeded from the shared clips (the work
-# corpus lives in the build tree and grows from run to run).
+# corpus lives in the build tree and grows from run to run; a fixed -seed makes a clean
+# checkout fuzz the same inputs every time, so CI is repeatable and a find reproducible).
 set(EVO_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs in ctest")
 set(corpus "${CMAKE_CURRENT_BINARY_DIR}/corpus_bvh")
 add_test(NAME fuzz_bvh
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1
           $<TARGET_FILE:fuzz_bvh> -max_total_time=${EVO_FUZZ_SECONDS} -max_len=8192 -rss_limit_mb=2048
-          -timeout=10 -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ "${corpus}"
+          -timeout=10 -print_final_stats=1 -seed=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ "${corpus}"
           "${EVO_SHARED_MOTIONS}" "${CMAKE_CURRENT_SOURCE_DIR}/seeds" "${CMAKE_CURRENT_SOURCE_DIR}/regressions")
 set_tests_properties(fuzz_bvh PROPERTIES LABELS fuzz TIMEOUT 600)
 file(MAKE_DIRECTORY "${corpus}")
@@ -58,7 +59,7 @@ function(evo_add_fuzz_test name seconds max_len timeout)
   add_test(NAME ${name}
     COMMAND ${fresh} ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 ${ARG_ENV}
             $<TARGET_FILE:${name}> -max_total_time=${seconds} -max_len=${max_len} -rss_limit_mb=2048
-            -timeout=${timeout} -print_final_stats=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${ARG_ARGS}
+            -timeout=${timeout} -print_final_stats=1 -seed=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${ARG_ARGS}
             "${work}" ${ARG_SEEDS})
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 600)
 endfunction()

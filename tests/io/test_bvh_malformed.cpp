@@ -180,3 +180,25 @@ TEST(BvhMalformed, FuzzFindingsStayFixed)
         EXPECT_EQ(again->clip.motion, result->clip.motion);
     }
 }
+
+TEST(BvhMalformed, ByteOrderMarksBeforeAJointNameAreDropped)
+{
+    // Found by fuzz_bvh: "ROOT\t<BOM><BOM> A" read as "<BOM> A" (UTF-8 decoding drops only one
+    // mark), was written so, and read back as "A". Every leading mark goes, and the blanks
+    // between them.
+    QFile file(QStringLiteral(EVO_FUZZ_REGRESSIONS "/name-with-two-byte-order-marks.bvh"));
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    auto result = readBvh(file.readAll(), QStringLiteral("name-with-two-byte-order-marks.bvh"));
+    ASSERT_TRUE(result.ok()) << qPrintable(result.error().toString());
+    ASSERT_EQ(result->clip.skeleton.jointCount(), 2);
+    EXPECT_EQ(result->clip.skeleton.joint(0).name, QStringLiteral("A"));
+    EXPECT_EQ(result->clip.skeleton.joint(1).name, QStringLiteral("B"));
+
+    const QByteArray inner = "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 1 Zrotation\n"
+                             " JOINT \xEF\xBB\xBF" "Spine\xEF\xBB\xBF" "Top\n {\n  OFFSET 0 1 0\n"
+                             "  CHANNELS 1 Zrotation\n  End Site\n  {\n   OFFSET 0 1 0\n  }\n }\n}\n"
+                             "MOTION\nFrames: 1\nFrame Time: 0.04\n1 2\n";
+    auto kept = readBvh(inner, QStringLiteral("inner.bvh"));
+    ASSERT_TRUE(kept.ok()) << qPrintable(kept.error().toString());
+    EXPECT_EQ(kept->clip.skeleton.joint(1).name, QString::fromUtf8("Spine\xEF\xBB\xBFTop")); // a mark inside stays
+}

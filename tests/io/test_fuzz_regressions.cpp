@@ -150,6 +150,20 @@ TEST(FuzzRegressions, GltfBufferNamingADeviceIsAnErrorNotAHang)
                                                       "GLTF: could not open referenced file \"/dev/zero\""));
 }
 
+TEST(FuzzRegressions, AnAssimpInternalCheckIsAnErrorNotAnAbort)
+{
+    // A mutated binary FBX fails an ai_assert deep in Assimp's FBX converter; Debian's Assimp
+    // aborts there, which took the whole program down. Our aiAssertViolation turns it into an
+    // import error.
+    const QByteArray bytes = contents(QStringLiteral(EVO_FUZZ_DIR "/regressions-assimp/fbx-converter-assert.fbx"));
+    ASSERT_TRUE(bytes.startsWith("Kaydara FBX Binary"));
+    auto result = importBytes(bytes, QStringLiteral("fbx-converter-assert.fbx"));
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(result.error().toString(), QStringLiteral("/nonexistent-fuzz-folder/fbx-converter-assert.fbx: cannot import: "
+                                                      "Assimp's internal check failed: out_idx != nullptr "
+                                                      "(./code/AssetLib/FBX/FBXConverter.cpp:1523)"));
+}
+
 TEST(FuzzRegressions, LoneSurrogatesInProjectStringsRoundTrip)
 {
     // JSON escapes can spell half a UTF-16 pair ("\ud800"), which UTF-8 cannot hold: the

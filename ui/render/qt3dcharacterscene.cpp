@@ -362,7 +362,14 @@ Qt3DCharacterScene::Qt3DCharacterScene(QWidget* parent)
 
 Qt3DCharacterScene::~Qt3DCharacterScene()
 {
-    // The container owns the window, which owns the Qt3D scene and any pending capture replies.
+    // The container owns the window, which owns any pending capture replies. Qt3DWindow gives
+    // its internal root (holding our scene) to its aspect engine, which deletes it, only once the
+    // window has been shown: a scene that was never shown would leak everything we built, so our
+    // part is taken back and deleted here, which is as right for a shown window.
+    if (mContainer) {
+        mWindow->setRootEntity(nullptr);
+        delete mRoot;
+    }
     delete mContainer.data();
 }
 
