@@ -27,6 +27,8 @@ set(EVO_SOURCES
   io/fbxwriter.cpp
   io/gltfformat.cpp
   io/gltfwriter.cpp
+  io/colladaformat.cpp
+  io/colladawriter.cpp
   io/jsonreport.cpp
   io/projectfile.cpp
   io/jsonreader.cpp

@@ -79,6 +79,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     mFormat->addItem(tr("FBX 7.4 binary — Maya, MotionBuilder, Blender, Unreal, Unity"), QStringLiteral("fbx"));
     mFormat->addItem(tr("glTF 2.0 binary (.glb) — game engines, the web"), QStringLiteral("glb"));
     mFormat->addItem(tr("glTF 2.0 (.gltf, one file)"), QStringLiteral("gltf"));
+    mFormat->addItem(tr("Collada 1.4 (.dae) — Blender, older tools"), QStringLiteral("dae"));
     mFormat->setCurrentIndex(std::max(0, mFormat->findData(settings.value(QStringLiteral("export/format"), QStringLiteral("bvh")))));
 
     mPattern = new QLineEdit(settings.value(QStringLiteral("export/pattern"), ExportRequest().pattern).toString(), this);

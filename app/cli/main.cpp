@@ -97,7 +97,8 @@ constexpr const char* kUsage =
     "Commands:\n"
     "  info FILE                    joints, frames, frame time, channels and End Sites as JSON\n"
     "  positions FILE               world joint positions per frame as JSON (file units)\n"
-    "  convert IN OUT               write IN (a motion file or a project's clip) as OUT (.bvh)\n"
+    "  convert IN OUT               write IN (a motion file or a project's clip) as OUT\n"
+    "                               (.bvh, .fbx, .glb, .gltf or .dae)\n"
     "  init CLIP --out P.motionevo  a project with a starter search space for CLIP\n"
     "  genes P.motionevo            the project's genes as JSON\n"
     "  phenotype P.motionevo [--genome v1,v2,...] --out FILE\n"
@@ -107,7 +108,7 @@ constexpr const char* kUsage =
     "                               --collision-tolerance, --skate-tolerance)\n"
     "  evolve P.motionevo --generations N --population P --select K --filters a,b --seed S --out DIR\n"
     "                               breed N generations with a scripted selection\n"
-    "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb]\n"
+    "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
     "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] --out DIR\n"
     "                               breed N variants around the library motions (or the\n"
     "                               current generation) into DIR with a manifest.json\n"
@@ -161,7 +162,7 @@ int main(int argc, char* argv[])
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("S"), QStringLiteral("1"));
     const QCommandLineOption count(QStringLiteral("count"), QStringLiteral("Variants to breed."), QStringLiteral("N"));
     const QCommandLineOption fromLibrary(QStringLiteral("from-library"), QStringLiteral("Breed from the library motions."));
-    const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("Output format: bvh, fbx or glb."),
+    const QCommandLineOption format(QStringLiteral("format"), QStringLiteral("Output format: bvh, fbx, glb or dae."),
                                     QStringLiteral("format"), QStringLiteral("bvh"));
     const QCommandLineOption shard(QStringLiteral("shard"), QStringLiteral("Write only shard i of n (1-based)."), QStringLiteral("i/n"));
     const QCommandLineOption timing(QStringLiteral("timing"), QStringLiteral("Per-variant start offset and speed ratio."),

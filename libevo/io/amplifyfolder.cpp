@@ -120,8 +120,8 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
                                       const AmplifyOutput& output, const BreedControl& control)
 {
     const QString format = output.format.toLower();
-    if (!QStringList{QStringLiteral("bvh"), QStringLiteral("fbx"), QStringLiteral("glb")}.contains(format))
-        return Error{QString(), 0, QStringLiteral("unknown format \"%1\"; expected bvh, fbx or glb").arg(output.format)};
+    if (!QStringList{QStringLiteral("bvh"), QStringLiteral("fbx"), QStringLiteral("glb"), QStringLiteral("dae")}.contains(format))
+        return Error{QString(), 0, QStringLiteral("unknown format \"%1\"; expected bvh, fbx, glb or dae").arg(output.format)};
     const MotionFormat* writer = formatForPath(QStringLiteral("variant.") + format);
     if (!writer || !writer->canWrite())
         return Error{QString(), 0, QStringLiteral("this build cannot write %1 files").arg(format)};

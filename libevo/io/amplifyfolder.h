@@ -14,7 +14,7 @@ namespace evo {
 // writes it (sharded or not, any thread count); existing files of the same names are replaced.
 struct AmplifyOutput {
     QString outDir;
-    QString format = QStringLiteral("bvh"); // "bvh", "fbx" or "glb" (case-insensitive)
+    QString format = QStringLiteral("bvh"); // "bvh", "fbx", "glb" or "dae" (case-insensitive)
     QString projectName;                    // the manifest's "project", e.g. "walk.motionevo"
 };
 

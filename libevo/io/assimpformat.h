@@ -17,7 +17,8 @@ namespace evo {
 // - keys are resampled at the file's frame rate (FBX: its time mode; otherwise inferred from
 //   the key spacing) and rotations turned into Zrotation Xrotation Yrotation channels with
 //   continuity; the root, and any joint whose translation is animated, gets position
-//   channels; uniform node scales are baked into the offsets.
+//   channels; uniform node scales are baked into the offsets;
+// - the take is named after the animation (Collada: Assimp's doubled "X_X" read back as "X").
 class AssimpFormat final : public MotionFormat {
 public:
     QString name() const override { return QStringLiteral("Assimp"); }

@@ -206,10 +206,23 @@ private:
     QSet<const aiNode*> mBones;
 };
 
+// An animation's name as the file gives it. Assimp 5.2.5's Collada importer prefixes the name
+// of a top-level <animation name="X"> that holds channels with X again ("X_X"); that is undone.
+QString animationName(const aiAnimation& animation, const QString& fileName)
+{
+    const QString name = QString::fromUtf8(animation.mName.C_Str());
+    if (!fileName.endsWith(QLatin1String(".dae"), Qt::CaseInsensitive) || name.size() < 3 || name.size() % 2 == 0)
+        return name;
+    const qsizetype half = name.size() / 2;
+    if (name.at(half) == QLatin1Char('_') && QStringView(name).left(half) == QStringView(name).mid(half + 1))
+        return name.left(half);
+    return name;
+}
+
 Result<const aiAnimation*> pickAnimation(const aiScene& scene, const ReadOptions& options, QStringList& takes)
 {
     for (unsigned a = 0; a < scene.mNumAnimations; ++a) {
-        QString name = QString::fromUtf8(scene.mAnimations[a]->mName.C_Str());
+        const QString name = animationName(*scene.mAnimations[a], options.fileName);
         takes << (name.isEmpty() ? QStringLiteral("take %1").arg(a) : name);
     }
     if (scene.mNumAnimations == 0)
@@ -507,7 +520,7 @@ Result<LoadedClip> clipFromScene(const aiScene& scene, const ReadOptions& option
         }
     }
 
-    result.clip.name = animation && animation->mName.length > 0 ? QString::fromUtf8(animation->mName.C_Str())
+    result.clip.name = animation && animation->mName.length > 0 ? animationName(*animation, file)
                                                                  : QFileInfo(file).completeBaseName();
     result.clip.skeleton = std::move(skeleton);
     result.clip.motion = std::move(motion);

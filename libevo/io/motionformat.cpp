@@ -3,6 +3,7 @@
 #include "libevo/io/assimpformat.h"
 #include "libevo/io/atomicsave.h"
 #include "libevo/io/bvhformat.h"
+#include "libevo/io/colladaformat.h"
 #include "libevo/io/fbxformat.h"
 #include "libevo/io/gltfformat.h"
 
@@ -21,8 +22,9 @@ const std::vector<const MotionFormat*>& motionFormats()
     static const BvhFormat bvh;
     static const GltfFormat gltf; // before Assimp: it claims .gltf/.glb first, so they can be written
     static const FbxFormat fbx; // before Assimp: it claims .fbx first, so FBX can be written
+    static const ColladaFormat collada; // before Assimp: it claims .dae first, so Collada can be written
     static const AssimpFormat assimp;
-    static const std::vector<const MotionFormat*> all{&bvh, &gltf, &fbx, &assimp};
+    static const std::vector<const MotionFormat*> all{&bvh, &gltf, &fbx, &collada, &assimp};
     return all;
 }
 
@@ -43,7 +45,7 @@ QString knownExtensions(bool writable = false)
     for (const MotionFormat* format : motionFormats())
         if (!writable || format->canWrite())
             all += format->extensions();
-    all.removeDuplicates(); // glTF and FBX are read by the Assimp format too
+    all.removeDuplicates(); // glTF, FBX and Collada are read by the Assimp format too
     return all.join(QStringLiteral(", "));
 }
 } // namespace

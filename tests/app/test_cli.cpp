@@ -93,7 +93,7 @@ TEST(Cli, PositionsAreTheWorldPositionsOfEveryFrame)
     }
 }
 
-TEST(Cli, ConvertWritesABvhThatReadsBackToTheSamePositions)
+TEST(Cli, ConvertWritesBvhAndColladaThatReadBackToTheSamePositions)
 {
     QTemporaryDir dir;
     const QString in = test::sharedMotion(QStringLiteral("cmu_07_01_walk_blender.fbx"));
@@ -105,6 +105,14 @@ TEST(Cli, ConvertWritesABvhThatReadsBackToTheSamePositions)
     EXPECT_EQ(converted.skeleton.jointCount(), 31);
     EXPECT_EQ(converted.motion.frameCount(), 317);
     EXPECT_LE(test::maxPositionDifference(original, converted), 1e-6 * original.skeleton.restSize());
+
+    // Collada (through Assimp's exporter): single-precision values, the same joints and frames.
+    const QString dae = dir.filePath(QStringLiteral("walk.dae"));
+    ASSERT_EQ(cli({QStringLiteral("convert"), in, dae}).exitCode, 0);
+    const Clip fromDae = test::loadOrFail(dae).clip;
+    EXPECT_EQ(fromDae.skeleton.jointCount(), 31);
+    EXPECT_EQ(fromDae.motion.frameCount(), 317);
+    EXPECT_LE(test::maxPositionDifference(original, fromDae), 1e-5 * original.skeleton.restSize());
 }
 
 TEST(Cli, ErrorsGoToStderrWithANonZeroExitCode)
@@ -124,12 +132,12 @@ TEST(Cli, ErrorsGoToStderrWithANonZeroExitCode)
     EXPECT_EQ(unknown.exitCode, 2);
     EXPECT_TRUE(unknown.err.startsWith("motionevo-cli: unknown command\n"));
 
-    // Collada is read (through Assimp) but not written.
+    // An extension no format writes.
     const CliRun convertBad = cli({QStringLiteral("convert"), test::sharedMotion(QStringLiteral("mass_run.bvh")),
-                                dir.filePath(QStringLiteral("out.dae"))});
+                                dir.filePath(QStringLiteral("out.obj"))});
     EXPECT_EQ(convertBad.exitCode, 1);
-    EXPECT_TRUE(convertBad.err.contains("cannot write \"dae\" files; writable: bvh, gltf, glb, fbx")) << convertBad.err.constData();
-    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("out.dae"))));
+    EXPECT_TRUE(convertBad.err.contains("cannot write \"obj\" files; writable: bvh, gltf, glb, fbx, dae")) << convertBad.err.constData();
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("out.obj"))));
 }
 
 TEST(Cli, InitGenesPhenotypeAndConvertAProject)
@@ -412,7 +420,7 @@ TEST(Cli, AmplifyRefusesBadArgumentsWithClearMessages)
     EXPECT_EQ(filter.err, "motionevo-cli: unknown filter \"beauty\"; expected balance, collision, skate or dispersion\n");
     const CliRun format = amplify(base + QStringList{QStringLiteral("--format"), QStringLiteral("obj")});
     EXPECT_EQ(format.exitCode, 1);
-    EXPECT_EQ(format.err, "motionevo-cli: unknown format \"obj\"; expected bvh, fbx or glb\n");
+    EXPECT_EQ(format.err, "motionevo-cli: unknown format \"obj\"; expected bvh, fbx, glb or dae\n");
     const CliRun timing = amplify(base + QStringList{QStringLiteral("--timing"), QStringLiteral("offset=lots")});
     EXPECT_EQ(timing.exitCode, 2);
     EXPECT_EQ(timing.err,

@@ -413,7 +413,7 @@ TEST(Amplify, RefusesBadOptionsWithClearMessages)
     EXPECT_EQ(message(shard), QStringLiteral("the shard count must be at least 1, not 0"));
     EXPECT_EQ(message(options(10, 1, {QStringLiteral("balance"), QStringLiteral("beauty")})),
               QStringLiteral("unknown filter \"beauty\"; expected balance, collision, skate or dispersion"));
-    EXPECT_EQ(message(options(10, 1), QStringLiteral("obj")), QStringLiteral("unknown format \"obj\"; expected bvh, fbx or glb"));
+    EXPECT_EQ(message(options(10, 1), QStringLiteral("obj")), QStringLiteral("unknown format \"obj\"; expected bvh, fbx, glb or dae"));
     EXPECT_EQ(message(options(0, 1)), QStringLiteral("the count must be 1 to 10000000, not 0"));
     AmplifyOptions timing = options(10, 1);
     timing.timing.maxOffset = 1.5;
