@@ -19,7 +19,8 @@
 // fuzz_assimp: FBXConverter.cpp "out_idx != nullptr") and take the app down with the user's
 // work. Assimp calls this function through the PLT, so this definition in our program takes
 // its place: the failed check becomes an exception, which Assimp's importers catch (as they
-// catch their own DeadlyImportError, a std::runtime_error) and return as the error string (readMotionFile then reports it with the file name).
+// catch their own DeadlyImportError, a std::runtime_error) and return as the error string,
+// which readMotionFile reports with the file name.
 namespace Assimp {
 void aiAssertViolation(const char* expression, const char* file, int line)
 {

@@ -15,7 +15,8 @@ namespace evo {
 //   root's: none) and one leaf node "<joint>_end" per End Site, children of their parent joint,
 //   under the scene root; rest offsets shorter than 1e-4 of the skeleton's size
 //   (Skeleton::restSize()) are written as zero (Blender would drop bones otherwise; joints are
-//   keyed with their exact translation, so only such End Sites move, by less than that); plus a node "<clip>_anchor" holding a one-triangle mesh at the root's rest position,
+//   keyed with their exact translation, so only such End Sites move, by less than that);
+//   plus a node "<clip>_anchor" holding a one-triangle mesh at the root's rest position,
 //   skinned to every joint and End Site (inverse bind matrices of that rest pose), weighted
 //   fully to the root. The skin is what makes Assimp write the joints as type="JOINT" with a
 //   skin controller, from which Blender builds an armature; Assimp's importer keeps only the
