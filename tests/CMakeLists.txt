@@ -77,18 +77,18 @@ evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_editor ui/test_editor.cpp)
 target_link_libraries(test_editor PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_editor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;qt3d" ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+gtest_discover_tests(test_editor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
 # The 3D character view. Its own main() (a QApplication), so no gtest_main; Qt3D needs X (xcb).
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_render ui/render/test_characterview.cpp)
 target_link_libraries(test_render PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;qt3d" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # The designer's loop in the population view, under X (the grid draws).
 add_executable(test_population ui/test_population.cpp)
 target_link_libraries(test_population PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_population DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;qt3d" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+gtest_discover_tests(test_population DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # The 2D pose sketches (QPainter on a QImage): offscreen, its own main() (a QGuiApplication).
 add_executable(test_posesketch ui/render/test_posesketch.cpp)
@@ -114,7 +114,7 @@ add_executable(test_recovery ui/test_recovery.cpp)
 target_link_libraries(test_recovery PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 target_compile_definitions(test_recovery PRIVATE EVO_APP_PATH="$<TARGET_FILE:motionevo>")
 add_dependencies(test_recovery motionevo)
-gtest_discover_tests(test_recovery DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;faults;qt3d" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+gtest_discover_tests(test_recovery DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # Limits: big generated inputs read, deformed and posed in a child process that reports its
 # peak memory.
@@ -126,4 +126,4 @@ add_dependencies(test_limits evo_loadhelper)
 # The population view's size guard, under X (the view draws).
 add_executable(test_largeclip ui/test_largeclip.cpp)
 target_link_libraries(test_largeclip PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_largeclip DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;limits;qt3d" ENVIRONMENT QT_QPA_PLATFORM=xcb)
+gtest_discover_tests(test_largeclip DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
