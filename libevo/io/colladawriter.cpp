@@ -19,6 +19,8 @@
 
 #include "libevo/io/colladawriter.h"
 
+#include "libevo/io/floatrange.h"
+
 #include "libevo/motion/forwardkinematics.h"
 
 #include <assimp/Exporter.hpp>
@@ -33,7 +35,6 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -84,10 +85,9 @@ QString asciiName(const QString& name)
 // fit Assimp's 32-bit floats (it would be written as "inf"); empty when all fit.
 QString tooLargeForFloat(const Clip& clip)
 {
-    const double limit = double(std::numeric_limits<float>::max());
     const Skeleton& skeleton = clip.skeleton;
     for (const Joint& joint : skeleton.joints()) {
-        if (joint.offset.cwiseAbs().maxCoeff() >= limit || (joint.endSite && joint.endSite->cwiseAbs().maxCoeff() >= limit))
+        if (!fitsFloat(joint.offset) || (joint.endSite && !fitsFloat(*joint.endSite)))
             return QStringLiteral("joint \"%1\": its offset").arg(joint.name);
     }
     for (int f = 0; f < clip.motion.frameCount(); ++f) {
@@ -95,7 +95,7 @@ QString tooLargeForFloat(const Clip& clip)
         for (int j = 0; j < skeleton.jointCount(); ++j) {
             const Joint& joint = skeleton.joint(j);
             for (size_t c = 0; c < joint.channels.size(); ++c)
-                if (isPosition(joint.channels[c]) && std::abs(frame[size_t(skeleton.firstChannel(j)) + c]) >= limit)
+                if (isPosition(joint.channels[c]) && !fitsFloat(frame[size_t(skeleton.firstChannel(j)) + c]))
                     return QStringLiteral("joint \"%1\", frame %2: its position").arg(joint.name).arg(f);
         }
     }

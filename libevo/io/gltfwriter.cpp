@@ -24,6 +24,8 @@
 
 #include "libevo/io/gltfwriter.h"
 
+#include "libevo/io/floatrange.h"
+
 #include "libevo/motion/forwardkinematics.h"
 
 #include <Eigen/Geometry>
@@ -35,7 +37,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace evo {
 
@@ -95,11 +96,6 @@ private:
     QJsonArray mViews;
     QJsonArray mAccessors;
 };
-
-bool fitsFloat(const Eigen::Vector3d& v)
-{
-    return v.cwiseAbs().maxCoeff() < double(std::numeric_limits<float>::max());
-}
 
 QJsonArray jsonVector(const Eigen::Vector3d& v)
 {

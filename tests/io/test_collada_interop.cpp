@@ -12,7 +12,6 @@
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 
-#include <QFileInfo>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
@@ -50,10 +49,7 @@ protected:
     void SetUp() override
     {
         const Input& input = GetParam();
-        const QString source = QFileInfo(QString::fromUtf8(input.path)).isAbsolute()
-                                   ? QString::fromUtf8(input.path)
-                                   : test::sharedMotion(QString::fromUtf8(input.path));
-        mClip = test::loadOrFail(source, QString::fromUtf8(input.take)).clip;
+        mClip = test::loadOrFail(test::motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;
         ASSERT_GT(mClip.skeleton.jointCount(), 0);
         mPath = mDir.filePath(QString::fromUtf8(input.label) + QStringLiteral(".dae"));
         const Status written = writeMotionFile(mPath, mClip);
@@ -109,27 +105,17 @@ TEST_P(ColladaInterop, BlenderSeesTheSameBonesAndPoses)
     const Poses poses = computePoses(mClip, true);
     ASSERT_EQ(int(armature.positions.size()), poses.frameCount) << "Blender's action spans another number of frames";
 
-    // Every bone is a joint or an End Site ("<joint>_end"), and every joint and End Site a bone.
     const Skeleton& s = mClip.skeleton;
+    // Every bone is a joint or an End Site ("<joint>_end"), and every joint and End Site a bone.
+    auto targets = test::matchBones(armature, s);
+    ASSERT_TRUE(targets.ok()) << targets.error().toString().toStdString();
     int joints = 0, endSites = 0;
     double worst = 0.0;
-    for (int b = 0; b < armature.bones.size(); ++b) {
-        const QString& bone = armature.bones[b];
-        int joint = s.findJoint(bone);
-        bool isEnd = false;
-        if (joint < 0 && bone.endsWith(QLatin1String("_end"))) {
-            joint = s.findJoint(QStringView(bone).chopped(4));
-            isEnd = joint >= 0 && s.joint(joint).endSite.has_value();
-            if (!isEnd)
-                joint = -1;
-        }
-        ASSERT_GE(joint, 0) << "Blender bone " << bone.toStdString() << " is neither a joint nor an End Site";
-        (isEnd ? endSites : joints) += 1;
-        for (int f = 0; f < poses.frameCount; ++f) {
-            const size_t i = size_t(f) * size_t(poses.jointCount) + size_t(joint);
-            const Eigen::Vector3d& ours = isEnd ? poses.endSites[i] : poses.positions[i];
-            worst = std::max(worst, (armature.positions[size_t(f)][size_t(b)] - ours).norm());
-        }
+    for (size_t b = 0; b < targets->size(); ++b) {
+        const test::BoneTarget target = targets.value()[b];
+        (target.endSite ? endSites : joints) += 1;
+        for (int f = 0; f < poses.frameCount; ++f)
+            worst = std::max(worst, (armature.positions[size_t(f)][b] - test::targetPosition(poses, target, f)).norm());
     }
     EXPECT_EQ(joints, s.jointCount());
     EXPECT_EQ(endSites, s.endSiteCount());

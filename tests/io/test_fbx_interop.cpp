@@ -13,7 +13,6 @@
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 
-#include <QFileInfo>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
@@ -57,9 +56,7 @@ TEST_P(FbxInterop, BlenderSeesTheSameJointPositions)
     if (!test::haveBlender())
         GTEST_SKIP() << "Blender is not installed (tests/run installs it)";
     const Input& input = GetParam();
-    const QString source = QFileInfo(QString::fromUtf8(input.path)).isAbsolute() ? QString::fromUtf8(input.path)
-                                                                                  : test::sharedMotion(QString::fromUtf8(input.path));
-    const Clip clip = test::loadOrFail(source, QString::fromUtf8(input.take)).clip;
+    const Clip clip = test::loadOrFail(test::motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;
     ASSERT_GT(clip.skeleton.jointCount(), 0);
     QTemporaryDir dir;
     const QString path = dir.filePath(QString::fromUtf8(input.label) + QStringLiteral(".fbx"));
@@ -77,24 +74,13 @@ TEST_P(FbxInterop, BlenderSeesTheSameJointPositions)
     // Blender's bones by name: joints, and "<joint>_end" for End Sites.
     const Skeleton& s = clip.skeleton;
     const Poses poses = computePoses(clip, true);
-    std::vector<std::pair<int, bool>> target; // per Blender bone: joint, is End Site
-    for (const QString& bone : armature.bones) {
-        int joint = s.findJoint(bone);
-        bool end = false;
-        if (joint < 0 && bone.endsWith(QStringLiteral("_end"))) {
-            joint = s.findJoint(bone.chopped(4));
-            end = joint >= 0 && s.joint(joint).endSite.has_value();
-            ASSERT_TRUE(end) << "Blender bone " << bone.toStdString() << " is not a joint or End Site";
-        }
-        ASSERT_GE(joint, 0) << "Blender bone " << bone.toStdString() << " is not a joint";
-        target.emplace_back(joint, end);
-    }
+    auto matched = test::matchBones(armature, s);
+    ASSERT_TRUE(matched.ok()) << matched.error().toString().toStdString();
+    const std::vector<test::BoneTarget>& target = matched.value();
     EXPECT_EQ(armature.bones.size(), s.jointCount() + s.endSiteCount()) << "Blender dropped or added bones";
 
     auto ours = [&](int frame, size_t bone) -> const Eigen::Vector3d& {
-        const auto [joint, end] = target[bone];
-        const size_t i = size_t(frame) * size_t(poses.jointCount) + size_t(joint);
-        return end ? poses.endSites[i] : poses.positions[i];
+        return test::targetPosition(poses, target[bone], frame);
     };
     // The one uniform scale, by least squares over every bone and frame.
     double dot = 0.0, norm = 0.0;

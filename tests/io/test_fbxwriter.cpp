@@ -54,9 +54,7 @@ void PrintTo(const Input& input, std::ostream* os) { *os << input.label; }
 
 Clip load(const Input& input)
 {
-    const QString path = QFileInfo(QString::fromUtf8(input.path)).isAbsolute() ? QString::fromUtf8(input.path)
-                                                                                : test::sharedMotion(QString::fromUtf8(input.path));
-    return test::loadOrFail(path, QString::fromUtf8(input.take)).clip;
+    return test::loadOrFail(test::motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;
 }
 
 // The sample walk with channel layouts BVH allows and the shared files do not have: a single

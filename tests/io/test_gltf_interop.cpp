@@ -8,7 +8,6 @@
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 
-#include <QFileInfo>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 
@@ -52,9 +51,7 @@ TEST_P(GltfInterop, BlenderSeesTheSameBonesAndPoses)
         GTEST_SKIP() << "Blender is not installed (tests/run installs it)";
     const Case& c = GetParam();
     const QString input = QString::fromLatin1(c.path);
-    const Clip clip = test::loadOrFail(QFileInfo(input).isAbsolute() ? input : test::sharedMotion(input),
-                                       QString::fromLatin1(c.take))
-                          .clip;
+    const Clip clip = test::loadOrFail(test::motionPath(input), QString::fromLatin1(c.take)).clip;
     ASSERT_GT(clip.skeleton.jointCount(), 0);
     QTemporaryDir dir;
     const QString path = dir.filePath(QString::fromLatin1(c.label) + QLatin1String(c.binary ? ".glb" : ".gltf"));
@@ -68,27 +65,17 @@ TEST_P(GltfInterop, BlenderSeesTheSameBonesAndPoses)
     const Poses poses = computePoses(clip, true);
     ASSERT_EQ(int(armature.positions.size()), poses.frameCount);
 
-    // Every bone is a joint or an End Site ("<joint>_end"), and every joint and End Site a bone.
     const double tolerance = 1e-3 * bodyHeight(clip.skeleton);
+    // Every bone is a joint or an End Site ("<joint>_end"), and every joint and End Site a bone.
+    auto targets = test::matchBones(armature, clip.skeleton);
+    ASSERT_TRUE(targets.ok()) << targets.error().toString().toStdString();
     int joints = 0, endSites = 0;
     double worst = 0.0;
-    for (int b = 0; b < armature.bones.size(); ++b) {
-        const QString& bone = armature.bones[b];
-        int joint = clip.skeleton.findJoint(bone);
-        bool isEnd = false;
-        if (joint < 0 && bone.endsWith(QLatin1String("_end"))) {
-            joint = clip.skeleton.findJoint(QStringView(bone).chopped(4));
-            isEnd = joint >= 0 && clip.skeleton.joint(joint).endSite.has_value();
-            if (!isEnd)
-                joint = -1;
-        }
-        ASSERT_GE(joint, 0) << "Blender bone " << bone.toStdString() << " is neither a joint nor an End Site";
-        (isEnd ? endSites : joints) += 1;
-        for (int f = 0; f < poses.frameCount; ++f) {
-            const size_t i = size_t(f) * size_t(poses.jointCount) + size_t(joint);
-            const Eigen::Vector3d& ours = isEnd ? poses.endSites[i] : poses.positions[i];
-            worst = std::max(worst, (armature.positions[size_t(f)][size_t(b)] - ours).norm());
-        }
+    for (size_t b = 0; b < targets->size(); ++b) {
+        const test::BoneTarget target = targets.value()[b];
+        (target.endSite ? endSites : joints) += 1;
+        for (int f = 0; f < poses.frameCount; ++f)
+            worst = std::max(worst, (armature.positions[size_t(f)][b] - test::targetPosition(poses, target, f)).norm());
     }
     EXPECT_EQ(joints, clip.skeleton.jointCount());
     EXPECT_EQ(endSites, clip.skeleton.endSiteCount());

@@ -8,7 +8,6 @@
 #include "tests/support/testdata.h"
 
 #include <QBuffer>
-#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -39,9 +38,7 @@ const Input kInputs[] = {
 
 Clip load(const Input& input)
 {
-    const QString path = QString::fromLatin1(input.path);
-    return test::loadOrFail(QFileInfo(path).isAbsolute() ? path : test::sharedMotion(path), QString::fromLatin1(input.take))
-        .clip;
+    return test::loadOrFail(test::motionPath(QString::fromLatin1(input.path)), QString::fromLatin1(input.take)).clip;
 }
 
 // A joint that turns about Y by 25° a frame, two full turns: a quaternion taken from each

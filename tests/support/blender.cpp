@@ -74,4 +74,27 @@ Result<BlenderScene> blenderRead(const QString& path, double fps)
     return scene;
 }
 
+Result<std::vector<BoneTarget>> matchBones(const BlenderArmature& armature, const Skeleton& skeleton)
+{
+    std::vector<BoneTarget> targets;
+    for (const QString& bone : armature.bones) {
+        BoneTarget t{skeleton.findJoint(bone), false};
+        if (t.joint < 0 && bone.endsWith(QLatin1String("_end"))) {
+            const int joint = skeleton.findJoint(QStringView(bone).chopped(4));
+            if (joint >= 0 && skeleton.joint(joint).endSite)
+                t = {joint, true};
+        }
+        if (t.joint < 0)
+            return Error{QString(), 0, QStringLiteral("Blender bone \"%1\" is neither a joint nor an End Site").arg(bone)};
+        targets.push_back(t);
+    }
+    return targets;
+}
+
+const Eigen::Vector3d& targetPosition(const Poses& poses, BoneTarget target, int frame)
+{
+    const size_t i = size_t(frame) * size_t(poses.jointCount) + size_t(target.joint);
+    return target.endSite ? poses.endSites[i] : poses.positions[i];
+}
+
 } // namespace evo::test

@@ -5,6 +5,8 @@
 // carry the ctest label `interop`; tests/run installs Blender.
 
 #include "libevo/core/error.h"
+#include "libevo/motion/forwardkinematics.h"
+#include "libevo/motion/skeleton.h"
 
 #include <Eigen/Core>
 #include <QString>
@@ -30,5 +32,17 @@ bool haveBlender();
 // Imports `path` into a headless Blender whose scene runs at `fps` and dumps it. Errors carry
 // Blender's own output (its importers report there).
 Result<BlenderScene> blenderRead(const QString& path, double fps);
+
+// What a Blender bone stands for in our skeleton: a joint, or the End Site of one (the bones
+// our writers name "<joint>_end").
+struct BoneTarget {
+    int joint = -1;
+    bool endSite = false;
+};
+// Each of the armature's bones as a joint or End Site of `skeleton`, in the armature's order;
+// an error naming the first bone that is neither.
+Result<std::vector<BoneTarget>> matchBones(const BlenderArmature& armature, const Skeleton& skeleton);
+// Our world position of a bone's target at `frame` (poses computed with End Sites).
+const Eigen::Vector3d& targetPosition(const Poses& poses, BoneTarget target, int frame);
 
 } // namespace evo::test

@@ -3,6 +3,7 @@
 #include "libevo/motion/forwardkinematics.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,11 @@ namespace evo::test {
 QString sharedMotion(const QString& name)
 {
     return QDir(QStringLiteral(EVO_SHARED_MOTIONS)).filePath(name);
+}
+
+QString motionPath(const QString& path)
+{
+    return QFileInfo(path).isAbsolute() ? path : sharedMotion(path);
 }
 
 QStringList sharedMotions(const QStringList& extensions)

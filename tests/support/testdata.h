@@ -17,6 +17,8 @@ namespace evo::test {
 
 // Path of a file in ../shared/motions.
 QString sharedMotion(const QString& name);
+// `path` itself when it is absolute, else the shared motion of that name.
+QString motionPath(const QString& path);
 // Every shared file with one of these extensions (e.g. {"bvh"}), sorted by name.
 QStringList sharedMotions(const QStringList& extensions);
 
