@@ -23,6 +23,7 @@ set(EVO_SOURCES
   io/assimpformat.cpp
   io/assimpscene.cpp
   io/assimpiosystem.cpp
+  io/importhelper.cpp
   io/fbxformat.cpp
   io/fbxwriter.cpp
   io/gltfformat.cpp

@@ -58,6 +58,7 @@ evo_add_test(test_package SOURCES packaging/test_package.cpp LIBS Qt6::Core Qt6:
 target_compile_definitions(test_package PRIVATE EVO_BUILD_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(test_package motionevo motionevo-cli)
 evo_add_test(test_cli SOURCES app/test_cli.cpp LIBS Qt6::Core Qt6::Gui LABELS cli)
+target_compile_definitions(test_cli PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 add_dependencies(test_cli motionevo-cli)
 
 add_subdirectory(bench)
@@ -67,6 +68,10 @@ endif()
 # The project and Assimp fuzzers' regression inputs and seeds, read by the plain build.
 evo_add_test(test_fuzz_regressions SOURCES io/test_fuzz_regressions.cpp)
 target_compile_definitions(test_fuzz_regressions PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+# Assimp in its own process (motionevo-import), on real clips and on inputs that crash it.
+evo_add_test(test_importhelper SOURCES io/test_importhelper.cpp)
+target_compile_definitions(test_importhelper PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+add_dependencies(test_importhelper motionevo-import)
 
 evo_add_test(test_collision SOURCES filters/test_selfcollision.cpp filters/test_obb.cpp)
 evo_add_test(test_balance SOURCES filters/test_balance.cpp filters/test_convexhull.cpp motion/test_massmodel.cpp)
@@ -77,6 +82,7 @@ evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp)
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_editor ui/test_editor.cpp)
 target_link_libraries(test_editor PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+target_compile_definitions(test_editor PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 gtest_discover_tests(test_editor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
 # The 3D character view. Its own main() (a QApplication), so no gtest_main; Qt3D needs X (xcb).

@@ -2,6 +2,7 @@
 
 #include "libevo/io/assimpiosystem.h"
 #include "libevo/io/assimpscene.h"
+#include "libevo/io/importhelper.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
@@ -57,12 +58,12 @@ std::optional<int> fbxVersion(const QByteArray& head)
     return std::nullopt;
 }
 
-Result<LoadedClip> AssimpFormat::read(QIODevice& device, const ReadOptions& options) const
+namespace {
+
+// Refuses what Assimp must not see (FBX older than 7.1), then parses the bytes with the
+// import settings below. On success the scene belongs to `importer`.
+Result<const aiScene*> parse(Assimp::Importer& importer, QByteArray bytes, const QString& file)
 {
-    const QString& file = options.fileName;
-    if (!device.isReadable())
-        return Error{file, 0, QStringLiteral("cannot read: %1").arg(device.errorString())};
-    QByteArray bytes = device.readAll();
     if (bytes.isEmpty())
         return Error{file, 0, QStringLiteral("the file is empty")};
     const QString suffix = QFileInfo(file).suffix().toLower();
@@ -82,7 +83,6 @@ Result<LoadedClip> AssimpFormat::read(QIODevice& device, const ReadOptions& opti
 
     auto* io = new AssimpIoSystem(std::move(bytes), file.isEmpty() ? QStringLiteral("input.%1").arg(suffix) : file);
     const std::string mainName = io->mainName();
-    Assimp::Importer importer;
     importer.SetIOHandler(io); // the importer owns it from here
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_READ_ANIMATIONS, true);
@@ -95,7 +95,47 @@ Result<LoadedClip> AssimpFormat::read(QIODevice& device, const ReadOptions& opti
             reason = QStringLiteral("the file is not a readable %1 file").arg(suffix.toUpper());
         return Error{file, 0, QStringLiteral("cannot import: %1").arg(reason)};
     }
-    return clipFromScene(*scene, options);
+    return scene;
+}
+
+} // namespace
+
+Result<LoadedClip> readWithAssimp(QByteArray bytes, const ReadOptions& options)
+{
+    Assimp::Importer importer;
+    auto scene = parse(importer, std::move(bytes), options.fileName);
+    if (!scene)
+        return scene.error();
+    return clipFromScene(*scene.value(), options);
+}
+
+Status parseWithAssimp(QByteArray bytes, const QString& fileName)
+{
+    Assimp::Importer importer;
+    auto scene = parse(importer, std::move(bytes), fileName);
+    if (!scene)
+        return scene.error();
+    return Ok{};
+}
+
+Result<LoadedClip> AssimpFormat::read(QIODevice& device, const ReadOptions& options) const
+{
+    const QString& file = options.fileName;
+    if (!device.isReadable())
+        return Error{file, 0, QStringLiteral("cannot read: %1").arg(device.errorString())};
+    QByteArray bytes = device.readAll();
+    if (bytes.isEmpty())
+        return Error{file, 0, QStringLiteral("the file is empty")};
+    const QString helper = importHelperPath();
+    if (helper.isEmpty()) {
+        auto loaded = readWithAssimp(std::move(bytes), options);
+        if (loaded)
+            loaded->warnings << QStringLiteral("imported inside MotionEvo itself: the import helper (%1) was not found, "
+                                               "so a fault in Assimp would have closed the program")
+                                    .arg(QString::fromLatin1(kImportHelperName));
+        return loaded;
+    }
+    return importInHelper(helper, bytes, options);
 }
 
 } // namespace evo

@@ -115,6 +115,19 @@ TEST(Cli, ConvertWritesBvhAndColladaThatReadBackToTheSamePositions)
     EXPECT_LE(test::maxPositionDifference(original, fromDae), 1e-5 * original.skeleton.restSize());
 }
 
+TEST(Cli, AFileThatCrashesAssimpIsAnErrorNotACrash)
+{
+    // In the same process, Assimp's null dereference on this GLB ended motionevo-cli with a
+    // segmentation fault (exit 139); the import helper takes the crash.
+    const QString glb = QStringLiteral(EVO_FUZZ_DIR "/regressions-assimp/gltf-null-dereference-in-assimp.glb");
+    const CliRun r = cli({QStringLiteral("info"), glb});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.out.isEmpty());
+    EXPECT_EQ(r.err, "motionevo-cli: " + glb.toUtf8() + ": cannot import: the importer (Assimp) crashed on this file "
+                     "(Segmentation fault); the file is damaged or uses something Assimp cannot read. MotionEvo "
+                     "itself was not affected.\n");
+}
+
 TEST(Cli, ErrorsGoToStderrWithANonZeroExitCode)
 {
     QTemporaryDir dir;

@@ -25,7 +25,8 @@ file(MAKE_DIRECTORY "${corpus}")
 
 # fuzz_project and fuzz_assimp share the whole engine, compiled once with coverage and
 # sanitizers (fuzzer-no-link: the fuzzer's main is linked into the targets only). Assimp
-# itself is the system library, not instrumented: crashes inside it still show as crashes.
+# itself is the system library, not instrumented; fuzz_assimp.cpp says how its own faults are
+# told from ours.
 add_library(evo_fuzz STATIC ${EVO_SOURCES})
 target_include_directories(evo_fuzz PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(evo_fuzz PUBLIC Qt6::Core Qt6::Concurrent Eigen3::Eigen assimp::assimp)
@@ -40,7 +41,9 @@ set_source_files_properties("${PROJECT_SOURCE_DIR}/libevo/io/assimpscene.cpp" TA
 
 # evo_add_fuzz_test(NAME SECONDS MAX_LEN TIMEOUT [FRESH] [ARGS ...] [ENV VAR=value...] SEEDS dir...):
 # the target NAME (NAME.cpp against evo_fuzz) and a ctest that runs it for SECONDS on a work
-# corpus in the build tree seeded from the SEEDS folders (read-only); one input taking more
+# corpus in the build tree seeded from the SEEDS folders (read-only), with Qt's hashing
+# unseeded so a run's path does not depend on the process (with -seed=1, a run repeats
+# as long as its timing lets it); one input taking more
 # than TIMEOUT seconds is a failure. The work corpus grows from run to run unless FRESH: then
 # each run starts from the seeds again (libFuzzer first runs the whole corpus, however long
 # that takes, so a corpus of slow inputs would stretch every later run).
@@ -57,7 +60,7 @@ function(evo_add_fuzz_test name seconds max_len timeout)
     set(fresh sh -c "rm -rf \"$0\" && mkdir -p \"$0\" && exec \"$@\"" "${work}")
   endif()
   add_test(NAME ${name}
-    COMMAND ${fresh} ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 ${ARG_ENV}
+    COMMAND ${fresh} ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 QT_HASH_SEED=0 ${ARG_ENV}
             $<TARGET_FILE:${name}> -max_total_time=${seconds} -max_len=${max_len} -rss_limit_mb=2048
             -timeout=${timeout} -print_final_stats=1 -seed=1 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- ${ARG_ARGS}
             "${work}" ${ARG_SEEDS})

@@ -87,7 +87,7 @@ void checkControlFieldsAndComputedDependencies()
 
 void checkProgramsSampleAndDesktopFiles()
 {
-    for (const char* program : {"usr/bin/motionevo", "usr/bin/motionevo-cli"}) {
+    for (const char* program : {"usr/bin/motionevo", "usr/bin/motionevo-cli", "usr/libexec/motionevo/motionevo-import"}) {
         const QFileInfo info(installed(QString::fromLatin1(program)));
         EXPECT_TRUE(info.isFile() && info.isExecutable()) << program;
     }
@@ -105,6 +105,12 @@ void checkProgramsSampleAndDesktopFiles()
                          {QStringLiteral("info"), installed(QStringLiteral("usr/share/motionevo/samples/walk.bvh"))});
     ASSERT_EQ(info.exitCode, 0) << info.out.toStdString();
     EXPECT_EQ(QJsonDocument::fromJson(info.out.toUtf8()).object().value(QStringLiteral("joint_count")).toInt(), 21);
+    // It imports through the import helper (no warning that Assimp runs in its own process).
+    const ProcessRun fox = run(installed(QStringLiteral("usr/bin/motionevo-cli")),
+                               {QStringLiteral("info"), QStringLiteral(EVO_SHARED_MOTIONS "/khronos_fox.glb")});
+    ASSERT_EQ(fox.exitCode, 0) << fox.out.toStdString();
+    EXPECT_FALSE(fox.out.contains(QStringLiteral("warning"))) << fox.out.toStdString();
+    EXPECT_EQ(QJsonDocument::fromJson(fox.out.toUtf8()).object().value(QStringLiteral("joint_count")).toInt(), 24);
 }
 
 void checkDesktopEntryAndAppStream()

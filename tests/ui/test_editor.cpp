@@ -21,22 +21,31 @@
 #include <QTimer>
 #include <gtest/gtest.h>
 
+#include <memory>
+
 using namespace evo;
 
 namespace {
 
-// Closes the next message box (a refused edit) and remembers its text.
-QString closeNextMessageBox()
+// Closes the next message box to appear (looking every 10 ms); the text it showed is filled
+// in when it is closed.
+std::shared_ptr<QString> closeNextMessageBox()
 {
-    QString text;
-    QTimer::singleShot(0, [&text] {
+    auto text = std::make_shared<QString>();
+    auto* poll = new QTimer;
+    poll->setInterval(10);
+    QObject::connect(poll, &QTimer::timeout, [text, poll] {
         for (QWidget* w : QApplication::topLevelWidgets()) {
-            if (auto* box = qobject_cast<QMessageBox*>(w)) {
-                text = box->text();
+            if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) {
+                *text = box->text();
                 box->accept();
+                poll->stop();
+                poll->deleteLater();
+                return;
             }
         }
     });
+    poll->start();
     return text;
 }
 
@@ -121,9 +130,10 @@ TEST(Editor, GeneSlidersPreviewAndBadRangesAreRefused)
 
     // A minimum above the maximum is refused with a message and nothing changes.
     const SearchSpace space = doc->space();
-    const QString message = closeNextMessageBox();
+    const auto message = closeNextMessageBox();
     table->item(0, 2)->setText(QStringLiteral("5"));
     QApplication::processEvents();
+    EXPECT_EQ(*message, QStringLiteral("gene 0 (\"leftArm.swing\"): the minimum 5 must be below the maximum 1.6"));
     EXPECT_EQ(doc->space(), space);
     EXPECT_EQ(doc->undoStack()->count(), 0);
     // A valid range is an undo step.
@@ -253,6 +263,30 @@ TEST(Population, BreedSelectBreedAgainAndKeepTheHistory)
     ASSERT_NE(other.populationView()->session(), nullptr);
     EXPECT_EQ(other.populationView()->session()->generations(), view->session()->generations());
     EXPECT_EQ(other.populationView()->session()->current(), 0);
+}
+
+TEST(Editor, AFileThatCrashesTheImporterIsAMessageAndTheWorkStaysOpen)
+{
+    // Assimp reads through a null pointer on this GLB (found by fuzz_assimp); it runs in the
+    // import helper, so the editor only reports it, whichever way the file is opened.
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    window.show();
+    const Clip before = window.document()->input();
+    const QString glb = QStringLiteral(EVO_FUZZ_DIR "/regressions-assimp/gltf-null-dereference-in-assimp.glb");
+    const QString expected = glb + QStringLiteral(": cannot import: the importer (Assimp) crashed on this file (Segmentation "
+                                                  "fault); the file is damaged or uses something Assimp cannot read. "
+                                                  "MotionEvo itself was not affected.");
+    const auto direct = closeNextMessageBox();
+    EXPECT_FALSE(window.openFile(glb));
+    EXPECT_EQ(*direct, expected);
+
+    window.openFileInBackground(glb); // File > Open
+    QThreadPool::globalInstance()->waitForDone();
+    const auto background = closeNextMessageBox();
+    QTRY_COMPARE_WITH_TIMEOUT(*background, expected, 10000);
+    EXPECT_EQ(window.document()->input(), before);
+    EXPECT_EQ(window.document()->undoStack()->count(), 0);
 }
 
 TEST(Editor, ImportingAMotionKeepsTheSearchSpaceOrRefuses)
