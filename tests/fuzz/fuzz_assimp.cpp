@@ -94,18 +94,19 @@ bool assimpSurvives(const QByteArray& bytes, const QString& fileName)
         std::abort();
     }
     if (child == 0) {
-        // No crash report, no crash file from the fuzzer or the sanitizers: the parent judges
-        // by how the child ends. (The fuzzer's SIGALRM handler would ignore alarm() below.)
-        __sanitizer_set_death_callback(nullptr);
-        for (int signal : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL, SIGALRM}) {
+        // The time budget first, so a child that blocks on anything at all is still ended;
+        // no crash report or crash file from the fuzzer or the sanitizers: the parent judges
+        // by how the child ends. (The fuzzer's own SIGALRM handler would ignore the alarm.)
+        for (int signal : {SIGALRM, SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) {
             struct sigaction action = {};
             action.sa_handler = SIG_DFL;
             sigaction(signal, &action, nullptr);
         }
+        alarm(kParseSeconds);
+        __sanitizer_set_death_callback(nullptr);
         const int null = open("/dev/null", O_WRONLY);
         dup2(null, STDERR_FILENO);
         dup2(null, STDOUT_FILENO);
-        alarm(kParseSeconds);
         // The sanitizer's shadow memory is already mapped: budget what is mapped from here on.
         const rlim_t limit = rlim_t(virtualMemoryBytes() + kParseMemoryBytes);
         const rlimit memory{limit, limit};
