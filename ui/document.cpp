@@ -73,7 +73,7 @@ Document::Document(QObject* parent) : QObject(parent)
     connect(&mUndo, &QUndoStack::cleanChanged, this, [this](bool) { emit modifiedChanged(isModified()); });
 }
 
-Result<Document::Loaded> Document::load(const QString& path)
+Result<Document::Loaded> Document::load(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel)
 {
     Loaded out;
     out.isProject = QFileInfo(path).suffix().compare(QLatin1String("motionevo"), Qt::CaseInsensitive) == 0;
@@ -84,7 +84,9 @@ Result<Document::Loaded> Document::load(const QString& path)
         out.project = std::move(loaded.value());
         return out;
     }
-    auto loaded = readMotionFile(path);
+    ReadOptions options;
+    options.cancel = std::move(cancel);
+    auto loaded = readMotionFile(path, options);
     if (!loaded)
         return loaded.error();
     out.project.input = std::move(loaded.value().clip);

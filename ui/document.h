@@ -5,6 +5,9 @@
 #include <QObject>
 #include <QUndoStack>
 
+#include <atomic>
+#include <memory>
+
 namespace evo {
 
 // The open project: the one QObject that owns the project value and the undo stack. Every
@@ -28,12 +31,13 @@ public:
     // space. On error nothing changes and the error names the file.
     Status open(const QString& path);
     // The reading half of open(): pure and safe on any thread (the window runs it in the
-    // background); adopt() installs its result.
+    // background); adopt() installs its result. Setting `cancel` ends a motion import that
+    // runs in the import helper (ReadOptions::cancel).
     struct Loaded {
         Project project;
         bool isProject = false;
     };
-    static Result<Loaded> load(const QString& path);
+    static Result<Loaded> load(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel = {});
     void adopt(Loaded loaded, const QString& path);
     // Saves atomically; on success the document is clean and remembers the path.
     Status save(const QString& path);

@@ -132,6 +132,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
             return;
         }
         ++mLoadTicket;
+        if (mLoadCancel)
+            *mLoadCancel = true;
         mBusy->hide();
         mStatus->setText(tr("Cancelled; the open project is unchanged"));
     });
@@ -352,6 +354,9 @@ void MainWindow::showError(const QString& title, const QString& message)
 void MainWindow::openFileInBackground(const QString& path)
 {
     const int ticket = ++mLoadTicket;
+    if (mLoadCancel)
+        *mLoadCancel = true; // superseded
+    mLoadCancel = std::make_shared<std::atomic<bool>>(false);
     mStatus->setText(tr("Reading %1…").arg(path));
     mBusy->show();
     auto* watcher = new QFutureWatcher<Result<Document::Loaded>>(this);
@@ -368,7 +373,9 @@ void MainWindow::openFileInBackground(const QString& path)
         mDocument->adopt(std::move(loaded.value()), path);
         afterOpen(path);
     });
-    watcher->setFuture(QtConcurrent::run([path] { return Document::load(path); }));
+    watcher->setFuture(QtConcurrent::run([path, cancel = std::shared_ptr<const std::atomic<bool>>(mLoadCancel)] {
+        return Document::load(path, cancel);
+    }));
 }
 
 bool MainWindow::openFile(const QString& path, bool quiet)

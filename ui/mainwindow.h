@@ -2,6 +2,7 @@
 
 #include <QMainWindow>
 
+#include <atomic>
 #include <functional>
 #include <vector>
 #include <memory>
@@ -102,6 +103,7 @@ private:
     QLabel* mStatus = nullptr;
     QWidget* mBusy = nullptr;   // progress bar + Cancel while a file is read
     int mLoadTicket = 0;        // a newer request or Cancel makes older results stale
+    std::shared_ptr<std::atomic<bool>> mLoadCancel; // and ends the read in progress, if it can
 };
 
 } // namespace evo

@@ -2,6 +2,7 @@
 
 #include <QDataStream>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QProcess>
 
@@ -167,13 +168,23 @@ Result<LoadedClip> importInHelper(const QString& helper, const QByteArray& bytes
         return Error{file, 0, QStringLiteral("cannot import: the import helper %1 did not start: %2").arg(helper, process.errorString())};
     process.write(bytes);
     process.closeWriteChannel();
-    if (!process.waitForFinished(kImportTimeoutSeconds * 1000)) {
-        process.kill();
-        process.waitForFinished();
-        return Error{file, 0, QStringLiteral("cannot import: the importer did not finish within %1 minutes; the file "
-                                             "is probably damaged")
-                                  .arg(kImportTimeoutSeconds / 60)};
+    const auto cancelled = [&] { return options.cancel && options.cancel->load(); };
+    QElapsedTimer clock;
+    clock.start();
+    while (process.state() != QProcess::NotRunning) { // checks cancel every 50 ms
+        if (cancelled() || clock.elapsed() > kImportTimeoutSeconds * qint64(1000)) {
+            process.kill();
+            process.waitForFinished();
+            if (cancelled())
+                return Error{file, 0, QStringLiteral("cannot import: cancelled")};
+            return Error{file, 0, QStringLiteral("cannot import: the importer did not finish within %1 minutes; the "
+                                                 "file is probably damaged")
+                                      .arg(kImportTimeoutSeconds / 60)};
+        }
+        process.waitForFinished(50); // and reads and writes the pipes meanwhile
     }
+    if (cancelled())
+        return Error{file, 0, QStringLiteral("cannot import: cancelled")};
     if (process.exitStatus() == QProcess::CrashExit) {
         // On Unix, QProcess reports the terminating signal as the exit code of a crash.
         const int signal = process.exitCode();

@@ -29,7 +29,8 @@ QString importHelperPath();
 
 // Runs the helper at `helper` on the bytes and returns the clip it read, or an Error naming
 // options.fileName: the helper's own import error unchanged, or what happened to it (it
-// crashed, ran out of memory, hung for kImportTimeoutSeconds, could not start).
+// crashed, ran out of memory, hung for kImportTimeoutSeconds, could not start, or
+// options.cancel was set: the helper is then ended within 50 ms).
 Result<LoadedClip> importInHelper(const QString& helper, const QByteArray& bytes, const ReadOptions& options);
 
 // The helper's answer: a clip with its warnings and takes, or an error (its line and

@@ -6,6 +6,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <atomic>
+#include <memory>
 #include <vector>
 
 class QIODevice;
@@ -21,6 +23,9 @@ struct ReadOptions {
     // For files with several animations: a name, or a 0-based index written as digits.
     // Empty: the first.
     QString take;
+    // When set and true (from any thread), a read that can take long stops and returns an
+    // Error saying it was cancelled: the import helper is ended. Others finish as usual.
+    std::shared_ptr<const std::atomic<bool>> cancel;
 };
 
 struct LoadedClip {

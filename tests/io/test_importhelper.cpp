@@ -176,6 +176,22 @@ TEST(ImportHelper, AHelperThatCannotStartIsAnError)
         << qPrintable(result.error().message);
 }
 
+TEST(ImportHelper, ACancelledImportEndsTheHelper)
+{
+    const QString path = test::sharedMotion(QStringLiteral("ufbx_maya_kenney_character_7700_binary.fbx"));
+    ReadOptions options = optionsFor(path);
+    auto cancel = std::make_shared<std::atomic<bool>>(true);
+    options.cancel = cancel;
+    auto result = importInHelper(importHelperPath(), contents(path), options);
+    ASSERT_FALSE(result.ok());
+    EXPECT_EQ(result.error().toString(), path + QStringLiteral(": cannot import: cancelled"));
+    // Through readMotionFile, and not cancelled: the clip.
+    *cancel = false;
+    auto read = readMotionFile(path, options);
+    ASSERT_TRUE(read.ok()) << qPrintable(read.error().toString());
+    EXPECT_GT(read->clip.skeleton.jointCount(), 1);
+}
+
 TEST(ImportHelperAnswer, RoundTripsAClipAndAnError)
 {
     const QString path = test::sharedMotion(QStringLiteral("khronos_fox.glb"));

@@ -221,6 +221,12 @@ TEST(Editor, OpeningInTheBackgroundAndCancelling)
     QThreadPool::globalInstance()->waitForDone();
     QApplication::processEvents();
     EXPECT_EQ(window.document()->input().skeleton.jointCount(), 21);
+    // The same for a file the import helper reads.
+    window.openFileInBackground(test::sharedMotion(QStringLiteral("khronos_fox.glb")));
+    cancel->click();
+    QThreadPool::globalInstance()->waitForDone();
+    QApplication::processEvents();
+    EXPECT_EQ(window.document()->input().skeleton.jointCount(), 21);
     // Not cancelled: the clip arrives with its starter search space.
     window.openFileInBackground(cmu);
     QThreadPool::globalInstance()->waitForDone();
