@@ -27,12 +27,6 @@
 namespace evo {
 namespace {
 
-QByteArray bytesOf(const QString& path)
-{
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
 QStringList filesIn(const QString& dir)
 {
     return QDir(dir).entryList(QDir::Files | QDir::Hidden | QDir::System, QDir::Name);
@@ -58,7 +52,7 @@ void expectEveryFaultKeepsThePreviousFile(const QString& path, const QByteArray&
     // Counts writes and bytes on a save that goes through, then puts the previous file back.
     SaveFaults counting = failing({}, &writes, &bytes);
     ASSERT_TRUE(save(counting).ok());
-    const QByteArray next = bytesOf(path);
+    const QByteArray next = test::fileContents(path);
     ASSERT_EQ(bytes, next.size());
     ASSERT_GE(writes, 1);
     {
@@ -73,7 +67,7 @@ void expectEveryFaultKeepsThePreviousFile(const QString& path, const QByteArray&
         ++faults;
         ASSERT_FALSE(s.ok()) << qPrintable(what);
         EXPECT_EQ(s.error().file, path) << qPrintable(what);
-        ASSERT_EQ(bytesOf(path), previous) << qPrintable(what);
+        ASSERT_EQ(test::fileContents(path), previous) << qPrintable(what);
         ASSERT_EQ(filesIn(dir), alone) << qPrintable(what);
     };
     for (int k = 0; k < writes; ++k)
@@ -90,7 +84,7 @@ void expectEveryFaultKeepsThePreviousFile(const QString& path, const QByteArray&
     check({{}, [] { return false; }}, QStringLiteral("the commit"));
     // And with no fault the save goes through.
     ASSERT_TRUE(save({}).ok());
-    EXPECT_EQ(bytesOf(path), next);
+    EXPECT_EQ(test::fileContents(path), next);
     EXPECT_EQ(filesIn(dir), alone);
     std::printf("[ figures  ] %s: %lld bytes in %d write(s); %d faults injected\n", qPrintable(QFileInfo(path).fileName()),
                 static_cast<long long>(bytes), writes, faults);
@@ -109,7 +103,7 @@ TEST(AtomicSave, AProjectSaveFailingAtAnyByteOrWriteOrTheCommitLeavesThePrevious
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("walk.motionevo"));
     ASSERT_TRUE(saveProject(path, walkProject(0)).ok());
-    const QByteArray previous = bytesOf(path);
+    const QByteArray previous = test::fileContents(path);
     const Project next = walkProject(1);
     // Every fourth byte (and both sides of each 4 kB page) of the sample project's 28.6 kB.
     expectEveryFaultKeepsThePreviousFile(path, previous, [&](const SaveFaults& f) { return saveProject(path, next, f); }, 4);
@@ -132,7 +126,7 @@ TEST_P(AtomicMotionSave, FailingAtAnyWriteOrTheCommitLeavesThePreviousFile)
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("walk.") + QLatin1String(GetParam()));
     ASSERT_TRUE(writeMotionFile(path, test::clipVersion(walk, 0)).ok());
-    const QByteArray previous = bytesOf(path);
+    const QByteArray previous = test::fileContents(path);
     const Clip next = test::clipVersion(walk, 1);
     expectEveryFaultKeepsThePreviousFile(path, previous, [&](const SaveFaults& f) { return writeMotionFile(path, next, f); }, 97);
     // The bytes kept are the previous clip's.
@@ -155,7 +149,7 @@ TEST(AtomicSave, TheFileSizeLimitHitAtAnyOffsetLeavesThePreviousFile)
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("walk.motionevo"));
     ASSERT_TRUE(saveProject(path, walkProject(0)).ok());
-    const QByteArray previous = bytesOf(path);
+    const QByteArray previous = test::fileContents(path);
     const Project next = walkProject(1);
     const qint64 size = writeProject(next).size();
     rlimit original{};
@@ -170,7 +164,7 @@ TEST(AtomicSave, TheFileSizeLimitHitAtAnyOffsetLeavesThePreviousFile)
         ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &original), 0);
         ++tried;
         ASSERT_FALSE(s.ok()) << limit;
-        ASSERT_EQ(bytesOf(path), previous) << limit;
+        ASSERT_EQ(test::fileContents(path), previous) << limit;
         ASSERT_EQ(filesIn(dir.path()), QStringList{QStringLiteral("walk.motionevo")}) << limit;
     }
     std::signal(SIGXFSZ, oldHandler);
@@ -199,7 +193,7 @@ TEST_P(KilledSave, LeavesOneCompleteVersion)
         const Status s = mode == QLatin1String("project") ? saveProject(p, test::projectVersion(clip, v))
                                                           : writeMotionFile(p, test::clipVersion(clip, v));
         ASSERT_TRUE(s.ok());
-        expected[v] = bytesOf(p);
+        expected[v] = test::fileContents(p);
         QFile::remove(p);
     }
     ASSERT_NE(expected[0], expected[1]);
@@ -230,7 +224,7 @@ TEST_P(KilledSave, LeavesOneCompleteVersion)
         ASSERT_TRUE(helper.waitForFinished(10000));
         ASSERT_EQ(helper.exitStatus(), QProcess::CrashExit) << "the helper stopped before it was killed";
 
-        const QByteArray now = bytesOf(path);
+        const QByteArray now = test::fileContents(path);
         const int version = now == expected[0] ? 0 : now == expected[1] ? 1 : -1;
         ASSERT_NE(version, -1) << "run " << run << ": a partial file of " << now.size() << " bytes";
         // Byte for byte a complete version; that it loads is checked once per version.

@@ -22,16 +22,10 @@ using namespace evo;
 
 namespace {
 
-struct Input {
-    const char* label;
-    const char* path; // relative to the shared motions, or absolute
-    const char* take;
-};
-
 // The sample (ZXY, 30 fps), CMU (ZYX, 120 fps as .0083333 s, zero offsets), MASS (ZXY, root
 // OFFSET, 21 End Sites), Blender's own CMU FBX (non-root translation curves, a skeleton 2,000
 // units tall) and the Khronos Fox GLB (a glTF skin, 24 fps, not a biped) as our importer reads them.
-const Input kInputs[] = {
+const test::ClipInput kInputs[] = {
     {"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""},
     {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
     {"mass_walk", "mass_walk.bvh", ""},
@@ -39,17 +33,13 @@ const Input kInputs[] = {
     {"khronos_fox_Survey", "khronos_fox.glb", "Survey"},
 };
 
-void PrintTo(const Input& input, std::ostream* os) { *os << input.label; }
-
-std::string inputName(const ::testing::TestParamInfo<Input>& info) { return info.param.label; }
-
-class ColladaInterop : public ::testing::TestWithParam<Input> {
+class ColladaInterop : public ::testing::TestWithParam<test::ClipInput> {
 protected:
     // Loads the input and writes it as "<label>.dae" in a temporary folder.
     void SetUp() override
     {
-        const Input& input = GetParam();
-        mClip = test::loadOrFail(test::motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;
+        const test::ClipInput& input = GetParam();
+        mClip = test::loadInput(input);
         ASSERT_GT(mClip.skeleton.jointCount(), 0);
         mPath = mDir.filePath(QString::fromUtf8(input.label) + QStringLiteral(".dae"));
         const Status written = writeMotionFile(mPath, mClip);
@@ -125,4 +115,4 @@ TEST_P(ColladaInterop, BlenderSeesTheSameBonesAndPoses)
                 int(armature.bones.size()), poses.frameCount, worst, worst / height);
 }
 
-INSTANTIATE_TEST_SUITE_P(Exports, ColladaInterop, ::testing::ValuesIn(kInputs), inputName);
+INSTANTIATE_TEST_SUITE_P(Exports, ColladaInterop, ::testing::ValuesIn(kInputs), test::labelName<test::ClipInput>);

@@ -22,18 +22,12 @@ using namespace evo;
 
 namespace {
 
-struct Input {
-    const char* label;
-    const char* path; // relative to the shared motions, or absolute
-    const char* take;
-};
-
 // The sample (ZXY), CMU (ZYX, 120 fps as .0083333 s; the long clip shows the drift of Blender
 // converting key times with its whole-number scene rate, 120 for 120.0005: 2e-4 of the body
 // height by frame 2,500), MASS (ZXY, root OFFSET, 21 End Sites), MakeHuman (XYZ, Z up, 24 fps),
 // Blender's own CMU FBX (non-root translation curves, a skeleton 2,000 units tall) and the Fox GLB
 // as our importer reads them.
-const Input kInputs[] = {
+const test::ClipInput kInputs[] = {
     {"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""},
     {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
     {"cmu_01_01_long", "cmu_01_01_long.bvh", ""},
@@ -43,11 +37,7 @@ const Input kInputs[] = {
     {"khronos_fox_Walk", "khronos_fox.glb", "Walk"},
 };
 
-void PrintTo(const Input& input, std::ostream* os) { *os << input.label; }
-
-class FbxInterop : public ::testing::TestWithParam<Input> {};
-
-std::string inputName(const ::testing::TestParamInfo<Input>& info) { return info.param.label; }
+class FbxInterop : public ::testing::TestWithParam<test::ClipInput> {};
 
 } // namespace
 
@@ -55,8 +45,8 @@ TEST_P(FbxInterop, BlenderSeesTheSameJointPositions)
 {
     if (!test::haveBlender())
         GTEST_SKIP() << "Blender is not installed (tests/run installs it)";
-    const Input& input = GetParam();
-    const Clip clip = test::loadOrFail(test::motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;
+    const test::ClipInput& input = GetParam();
+    const Clip clip = test::loadInput(input);
     ASSERT_GT(clip.skeleton.jointCount(), 0);
     QTemporaryDir dir;
     const QString path = dir.filePath(QString::fromUtf8(input.label) + QStringLiteral(".fbx"));
@@ -105,4 +95,4 @@ TEST_P(FbxInterop, BlenderSeesTheSameJointPositions)
                 int(armature.bones.size()), poses.frameCount, scale, worst, worst / height);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shared, FbxInterop, ::testing::ValuesIn(kInputs), inputName);
+INSTANTIATE_TEST_SUITE_P(Shared, FbxInterop, ::testing::ValuesIn(kInputs), test::labelName<test::ClipInput>);

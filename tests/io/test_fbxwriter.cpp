@@ -54,7 +54,7 @@ void PrintTo(const Input& input, std::ostream* os) { *os << input.label; }
 
 Clip load(const Input& input)
 {
-    return test::loadOrFail(test::motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;
+    return test::loadInput({input.label, input.path, input.take});
 }
 
 // The sample walk with channel layouts BVH allows and the shared files do not have: a single
@@ -309,8 +309,6 @@ QHash<QString, RotationCurves> rotationCurves(const QByteArray& bytes)
 
 class FbxExport : public ::testing::TestWithParam<Input> {};
 
-std::string inputName(const ::testing::TestParamInfo<Input>& info) { return info.param.label; }
-
 } // namespace
 
 // (1) Our importer reads the file back to the same skeleton, timing and world positions.
@@ -509,7 +507,7 @@ TEST_P(FbxExport, RotationKeysAreExactAndTheFilesOwnAngles)
     EXPECT_LE(worstOwn, 1e-4) << "largest difference to the file's own angles, degrees";
 }
 
-INSTANTIATE_TEST_SUITE_P(Shared, FbxExport, ::testing::ValuesIn(kInputs), inputName);
+INSTANTIATE_TEST_SUITE_P(Shared, FbxExport, ::testing::ValuesIn(kInputs), test::labelName<Input>);
 
 // Curves stay continuous, so interpolating between keys never spins a joint the long way: a
 // root turning on the spot past ±180° (the sample walk with 25° more yaw every frame) keeps its

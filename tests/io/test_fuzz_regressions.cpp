@@ -34,12 +34,6 @@ QStringList fuzzInputs(const QStringList& folders)
     return paths;
 }
 
-QByteArray contents(const QString& path)
-{
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
 // The fuzz target's import: the file name points into a folder that does not exist (so
 // relative references resolve to nothing), with the input's own extension.
 Result<LoadedClip> importBytes(QByteArray bytes, const QString& name)
@@ -68,7 +62,7 @@ TEST(FuzzRegressions, ProjectInputsReadBackOrFailClearly)
     ASSERT_FALSE(inputs.isEmpty());
     for (const QString& path : inputs) {
         SCOPED_TRACE(qPrintable(path));
-        auto project = readProject(contents(path), path);
+        auto project = readProject(test::fileContents(path), path);
         if (!project) {
             EXPECT_FALSE(project.error().message.isEmpty());
             continue;
@@ -104,7 +98,7 @@ TEST(FuzzRegressions, HistoryLibrarySeedOpensWithItsState)
     // The seed the project fuzzer starts its evolution-state coverage from must really open
     // as a session with history and library, or the fuzzer would only see the error paths.
     const QString path = QStringLiteral(EVO_FUZZ_DIR "/seeds-project/short_history_library.motionevo");
-    auto project = readProject(contents(path), path);
+    auto project = readProject(test::fileContents(path), path);
     ASSERT_TRUE(project.ok()) << qPrintable(project.error().toString());
     auto session = openSession(project.value());
     ASSERT_TRUE(session.ok()) << qPrintable(session.error().toString());
@@ -122,7 +116,7 @@ TEST(FuzzRegressions, AssimpInputsImportOrFailClearly)
     ASSERT_FALSE(inputs.isEmpty());
     for (const QString& path : inputs) {
         SCOPED_TRACE(qPrintable(path));
-        auto result = importBytes(contents(path), QFileInfo(path).fileName());
+        auto result = importBytes(test::fileContents(path), QFileInfo(path).fileName());
         if (!result) {
             EXPECT_FALSE(result.error().message.isEmpty());
             continue;
@@ -142,7 +136,7 @@ TEST(FuzzRegressions, GltfBufferNamingADeviceIsAnErrorNotAHang)
     // which never ends (memory grows until the process is killed). Devices, pipes and
     // folders are now not files for Assimp.
     const QString path = QStringLiteral(EVO_FUZZ_DIR "/regressions-assimp/gltf-buffer-dev-zero.gltf");
-    const QByteArray bytes = contents(path);
+    const QByteArray bytes = test::fileContents(path);
     ASSERT_TRUE(bytes.contains("\"uri\": \"/dev/zero\""));
     auto result = importBytes(bytes, QStringLiteral("gltf-buffer-dev-zero.gltf"));
     ASSERT_FALSE(result.ok());
@@ -155,7 +149,7 @@ TEST(FuzzRegressions, AnAssimpInternalCheckIsAnErrorNotAnAbort)
     // A mutated binary FBX fails an ai_assert deep in Assimp's FBX converter; Debian's Assimp
     // aborts there, which took the whole program down. Our aiAssertViolation turns it into an
     // import error.
-    const QByteArray bytes = contents(QStringLiteral(EVO_FUZZ_DIR "/regressions-assimp/fbx-converter-assert.fbx"));
+    const QByteArray bytes = test::fileContents(QStringLiteral(EVO_FUZZ_DIR "/regressions-assimp/fbx-converter-assert.fbx"));
     ASSERT_TRUE(bytes.startsWith("Kaydara FBX Binary"));
     auto result = importBytes(bytes, QStringLiteral("fbx-converter-assert.fbx"));
     ASSERT_FALSE(result.ok());
@@ -171,14 +165,14 @@ TEST(FuzzRegressions, LoneSurrogatesInProjectStringsRoundTrip)
     for (const char* name : {"clip-name-lone-surrogate.motionevo", "settings-key-lone-surrogate.motionevo"}) {
         SCOPED_TRACE(name);
         const QString path = QStringLiteral(EVO_FUZZ_DIR "/regressions-project/") + QLatin1String(name);
-        auto project = readProject(contents(path), path);
+        auto project = readProject(test::fileContents(path), path);
         ASSERT_TRUE(project.ok()) << qPrintable(project.error().toString());
         auto again = readProject(writeProject(project.value()), path);
         ASSERT_TRUE(again.ok()) << qPrintable(again.error().toString());
         EXPECT_EQ(again.value(), project.value());
     }
     const QString path = QStringLiteral(EVO_FUZZ_DIR "/regressions-project/clip-name-lone-surrogate.motionevo");
-    EXPECT_EQ(readProject(contents(path), path)->input.name, QStringLiteral("wa") + QChar(0xd800) + QStringLiteral("lk"));
+    EXPECT_EQ(readProject(test::fileContents(path), path)->input.name, QStringLiteral("wa") + QChar(0xd800) + QStringLiteral("lk"));
 }
 
 TEST(FuzzRegressions, NumberBeyondDoubleIsAJsonError)
@@ -186,7 +180,7 @@ TEST(FuzzRegressions, NumberBeyondDoubleIsAJsonError)
     // 1e400 in the settings: Qt's parser refuses it, so no infinity reaches a project (it
     // would be written as null and read back as something else).
     const QString path = QStringLiteral(EVO_FUZZ_DIR "/regressions-project/number-out-of-range.motionevo");
-    auto project = readProject(contents(path), path);
+    auto project = readProject(test::fileContents(path), path);
     ASSERT_FALSE(project.ok());
     EXPECT_EQ(project.error().toString(), path + QStringLiteral(":1: invalid JSON: illegal number"));
 }

@@ -38,11 +38,6 @@ void PrintTo(const Case& c, std::ostream* os)
     *os << c.label;
 }
 
-std::string caseName(const ::testing::TestParamInfo<Case>& info)
-{
-    return info.param.label;
-}
-
 } // namespace
 
 TEST_P(GltfInterop, BlenderSeesTheSameBonesAndPoses)
@@ -50,8 +45,7 @@ TEST_P(GltfInterop, BlenderSeesTheSameBonesAndPoses)
     if (!test::haveBlender())
         GTEST_SKIP() << "Blender is not installed (tests/run installs it)";
     const Case& c = GetParam();
-    const QString input = QString::fromLatin1(c.path);
-    const Clip clip = test::loadOrFail(test::motionPath(input), QString::fromLatin1(c.take)).clip;
+    const Clip clip = test::loadInput({c.label, c.path, c.take});
     ASSERT_GT(clip.skeleton.jointCount(), 0);
     QTemporaryDir dir;
     const QString path = dir.filePath(QString::fromLatin1(c.label) + QLatin1String(c.binary ? ".glb" : ".gltf"));
@@ -82,4 +76,4 @@ TEST_P(GltfInterop, BlenderSeesTheSameBonesAndPoses)
     EXPECT_LE(worst, tolerance) << "largest bone head difference over all frames, file units";
 }
 
-INSTANTIATE_TEST_SUITE_P(Exports, GltfInterop, ::testing::ValuesIn(kCases), caseName);
+INSTANTIATE_TEST_SUITE_P(Exports, GltfInterop, ::testing::ValuesIn(kCases), test::labelName<Case>);

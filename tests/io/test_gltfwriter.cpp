@@ -22,24 +22,13 @@ using namespace evo;
 
 namespace {
 
-struct Input {
-    const char* label;
-    const char* path; // relative to the shared motions, or absolute
-    const char* take;
-};
-
 // The sample, a CMU BVH walk (ZYX, 120 fps, zero offsets) and the Khronos Fox (a glTF skin,
 // 24 fps, not a biped) re-exported.
-const Input kInputs[] = {
+const test::ClipInput kInputs[] = {
     {"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""},
     {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
     {"khronos_fox_Survey", "khronos_fox.glb", "Survey"},
 };
-
-Clip load(const Input& input)
-{
-    return test::loadOrFail(test::motionPath(QString::fromLatin1(input.path)), QString::fromLatin1(input.take)).clip;
-}
 
 // A joint that turns about Y by 25° a frame, two full turns: a quaternion taken from each
 // frame's matrix alone flips sign every half turn, which slerp between keys would spin.
@@ -65,18 +54,12 @@ Clip spinningClip()
     return clip;
 }
 
-// Readable test names in ctest: the input, not the struct's bytes.
-void PrintTo(const Input& input, std::ostream* os)
-{
-    *os << input.label;
-}
-
-std::string inputName(const ::testing::TestParamInfo<std::tuple<Input, bool>>& info)
+std::string inputName(const ::testing::TestParamInfo<std::tuple<test::ClipInput, bool>>& info)
 {
     return std::string(std::get<0>(info.param).label) + (std::get<1>(info.param) ? "_glb" : "_gltf");
 }
 
-class GltfRoundTrip : public ::testing::TestWithParam<std::tuple<Input, bool>> {};
+class GltfRoundTrip : public ::testing::TestWithParam<std::tuple<test::ClipInput, bool>> {};
 
 // Reads a little-endian float array from an accessor (one bufferView per accessor, tightly packed).
 std::vector<float> accessorFloats(const QJsonObject& json, const QByteArray& bin, int accessor, int components)
@@ -267,7 +250,7 @@ TEST(GltfFormat, OwnsTheGltfExtensionsAndWrites)
 TEST_P(GltfRoundTrip, ReadsBackToTheSamePoses)
 {
     const auto& [input, binary] = GetParam();
-    const Clip clip = load(input);
+    const Clip clip = test::loadInput(input);
     ASSERT_GT(clip.skeleton.jointCount(), 0);
     QTemporaryDir dir;
     const QString path = dir.filePath(QString::fromLatin1(input.label) + QLatin1String(binary ? ".glb" : ".gltf"));
@@ -279,7 +262,7 @@ TEST_P(GltfRoundTrip, ReadsBackToTheSamePoses)
 TEST_P(GltfRoundTrip, IsWellFormed)
 {
     const auto& [input, binary] = GetParam();
-    const Clip clip = load(input);
+    const Clip clip = test::loadInput(input);
     QBuffer device;
     device.open(QIODevice::WriteOnly);
     const Status written = writeGltf(device, clip, QStringLiteral("out"), binary);

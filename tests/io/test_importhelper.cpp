@@ -15,12 +15,6 @@ using namespace evo;
 
 namespace {
 
-QByteArray contents(const QString& path)
-{
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
 ReadOptions optionsFor(const QString& path, const QString& take = {})
 {
     ReadOptions options;
@@ -90,7 +84,7 @@ TEST(ImportHelper, GivesExactlyWhatAnImportInThisProcessGives)
              {QStringLiteral("ufbx_maya_kenney_character_7700_binary.fbx"), QString()}}) {
         SCOPED_TRACE(qPrintable(file + QLatin1Char(' ') + take));
         const QString path = test::sharedMotion(file);
-        const QByteArray bytes = contents(path);
+        const QByteArray bytes = test::fileContents(path);
         ASSERT_FALSE(bytes.isEmpty());
         auto here = readWithAssimp(bytes, optionsFor(path, take));
         ASSERT_TRUE(here.ok()) << qPrintable(here.error().toString());
@@ -107,7 +101,7 @@ TEST(ImportHelper, GivesExactlyWhatAnImportInThisProcessGives)
 TEST(ImportHelper, PassesTheImportErrorOnUnchanged)
 {
     const QString path = QStringLiteral(EVO_FUZZ_DIR "/regressions-assimp/fbx-converter-assert.fbx");
-    const QByteArray bytes = contents(path);
+    const QByteArray bytes = test::fileContents(path);
     auto here = readWithAssimp(bytes, optionsFor(path));
     auto helped = importInHelper(importHelperPath(), bytes, optionsFor(path));
     ASSERT_FALSE(here.ok());
@@ -126,7 +120,7 @@ TEST(ImportHelper, AFileThatCrashesAssimpIsAnError)
     // Found by fuzz_assimp: a GLB whose JSON chunk length was changed makes Assimp 5.2.5's
     // glTF importer read through a null pointer. In this process that was a segmentation
     // fault of the whole program (motionevo-cli info: exit 139).
-    const QByteArray bytes = contents(kCrashingGltf);
+    const QByteArray bytes = test::fileContents(kCrashingGltf);
     ASSERT_TRUE(bytes.startsWith("glTF"));
     auto result = readThroughFormat(bytes, optionsFor(kCrashingGltf));
     ASSERT_FALSE(result.ok());
@@ -182,7 +176,7 @@ TEST(ImportHelper, ACancelledImportEndsTheHelper)
     ReadOptions options = optionsFor(path);
     auto cancel = std::make_shared<std::atomic<bool>>(true);
     options.cancel = cancel;
-    auto result = importInHelper(importHelperPath(), contents(path), options);
+    auto result = importInHelper(importHelperPath(), test::fileContents(path), options);
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(result.error().toString(), path + QStringLiteral(": cannot import: cancelled"));
     // Through readMotionFile, and not cancelled: the clip.
@@ -195,7 +189,7 @@ TEST(ImportHelper, ACancelledImportEndsTheHelper)
 TEST(ImportHelperAnswer, RoundTripsAClipAndAnError)
 {
     const QString path = test::sharedMotion(QStringLiteral("khronos_fox.glb"));
-    auto loaded = readWithAssimp(contents(path), optionsFor(path));
+    auto loaded = readWithAssimp(test::fileContents(path), optionsFor(path));
     ASSERT_TRUE(loaded.ok());
     loaded->warnings << QStringLiteral("a warning with ünïcödé");
     auto back = decodeImport(encodeImport(loaded), path);
@@ -211,7 +205,7 @@ TEST(ImportHelperAnswer, RoundTripsAClipAndAnError)
 TEST(ImportHelperAnswer, EveryTruncationAndACorruptChannelAreErrors)
 {
     const QString path = QStringLiteral(EVO_FUZZ_DIR "/seeds-assimp/two_bones.dae");
-    auto loaded = readWithAssimp(contents(path), optionsFor(path));
+    auto loaded = readWithAssimp(test::fileContents(path), optionsFor(path));
     ASSERT_TRUE(loaded.ok()) << qPrintable(loaded.error().toString());
     const QByteArray answer = encodeImport(loaded);
     for (qsizetype length = 0; length < answer.size(); ++length) {

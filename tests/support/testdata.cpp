@@ -3,6 +3,7 @@
 #include "libevo/motion/forwardkinematics.h"
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <gtest/gtest.h>
 
@@ -32,6 +33,12 @@ QStringList sharedMotions(const QStringList& extensions)
     return out;
 }
 
+QByteArray fileContents(const QString& path)
+{
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
 LoadedClip loadOrFail(const QString& path, const QString& take)
 {
     ReadOptions options;
@@ -42,6 +49,11 @@ LoadedClip loadOrFail(const QString& path, const QString& take)
         return {};
     }
     return std::move(loaded.value());
+}
+
+Clip loadInput(const ClipInput& input)
+{
+    return loadOrFail(motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;
 }
 
 double maxPositionDifference(const Clip& a, const Clip& b)

@@ -5,7 +5,10 @@
 #include <QString>
 #include <QStringList>
 
+#include <gtest/gtest.h>
+
 #include <ostream>
+#include <string>
 
 // GoogleTest prints QStrings as text, not bytes (found by argument-dependent lookup).
 inline void PrintTo(const QString& s, std::ostream* os)
@@ -22,8 +25,29 @@ QString motionPath(const QString& path);
 // Every shared file with one of these extensions (e.g. {"bvh"}), sorted by name.
 QStringList sharedMotions(const QStringList& extensions);
 
+// The bytes of a file; empty when it cannot be read.
+QByteArray fileContents(const QString& path);
+
 // Reads a motion file and fails the current test (returning an empty clip) when it cannot.
 LoadedClip loadOrFail(const QString& path, const QString& take = {});
+
+// One clip a parameterised test runs on: `path` is a shared motion's name or an absolute
+// path, `take` empty for the first animation; `label` names the test case.
+struct ClipInput {
+    const char* label;
+    const char* path;
+    const char* take;
+};
+// GoogleTest prints the label, not the struct's bytes.
+inline void PrintTo(const ClipInput& input, std::ostream* os) { *os << input.label; }
+// loadOrFail() of the input's clip.
+Clip loadInput(const ClipInput& input);
+// Test case names from the parameter's label.
+template <typename Param>
+std::string labelName(const ::testing::TestParamInfo<Param>& info)
+{
+    return info.param.label;
+}
 
 // Largest distance between corresponding world joint positions of two clips with the same
 // joint count and frame count (infinity when they differ in shape).

@@ -22,12 +22,6 @@ ExportItem individual(const Clip& clip, int generation, int index)
     return item;
 }
 
-QByteArray contents(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
 } // namespace
 
 TEST(Export, FileNamesFollowThePattern)
@@ -76,7 +70,7 @@ TEST(Export, ExistingFilesAreKeptUnlessOverwriting)
     const Clip back = test::loadOrFail(plan.paths[1]).clip;
     EXPECT_EQ(back.motion, walk.motion); // the BVH writer's numbers read back bit for bit
     EXPECT_EQ(test::maxPositionDifference(back, walk), 0.0);
-    const QByteArray before = contents(plan.paths[0]);
+    const QByteArray before = test::fileContents(plan.paths[0]);
 
     // Again, with a different motion: the plan sees both files; without overwrite they stay.
     std::vector<ExportItem> again{individual(faster, 0, 0), individual(faster, 0, 1)};
@@ -85,7 +79,7 @@ TEST(Export, ExistingFilesAreKeptUnlessOverwriting)
     ExportOutcome kept = runExport(second, false);
     EXPECT_EQ(kept.written, 0);
     EXPECT_EQ(kept.skipped, 2);
-    EXPECT_EQ(contents(plan.paths[0]), before);
+    EXPECT_EQ(test::fileContents(plan.paths[0]), before);
     ExportOutcome replaced = runExport(second, true);
     EXPECT_EQ(replaced.written, 2);
     EXPECT_NEAR(test::loadOrFail(plan.paths[0]).clip.motion.frameTime(), walk.motion.frameTime() / 2, 1e-9);
