@@ -1,0 +1,75 @@
+#pragma once
+
+#include "libevo/motion/skeleton.h"
+
+#include <Eigen/Core>
+#include <QString>
+
+#include <vector>
+
+namespace evo {
+
+// The body found by its shape: which joint plays which role, found from the hierarchy and the
+// rest pose (offsets only, every rotation zero). Names are hints that break ties (which of two
+// equal chains is the neck, say), never the rule: a skeleton with every joint renamed gets the
+// same roles.
+//
+// A role names the joint whose rotation swings that bone: the thigh is the hip joint (its bone
+// runs to the knee), the shin the knee, the foot the ankle, the toe the ball of the foot; the
+// upper arm is the shoulder joint, the forearm the elbow, the hand the wrist; the clavicle the
+// joint whose bone runs from the chest to the shoulder (-1 when the arm hangs straight off the
+// spine). Rig helpers (short leaves beside a limb, zero-length bones) never get a role.
+//
+// Directions are world axes of the rest pose: `up` from the feet to the hips (or to the head
+// when there are no legs), with its sign; `forward` the way the toes point (the feet's heel to
+// toe direction), or, without feet, the way the head's chain leans off the body's plane;
+// left = up × forward, and the left limbs are those standing on that side.
+enum class BodyKind : unsigned char { Biped, Quadruped, Other };
+
+struct SignedAxis {
+    int axis = 1;  // 0 = X, 1 = Y, 2 = Z
+    int sign = 1;  // +1 or -1
+    Eigen::Vector3d vector() const { Eigen::Vector3d v = Eigen::Vector3d::Zero(); v[axis] = sign; return v; }
+    QString name() const; // "+Y", "-Z"
+    bool operator==(const SignedAxis&) const = default;
+};
+
+struct BodyRoles {
+    struct Arm {
+        int clavicle = -1, upperArm = -1, forearm = -1, hand = -1;
+        bool operator==(const Arm&) const = default;
+    };
+    struct Leg {
+        int thigh = -1, shin = -1, foot = -1, toe = -1; // toe -1 when the foot ends at its End Site
+        bool operator==(const Leg&) const = default;
+    };
+
+    BodyKind kind = BodyKind::Other;
+    SignedAxis up;
+    SignedAxis forward{2, 1};
+    double height = 0.0;   // standing height along `up` in file units (bodyHeight()), > 0
+    int pelvis = -1;       // where the legs and the spine meet
+    std::vector<int> spine; // pelvis (exclusive) up to the chest joint the arms hang from, in order
+    int neck = -1;         // first joint of the chain from the chest to the head
+    int head = -1;
+    Arm arms[2];           // [0] left, [1] right; for a quadruped: unused
+    Leg legs[2];           // [0] left, [1] right; for a quadruped: the hind legs
+    Leg foreLegs[2];       // quadruped only: the fore legs, [0] left, [1] right
+    // Other (and quadrupeds' tail and head chains): every chain from a branch point to a
+    // leaf, longest first, joints from the branch outwards.
+    std::vector<std::vector<int>> chains;
+    // Why the kind is what it is when it is not Biped ("3 chains reach the ground, not 2 or 4").
+    QString note;
+
+    bool isBiped() const { return kind == BodyKind::Biped; }
+    // Every leg that reaches the ground: the two legs of a biped, four of a quadruped.
+    std::vector<Leg> groundLegs() const;
+    bool operator==(const BodyRoles&) const = default;
+};
+
+QString bodyKindName(BodyKind kind); // "biped", "quadruped", "other"
+
+// The roles of a skeleton. Pure; a few microseconds for a 100-joint skeleton.
+BodyRoles findBodyRoles(const Skeleton& skeleton);
+
+} // namespace evo
