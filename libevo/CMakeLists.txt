@@ -38,6 +38,7 @@ set(EVO_SOURCES
   filters/obb.cpp
   filters/selfcollision.cpp
   motion/bodyparts.cpp
+  motion/bodyroles.cpp
   motion/massmodel.cpp
   filters/convexhull.cpp
   filters/balance.cpp
@@ -52,6 +53,7 @@ set(EVO_SOURCES
   evolve/benchmark.cpp
   evolve/amplify.cpp
   io/amplifyfolder.cpp
+  io/bodyreport.cpp
 )
 list(TRANSFORM EVO_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 set(EVO_SOURCES "${EVO_SOURCES}" CACHE INTERNAL "libevo sources")

@@ -4,6 +4,7 @@
 #include "libevo/deform/starterspace.h"
 #include "libevo/evolve/benchmark.h"
 #include "libevo/io/amplifyfolder.h"
+#include "libevo/io/bodyreport.h"
 #include "libevo/io/filterreport.h"
 #include "libevo/io/jsonreport.h"
 #include "libevo/io/pipeline.h"
@@ -97,6 +98,8 @@ constexpr const char* kUsage =
     "Commands:\n"
     "  info FILE                    joints, frames, frame time, channels and End Sites as JSON\n"
     "  positions FILE               world joint positions per frame as JSON (file units)\n"
+    "  body FILE [--json]           the body found by its shape: kind, up and forward axes,\n"
+    "                               height and which joint plays which role\n"
     "  convert IN OUT               write IN (a motion file or a project's clip) as OUT\n"
     "                               (.bvh, .fbx, .glb, .gltf or .dae)\n"
     "  init CLIP --out P.motionevo  a project with a starter search space for CLIP\n"
@@ -201,6 +204,19 @@ int main(int argc, char* argv[])
         if (!clip)
             return 1;
         printLine(command == QLatin1String("info") ? evo::clipInfoJson(*clip) : evo::positionsJson(*clip));
+        return 0;
+    }
+    if (command == QLatin1String("body")) {
+        if (args.size() != 2)
+            return usage("expected one FILE");
+        const auto clip = load(args[1], parser.value(take));
+        if (!clip)
+            return 1;
+        const evo::BodyRoles roles = evo::findBodyRoles(*clip);
+        if (parser.isSet(json))
+            printLine(evo::bodyRolesJson(roles, clip->skeleton));
+        else
+            std::fputs(evo::bodyRolesText(roles, clip->skeleton).constData(), stdout);
         return 0;
     }
     if (command == QLatin1String("convert")) {

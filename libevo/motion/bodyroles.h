@@ -1,5 +1,6 @@
 #pragma once
 
+#include "libevo/motion/motion.h"
 #include "libevo/motion/skeleton.h"
 
 #include <Eigen/Core>
@@ -69,7 +70,13 @@ struct BodyRoles {
 
 QString bodyKindName(BodyKind kind); // "biped", "quadruped", "other"
 
-// The roles of a skeleton. Pure; a few microseconds for a 100-joint skeleton.
+// The roles of a clip's skeleton, from up to 16 of its frames (forward kinematics): bone
+// lengths, directions and sides are read from the poses the clip really takes, so files whose
+// rest offsets are not a standing pose (Assimp imports, whose rotations live in the channels)
+// get the same roles as BVH files. Pure.
+BodyRoles findBodyRoles(const Clip& clip);
+// The same from the skeleton's rest pose alone (offsets, every rotation zero): for BVH files,
+// whose rest pose is the standing bind pose.
 BodyRoles findBodyRoles(const Skeleton& skeleton);
 
 } // namespace evo
