@@ -537,7 +537,7 @@ void collectChains(const Shape& s, std::vector<std::vector<int>>& chains, const 
             if (branches(s, k).size() >= 2)
                 break;
         }
-        if (chain.size() >= 2 || (chain.size() == 1 && s.down[size_t(j)] > 0))
+        if (chain.size() >= 2) // a lone fork is where chains start, not a chain
             chains.push_back(std::move(chain));
     }
     std::stable_sort(chains.begin(), chains.end(), [&](const std::vector<int>& a, const std::vector<int>& b) {
@@ -603,11 +603,11 @@ BodyRoles find(const Shape& s)
         for (const int j : best.spine)
             mark(j);
         if (best.head >= 0) {
-            for (int j = best.neck >= 0 ? best.neck : best.head; j >= 0; j = s.next[size_t(j)]) {
+            for (int j = best.neck >= 0 ? best.neck : best.head; j >= 0 && j != best.head; j = s.next[size_t(j)])
                 mark(j);
-                if (j == best.head)
-                    break;
-            }
+            // The head and all it carries (jaw, eyes, the top of the skull's End Site).
+            for (int j = best.head; j < s.count() && (j == best.head || inBody[size_t(s.skeleton->joint(j).parent)]); ++j)
+                mark(j);
         }
         for (const BodyRoles::Arm& a : best.arms)
             for (const int j : {a.clavicle, a.upperArm, a.forearm, a.hand})
