@@ -330,6 +330,95 @@ std::vector<JointPart> bodyParts(const Skeleton& skeleton)
     return parts;
 }
 
+std::vector<JointPart> bodyParts(const Skeleton& skeleton, const BodyRoles& roles)
+{
+    std::vector<JointPart> parts(size_t(skeleton.jointCount()));
+    auto set = [&](int j, BodyPart part, Side side) {
+        if (j >= 0)
+            parts[size_t(j)] = {part, side};
+    };
+    // `part` on `to` and on every joint above it up to, but not including, `from`.
+    auto run = [&](int from, int to, BodyPart part, Side side) {
+        for (int j = to; j >= 0 && j != from; j = skeleton.joint(j).parent)
+            set(j, part, side);
+    };
+    // `part` on `root` and everything below it.
+    auto below = [&](int root, BodyPart part, Side side) {
+        if (root < 0)
+            return;
+        set(root, part, side);
+        for (int j = root + 1; j < skeleton.jointCount() && isAncestor(skeleton, root, j); ++j)
+            set(j, part, side);
+    };
+    if (roles.kind == BodyKind::Other)
+        return parts;
+    const int chest = roles.spine.empty() ? roles.pelvis : roles.spine.back();
+    set(roles.pelvis, BodyPart::LowerTrunk, Side::None);
+    for (const int j : roles.spine)
+        set(j, j == chest ? BodyPart::UpperTrunk : BodyPart::MiddleTrunk, Side::None);
+    below(roles.head, BodyPart::Head, Side::None);
+    if (roles.head >= 0 && roles.neck >= 0)
+        run(chest, skeleton.joint(roles.head).parent, BodyPart::Neck, Side::None);
+    const Side sides[2] = {Side::Left, Side::Right};
+    auto leg = [&](const BodyRoles::Leg& l, Side side) {
+        if (l.thigh < 0)
+            return;
+        run(roles.pelvis, skeleton.joint(l.thigh).parent, BodyPart::LowerTrunk, Side::None);
+        run(l.thigh, skeleton.joint(l.shin).parent, BodyPart::Thigh, side);
+        set(l.thigh, BodyPart::Thigh, side);
+        run(l.shin, skeleton.joint(l.foot).parent, BodyPart::Shank, side);
+        set(l.shin, BodyPart::Shank, side);
+        set(l.foot, BodyPart::Foot, side);
+        if (l.toe >= 0) {
+            run(l.foot, skeleton.joint(l.toe).parent, BodyPart::Foot, side);
+            below(l.toe, BodyPart::Toe, side);
+        }
+    };
+    for (int k = 0; k < 2; ++k) {
+        leg(roles.legs[k], sides[k]);
+        if (roles.kind == BodyKind::Quadruped) {
+            const int top = roles.foreLegs[k].thigh;
+            if (top >= 0)
+                run(chest, skeleton.joint(top).parent, BodyPart::UpperTrunk, Side::None);
+            leg(roles.foreLegs[k], sides[k]);
+            continue;
+        }
+        const BodyRoles::Arm& a = roles.arms[k];
+        if (a.upperArm < 0)
+            continue;
+        run(chest, skeleton.joint(a.upperArm).parent, BodyPart::UpperTrunk, Side::None);
+        run(a.upperArm, skeleton.joint(a.forearm).parent, BodyPart::UpperArm, sides[k]);
+        set(a.upperArm, BodyPart::UpperArm, sides[k]);
+        if (a.hand >= 0)
+            run(a.forearm, skeleton.joint(a.hand).parent, BodyPart::ForeArm, sides[k]);
+        set(a.forearm, BodyPart::ForeArm, sides[k]);
+        below(a.hand, BodyPart::Hand, sides[k]);
+    }
+    return parts;
+}
+
+BodyLandmarks bodyLandmarks(const BodyRoles& roles)
+{
+    BodyLandmarks m;
+    if (roles.kind == BodyKind::Other)
+        return m;
+    m.pelvis = roles.pelvis;
+    m.neckBase = roles.neck;
+    m.head = roles.head;
+    for (int k = 0; k < 2; ++k) {
+        const BodyRoles::Leg& l = roles.legs[k];
+        m.legs[k] = {l.thigh, l.shin, l.foot, l.toe};
+        if (roles.kind == BodyKind::Quadruped) {
+            const BodyRoles::Leg& f = roles.foreLegs[k];
+            m.arms[k] = {f.thigh, f.shin, f.foot, -1};
+        } else {
+            const BodyRoles::Arm& a = roles.arms[k];
+            m.arms[k] = {a.upperArm, a.forearm, a.hand, -1};
+        }
+    }
+    return m;
+}
+
 RestPose restPose(const Skeleton& skeleton)
 {
     RestPose rest;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "libevo/motion/bodyroles.h"
 #include "libevo/motion/skeleton.h"
 
 #include <Eigen/Core>
@@ -43,6 +44,15 @@ QString sideName(Side side);
 // Case-insensitive.
 JointPart classifyJointName(QStringView name);
 
+// Every joint's part as the body roles (findBodyRoles()) have it: the pelvis and the bones
+// from it to the hips are LowerTrunk, the spine MiddleTrunk up to the chest (UpperTrunk, with
+// the clavicles and the bones to them), the neck chain Neck, the head and all it carries Head;
+// each limb's joints from its role joint to the next role's are that role's part (UpperArm,
+// ForeArm, Thigh, Shank, Foot), the hand and all below it Hand, the toe and all below it Toe.
+// A quadruped's fore legs are legs (Thigh … Toe). Joints off the body (rig helpers, tails)
+// are Other. Sides are the roles' sides, never the names'.
+std::vector<JointPart> bodyParts(const Skeleton& skeleton, const BodyRoles& roles);
+
 // classifyJointName() for every joint, refined by the hierarchy: the pelvis (the joint where
 // the legs and the spine meet) is LowerTrunk even when its name is unknown (MakeHuman "Root").
 std::vector<JointPart> bodyParts(const Skeleton& skeleton);
@@ -72,6 +82,9 @@ struct BodyLandmarks {
     Limb arms[2];
 };
 BodyLandmarks bodyLandmarks(const Skeleton& skeleton, const std::vector<JointPart>& parts);
+// The landmarks of body roles: legs from the roles' legs, arms from the arms (for a
+// quadruped: its fore legs), the neck base from the neck.
+BodyLandmarks bodyLandmarks(const BodyRoles& roles);
 
 // The world axis (0 = X, 1 = Y, 2 = Z) the body stands along in the rest pose: the largest
 // component of the direction from the feet (Foot and Toe joints) up to the hip joints (Thigh),

@@ -123,12 +123,25 @@ MassModel byBoneLength(const Skeleton& skeleton, const RestPose& rest, double ep
     return model;
 }
 
+MassModel massModelOf(const Skeleton& skeleton, const std::vector<JointPart>& parts, const BodyLandmarks& m);
+
 } // namespace
 
 MassModel massModel(const Skeleton& skeleton)
 {
     const std::vector<JointPart> parts = bodyParts(skeleton);
-    const BodyLandmarks m = bodyLandmarks(skeleton, parts);
+    return massModelOf(skeleton, parts, bodyLandmarks(skeleton, parts));
+}
+
+MassModel massModel(const Skeleton& skeleton, const BodyRoles& roles)
+{
+    return massModelOf(skeleton, bodyParts(skeleton, roles), bodyLandmarks(roles));
+}
+
+namespace {
+
+MassModel massModelOf(const Skeleton& skeleton, const std::vector<JointPart>& parts, const BodyLandmarks& m)
+{
     Builder b{skeleton, restPose(skeleton), 1e-6 * skeleton.restSize()};
 
     const int top = m.neckBase >= 0 ? m.neckBase : m.head;
@@ -271,6 +284,8 @@ MassModel massModel(const Skeleton& skeleton)
     model.totalMass = 1.0;
     return model;
 }
+
+} // namespace
 
 Eigen::Vector3d segmentCentre(const Segment& s, const Poses& poses, int frame)
 {

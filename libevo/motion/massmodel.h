@@ -1,6 +1,7 @@
 #pragma once
 
 #include "libevo/motion/bodyparts.h"
+#include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/skeleton.h"
 
@@ -64,6 +65,9 @@ inline constexpr double footMass = 0.0137, footCom = 0.4415;   // heel to toe ti
 // Any other skeleton (no recognisable legs or pelvis) falls back to one point mass at the middle
 // of every bone, proportional to its rest length. Zero-length bones never carry mass.
 MassModel massModel(const Skeleton& skeleton);
+// The same with the parts and landmarks of body roles (bodyParts(skeleton, roles)), which is
+// what a clip's filters use: the body found by its shape in the clip's frames.
+MassModel massModel(const Skeleton& skeleton, const BodyRoles& roles);
 
 // World position of a segment's centre at a frame. `poses` must hold End Sites (computePoses(
 // clip, true)) when a segment ends at one; without them (or where the joint has no End Site)

@@ -3,6 +3,8 @@
 // joint renamed, and a clear "other" for what is not a body.
 
 #include "libevo/motion/bodyroles.h"
+#include "libevo/motion/bodyparts.h"
+#include "libevo/motion/massmodel.h"
 #include "libevo/motion/forwardkinematics.h"
 
 #include "tests/support/testdata.h"
@@ -76,6 +78,40 @@ TEST_P(Roles, NamesAreNotTheRule)
     }
     renamed.skeleton = s;
     EXPECT_EQ(findBodyRoles(renamed), findBodyRoles(loaded.clip));
+}
+
+TEST_P(Roles, PartsAndMassFollowTheRoles)
+{
+    const RolesCase& c = GetParam();
+    const LoadedClip loaded = test::loadOrFail(test::motionPath(QString::fromLatin1(c.path)));
+    const Skeleton& s = loaded.clip.skeleton;
+    const BodyRoles roles = findBodyRoles(loaded.clip);
+    const std::vector<JointPart> parts = bodyParts(s, roles);
+    const Side sides[2] = {Side::Left, Side::Right};
+    for (int k = 0; k < 2; ++k) {
+        for (const BodyRoles::Leg& leg : {roles.legs[k], roles.foreLegs[k]}) {
+            if (leg.thigh < 0)
+                continue;
+            EXPECT_EQ(parts[size_t(leg.thigh)], (JointPart{BodyPart::Thigh, sides[k]}));
+            EXPECT_EQ(parts[size_t(leg.shin)], (JointPart{BodyPart::Shank, sides[k]}));
+            EXPECT_EQ(parts[size_t(leg.foot)], (JointPart{BodyPart::Foot, sides[k]}));
+            if (leg.toe >= 0)
+                EXPECT_EQ(parts[size_t(leg.toe)], (JointPart{BodyPart::Toe, sides[k]}));
+        }
+        if (roles.arms[k].hand >= 0)
+            EXPECT_EQ(parts[size_t(roles.arms[k].hand)], (JointPart{BodyPart::Hand, sides[k]}));
+    }
+    EXPECT_EQ(parts[size_t(roles.pelvis)].part, BodyPart::LowerTrunk);
+    EXPECT_EQ(parts[size_t(roles.head)].part, BodyPart::Head);
+    // de Leva's segments on every body: 16 point masses on a biped with hands, summing to 1.
+    const MassModel mass = massModel(s, roles);
+    EXPECT_TRUE(mass.anthropometric);
+    double sum = 0.0;
+    for (const Segment& seg : mass.segments)
+        sum += seg.mass;
+    EXPECT_NEAR(sum, 1.0, 1e-12);
+    if (roles.kind == BodyKind::Biped && roles.arms[0].hand >= 0 && roles.arms[1].hand >= 0)
+        EXPECT_EQ(mass.segments.size(), 16u);
 }
 
 const RolesCase kCases[] = {
