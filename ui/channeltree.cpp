@@ -2,6 +2,8 @@
 
 #include "ui/document.h"
 
+#include "libevo/motion/bodyroles.h"
+
 #include <QHeaderView>
 #include <QTreeWidgetItemIterator>
 
@@ -15,7 +17,7 @@ constexpr int kChannelRole = Qt::UserRole + 1;
 
 ChannelTree::ChannelTree(Document* document, QWidget* parent) : QTreeWidget(parent), mDocument(document)
 {
-    setHeaderLabels({tr("Joint / channel"), tr("Deformed by")});
+    setHeaderLabels({tr("Joint / channel"), tr("Role / deformed by")});
     setSelectionMode(QAbstractItemView::ExtendedSelection);
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     connect(document, &Document::projectReset, this, &ChannelTree::rebuild);
@@ -38,11 +40,18 @@ void ChannelTree::rebuild()
                 by[size_t(c.value())] << deformerName(d);
         }
     }
+    // Each joint's body role, found by the skeleton's shape, beside its name.
+    const std::vector<QString> roles = roleLabels(findBodyRoles(mDocument->input()), skeleton.jointCount());
     std::vector<QTreeWidgetItem*> items(size_t(skeleton.jointCount()));
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         const Joint& joint = skeleton.joint(j);
         auto* item = joint.parent < 0 ? new QTreeWidgetItem(this) : new QTreeWidgetItem(items[size_t(joint.parent)]);
         item->setText(0, joint.name);
+        if (!roles[size_t(j)].isEmpty()) {
+            item->setText(1, roles[size_t(j)]);
+            item->setForeground(1, palette().color(QPalette::PlaceholderText));
+            item->setToolTip(0, tr("%1: the %2 (found by the skeleton's shape)").arg(joint.name, roles[size_t(j)]));
+        }
         item->setData(0, kChannelRole, -1 - j);
         items[size_t(j)] = item;
         for (size_t c = 0; c < joint.channels.size(); ++c) {

@@ -1,5 +1,7 @@
 #include "ui/mainwindow.h"
 
+#include "libevo/motion/bodyroles.h"
+
 #include "ui/channeltree.h"
 #include "ui/curveview.h"
 #include "ui/document.h"
@@ -404,7 +406,13 @@ void MainWindow::afterOpen(const QString& path)
                 channels.push_back(c.value());
         mChannels->selectChannels(channels);
     }
-    mStatus->setText(tr("Opened %1").arg(path.startsWith(QLatin1Char(':')) ? tr("the bundled sample") : path));
+    // Say what body was found: a clip read as "other" gets no foot-based filters, and the
+    // designer should know why before breeding.
+    const BodyRoles roles = findBodyRoles(mDocument->input());
+    const QString body = roles.kind == BodyKind::Other
+                             ? tr("no biped or quadruped found (%1)").arg(roles.note)
+                             : tr("a %1, up %2, facing %3").arg(bodyKindName(roles.kind), roles.up.name(), roles.forward.name());
+    mStatus->setText(tr("Opened %1: %2").arg(path.startsWith(QLatin1Char(':')) ? tr("the bundled sample") : path, body));
 }
 
 void MainWindow::chooseAndOpen(bool motionOnly)

@@ -38,9 +38,46 @@ std::vector<BodyRoles::Leg> BodyRoles::groundLegs() const
     return out;
 }
 
+std::vector<QString> roleLabels(const BodyRoles& roles, int jointCount)
+{
+    std::vector<QString> out(size_t(std::max(jointCount, 0)));
+    auto label = [&](int j, const QString& text) {
+        if (j >= 0 && j < jointCount && out[size_t(j)].isEmpty())
+            out[size_t(j)] = text;
+    };
+    label(roles.pelvis, QStringLiteral("pelvis"));
+    for (size_t i = 0; i < roles.spine.size(); ++i)
+        label(roles.spine[i], i + 1 == roles.spine.size() ? QStringLiteral("chest") : QStringLiteral("spine %1").arg(i + 1));
+    label(roles.neck, QStringLiteral("neck"));
+    label(roles.head, QStringLiteral("head"));
+    const char* const sides[2] = {"left", "right"};
+    for (int k = 0; k < 2; ++k) {
+        const QString side = QLatin1String(sides[k]);
+        auto leg = [&](const BodyRoles::Leg& l, const QString& prefix) {
+            label(l.thigh, prefix + QStringLiteral("thigh"));
+            label(l.shin, prefix + QStringLiteral("shin"));
+            label(l.foot, prefix + QStringLiteral("foot"));
+            label(l.toe, prefix + QStringLiteral("toe"));
+        };
+        if (roles.kind == BodyKind::Quadruped) {
+            leg(roles.legs[k], side + QStringLiteral(" hind "));
+            leg(roles.foreLegs[k], side + QStringLiteral(" fore "));
+        } else {
+            leg(roles.legs[k], side + QLatin1Char(' '));
+            const BodyRoles::Arm& a = roles.arms[k];
+            label(a.clavicle, side + QStringLiteral(" clavicle"));
+            label(a.upperArm, side + QStringLiteral(" upper arm"));
+            label(a.forearm, side + QStringLiteral(" forearm"));
+            label(a.hand, side + QStringLiteral(" hand"));
+        }
+    }
+    return out;
+}
+
 namespace {
 
 using Eigen::Vector3d;
+
 
 // The skeleton seen in a few poses: what the search below reads.
 struct Shape {

@@ -70,6 +70,10 @@ struct BodyRoles {
 
 QString bodyKindName(BodyKind kind); // "biped", "quadruped", "other"
 
+// Per joint, its role in words for a person ("left thigh", "chest", "left hind foot"), empty
+// for joints without one. `jointCount` joints.
+std::vector<QString> roleLabels(const BodyRoles& roles, int jointCount);
+
 // The roles of a clip's skeleton, from up to 16 of its frames (forward kinematics): bone
 // lengths, directions and sides are read from the poses the clip really takes, so files whose
 // rest offsets are not a standing pose (Assimp imports, whose rotations live in the channels)
