@@ -476,18 +476,22 @@ struct Search {
             if (b != limbA && b != limbB)
                 rest.push_back(b);
         }
-        // Do the chest's limbs reach down to the feet's level? Then they are fore legs.
-        double reach = INFINITY;
+        // Fore legs: the chest's limbs come down to the feet's level at some time (every
+        // gait puts each paw down), and the spine runs more along the ground than up.
+        double reach = 0.0;
         for (const int b : {limbA, limbB}) {
             const std::vector<int> path = pathFrom(s, b);
-            double low = 0.0, feet = 0.0;
+            double lowest = INFINITY;
             for (size_t k = 0; k < samples; ++k) {
-                low += at(k, path.back()).dot(ups[k]);
-                feet += 0.5 * (at(k, roles.legs[0].foot) + at(k, roles.legs[1].foot)).dot(ups[k]);
+                const double feet = std::min(at(k, roles.legs[0].foot).dot(ups[k]), at(k, roles.legs[1].foot).dot(ups[k]));
+                lowest = std::min(lowest, at(k, path.back()).dot(ups[k]) - feet);
             }
-            reach = std::min(reach, std::abs(low - feet) / double(samples));
+            reach = std::max(reach, lowest);
         }
-        const bool fourLegs = reach < 0.3 * legLength && chestHeight < 0.5 * legLength;
+        double along = 0.0;
+        for (size_t k = 0; k < samples; ++k)
+            along += horizontal(at(k, chest) - at(k, pelvis), ups[k]).norm() / double(samples);
+        const bool fourLegs = reach < 0.25 * legLength && along > std::abs(chestHeight);
         if (!fourLegs && chestHeight < 0.1 * legLength)
             return r; // the "spine" does not rise above the hips: not this reading
 

@@ -71,6 +71,41 @@ TEST(Cli, InfoReadsEveryAssimpFormatAndTakes)
     EXPECT_NEAR(o[QStringLiteral("frame_time")].toDouble(), 1.0 / 24.0, 1e-12);
 }
 
+TEST(Cli, BodyNamesTheRolesFoundByShape)
+{
+    const CliRun r = cli({QStringLiteral("body"), test::sharedMotion(QStringLiteral("mass_walk.bvh")), QStringLiteral("--json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    const QJsonObject o = json(r.out);
+    EXPECT_EQ(o[QStringLiteral("kind")].toString(), QStringLiteral("biped"));
+    EXPECT_EQ(o[QStringLiteral("up")].toString(), QStringLiteral("+Y"));
+    EXPECT_EQ(o[QStringLiteral("forward")].toString(), QStringLiteral("+Z"));
+    // Head joint (161.6 in the rest pose, no End Site) over the toes (about 4 above the floor).
+    EXPECT_NEAR(o[QStringLiteral("height")].toDouble(), 156.5, 0.1 * 156.5);
+    const QJsonObject roles = o[QStringLiteral("roles")].toObject();
+    EXPECT_EQ(roles[QStringLiteral("leftThigh")].toString(), QStringLiteral("Character1_LeftUpLeg"));
+    EXPECT_EQ(roles[QStringLiteral("rightHand")].toString(), QStringLiteral("Character1_RightHand")); // not a *_RIGMESH
+    EXPECT_EQ(roles[QStringLiteral("leftClavicle")].toString(), QStringLiteral("Character1_LeftShoulder"));
+    EXPECT_EQ(roles[QStringLiteral("spine")].toArray().size(), 2);
+    EXPECT_EQ(roles.size(), 3 + 2 * 8 + 1); // pelvis, neck, head, 8 per side, spine
+
+    const CliRun fox = cli({QStringLiteral("body"), test::sharedMotion(QStringLiteral("khronos_fox.glb")), QStringLiteral("--json"),
+                            QStringLiteral("--take"), QStringLiteral("Walk")});
+    ASSERT_EQ(fox.exitCode, 0) << fox.err.constData();
+    const QJsonObject f = json(fox.out);
+    EXPECT_EQ(f[QStringLiteral("kind")].toString(), QStringLiteral("quadruped"));
+    EXPECT_EQ(f[QStringLiteral("roles")].toObject()[QStringLiteral("leftForeFoot")].toString(), QStringLiteral("b_LeftHand_011"));
+    EXPECT_TRUE(f[QStringLiteral("roles")].toObject()[QStringLiteral("leftForeToe")].isNull());
+
+    const CliRun chains = cli({QStringLiteral("body"), test::sharedMotion(QStringLiteral("assimp_animation_with_skeleton.fbx")),
+                               QStringLiteral("--json")});
+    ASSERT_EQ(chains.exitCode, 0) << chains.err.constData();
+    const QJsonObject c = json(chains.out);
+    EXPECT_EQ(c[QStringLiteral("kind")].toString(), QStringLiteral("other"));
+    EXPECT_FALSE(c.contains(QStringLiteral("roles")));
+    EXPECT_EQ(c[QStringLiteral("chains")].toArray().size(), 2);
+    EXPECT_FALSE(c[QStringLiteral("note")].toString().isEmpty());
+}
+
 TEST(Cli, PositionsAreTheWorldPositionsOfEveryFrame)
 {
     const QString file = test::sharedMotion(QStringLiteral("mass_run.bvh"));

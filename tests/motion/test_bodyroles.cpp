@@ -19,6 +19,7 @@ namespace {
 struct RolesCase {
     const char* label;
     const char* path; // a shared motion's name, or absolute
+    const char* take; // empty: the first
     BodyKind kind;
     const char* up;
     const char* forward;
@@ -47,7 +48,7 @@ class Roles : public testing::TestWithParam<RolesCase> {};
 TEST_P(Roles, FoundByShape)
 {
     const RolesCase& c = GetParam();
-    const LoadedClip loaded = test::loadOrFail(test::motionPath(QString::fromLatin1(c.path)));
+    const LoadedClip loaded = test::loadOrFail(test::motionPath(QString::fromLatin1(c.path)), QString::fromLatin1(c.take));
     const Clip& clip = loaded.clip;
     const BodyRoles roles = findBodyRoles(clip);
     ASSERT_EQ(roles.kind, c.kind) << roles.note.toStdString();
@@ -68,7 +69,7 @@ TEST_P(Roles, FoundByShape)
 TEST_P(Roles, NamesAreNotTheRule)
 {
     const RolesCase& c = GetParam();
-    const LoadedClip loaded = test::loadOrFail(test::motionPath(QString::fromLatin1(c.path)));
+    const LoadedClip loaded = test::loadOrFail(test::motionPath(QString::fromLatin1(c.path)), QString::fromLatin1(c.take));
     Clip renamed = loaded.clip;
     Skeleton s;
     for (int j = 0; j < renamed.skeleton.jointCount(); ++j) {
@@ -83,7 +84,7 @@ TEST_P(Roles, NamesAreNotTheRule)
 TEST_P(Roles, PartsAndMassFollowTheRoles)
 {
     const RolesCase& c = GetParam();
-    const LoadedClip loaded = test::loadOrFail(test::motionPath(QString::fromLatin1(c.path)));
+    const LoadedClip loaded = test::loadOrFail(test::motionPath(QString::fromLatin1(c.path)), QString::fromLatin1(c.take));
     const Skeleton& s = loaded.clip.skeleton;
     const BodyRoles roles = findBodyRoles(loaded.clip);
     const std::vector<JointPart> parts = bodyParts(s, roles);
@@ -115,27 +116,33 @@ TEST_P(Roles, PartsAndMassFollowTheRoles)
 }
 
 const RolesCase kCases[] = {
-    {"sample", EVO_SAMPLE_DIR "/walk.bvh", BodyKind::Biped, "+Y", "+Z",
+    {"sample", EVO_SAMPLE_DIR "/walk.bvh", "", BodyKind::Biped, "+Y", "+Z",
      {"Hips", "Head", "LeftArm", "LeftForeArm", "LeftHand", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg"}, 0},
-    {"cmu_02_01", "cmu_02_01_walk.bvh", BodyKind::Biped, "+Y", "+Z",
+    {"cmu_02_01", "cmu_02_01_walk.bvh", "", BodyKind::Biped, "+Y", "+Z",
      {"Hips", "Head", "LeftArm", "LeftForeArm", "LeftHand", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg"}, 0},
-    {"cmu_01_01", "cmu_01_01_long.bvh", BodyKind::Biped, "+Y", "+Z",
+    {"cmu_01_01", "cmu_01_01_long.bvh", "", BodyKind::Biped, "+Y", "+Z",
      {"Hips", "Head", "LeftArm", "LeftForeArm", "LeftHand", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg"}, 0},
-    {"mass_walk", "mass_walk.bvh", BodyKind::Biped, "+Y", "+Z",
+    {"mass_walk", "mass_walk.bvh", "", BodyKind::Biped, "+Y", "+Z",
      {"Character1_Hips", "Character1_Head", "Character1_LeftArm", "Character1_LeftForeArm", "Character1_LeftHand",
       "Character1_LeftUpLeg", "Character1_LeftLeg", "Character1_LeftFoot", "Character1_LeftToeBase", "Character1_RightUpLeg"}, 0},
-    {"mass_run", "mass_run.bvh", BodyKind::Biped, "+Y", "+Z",
+    {"mass_run", "mass_run.bvh", "", BodyKind::Biped, "+Y", "+Z",
      {"Character1_Hips", "Character1_Head", "Character1_LeftArm", "Character1_LeftForeArm", "Character1_LeftHand",
       "Character1_LeftUpLeg", "Character1_LeftLeg", "Character1_LeftFoot", "Character1_LeftToeBase", "Character1_RightUpLeg"}, 0},
-    {"makehuman_walk1", "makehuman_walk1.bvh", BodyKind::Biped, "+Z", "-Y",
+    {"makehuman_walk1", "makehuman_walk1.bvh", "", BodyKind::Biped, "+Z", "-Y",
      {"Root", "Head", "UpArm_L", "LoArm_L", "Hand_L", "UpLeg_L", "LoLeg_L", "Foot_L", "Toe_L", "UpLeg_R"}, 0},
-    {"makehuman_zombieWalk1", "makehuman_zombieWalk1.bvh", BodyKind::Biped, "+Z", "-Y",
+    {"makehuman_zombieWalk1", "makehuman_zombieWalk1.bvh", "", BodyKind::Biped, "+Z", "-Y",
      {"Root", "Head", "UpArm_L", "LoArm_L", "Hand_L", "UpLeg_L", "LoLeg_L", "Foot_L", "Toe_L", "UpLeg_R"}, 0},
-    {"cmu_07_01_fbx", "cmu_07_01_walk_blender.fbx", BodyKind::Biped, "+Y", "+Z",
+    {"cmu_07_01_fbx", "cmu_07_01_walk_blender.fbx", "", BodyKind::Biped, "+Y", "+Z",
      {"Hips", "Head", "LeftArm", "LeftForeArm", "LeftHand", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg"}, 0},
-    {"kenney_maya_fbx", "ufbx_maya_kenney_character_7700_binary.fbx", BodyKind::Biped, "+Y", "+Z",
+    {"kenney_maya_fbx", "ufbx_maya_kenney_character_7700_binary.fbx", "", BodyKind::Biped, "+Y", "+Z",
      {"Hips", "Head", "LeftArm", "LeftForeArm", "LeftHand", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToes", "RightUpLeg"}, 0},
-    {"fox", "khronos_fox.glb", BodyKind::Quadruped, "+Y", "+Z",
+    {"fox", "khronos_fox.glb", "", BodyKind::Quadruped, "+Y", "+Z",
+     {"b_Hip_01", "b_Head_05", "b_LeftUpperArm_09", "b_LeftForeArm_010", "b_LeftHand_011", "b_LeftLeg01_015",
+      "b_LeftLeg02_016", "b_LeftFoot01_017", "b_LeftFoot02_018", "b_RightLeg01_019"}, 0},
+    {"fox_walk", "khronos_fox.glb", "Walk", BodyKind::Quadruped, "+Y", "+Z",
+     {"b_Hip_01", "b_Head_05", "b_LeftUpperArm_09", "b_LeftForeArm_010", "b_LeftHand_011", "b_LeftLeg01_015",
+      "b_LeftLeg02_016", "b_LeftFoot01_017", "b_LeftFoot02_018", "b_RightLeg01_019"}, 0},
+    {"fox_run", "khronos_fox.glb", "Run", BodyKind::Quadruped, "+Y", "+Z",
      {"b_Hip_01", "b_Head_05", "b_LeftUpperArm_09", "b_LeftForeArm_010", "b_LeftHand_011", "b_LeftLeg01_015",
       "b_LeftLeg02_016", "b_LeftFoot01_017", "b_LeftFoot02_018", "b_RightLeg01_019"}, 0},
 };
