@@ -42,6 +42,7 @@ set(EVO_SOURCES
   filters/convexhull.cpp
   filters/balance.cpp
   filters/footskate.cpp
+  filters/judging.cpp
   core/random.cpp
   evolve/reproduction.cpp
   evolve/dispersion.cpp

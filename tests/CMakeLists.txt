@@ -133,3 +133,5 @@ add_dependencies(test_limits evo_loadhelper)
 add_executable(test_largeclip ui/test_largeclip.cpp)
 target_link_libraries(test_largeclip PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 gtest_discover_tests(test_largeclip DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+# Filters judged against the input (issue 12), over every shared clip.
+evo_add_test(test_filters SOURCES filters/test_judged.cpp)

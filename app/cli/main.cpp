@@ -103,9 +103,12 @@ constexpr const char* kUsage =
     "  genes P.motionevo            the project's genes as JSON\n"
     "  phenotype P.motionevo [--genome v1,v2,...] --out FILE\n"
     "                               the motion for a genome (all defaults when omitted)\n"
-    "  filters FILE [--json]        balance, self-collision and foot skate of a clip at the\n"
-    "                               default thresholds (or --balance-tolerance, --support-scale,\n"
-    "                               --collision-tolerance, --skate-tolerance)\n"
+    "  filters FILE [--reference INPUT] [--json]\n"
+    "                               balance (cm), self-collision (cm3) and foot skate (cm/s) of a\n"
+    "                               clip at the default thresholds (or --balance-tolerance,\n"
+    "                               --support-scale, --collision-tolerance, --skate-tolerance);\n"
+    "                               with --reference, only what FILE adds over INPUT (same\n"
+    "                               skeleton and frame count, frames compared by index)\n"
     "  evolve P.motionevo --generations N --population P --select K --filters a,b --seed S --out DIR\n"
     "                               breed N generations with a scripted selection\n"
     "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
@@ -151,6 +154,9 @@ int main(int argc, char* argv[])
     const QCommandLineOption genome(QStringLiteral("genome"), QStringLiteral("Gene values, comma-separated, in gene order."),
                                     QStringLiteral("v1,v2,..."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+    const QCommandLineOption reference(QStringLiteral("reference"),
+                                       QStringLiteral("filters: judge FILE against this input (same skeleton and frame count)."),
+                                       QStringLiteral("INPUT"));
     const QCommandLineOption balanceTolerance(QStringLiteral("balance-tolerance"), QStringLiteral("Balance threshold."), QStringLiteral("value"));
     const QCommandLineOption supportScale(QStringLiteral("support-scale"), QStringLiteral("Support polygon scale K."), QStringLiteral("K"));
     const QCommandLineOption collisionTolerance(QStringLiteral("collision-tolerance"), QStringLiteral("Self-collision threshold."), QStringLiteral("value"));
@@ -173,7 +179,7 @@ int main(int argc, char* argv[])
                                   QStringLiteral("320x220"));
     const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Most motions on a contact sheet."), QStringLiteral("N"),
                                    QStringLiteral("100"));
-    parser.addOptions({take, out, genome, json, balanceTolerance, supportScale, collisionTolerance, skateTolerance,
+    parser.addOptions({take, out, genome, json, reference, balanceTolerance, supportScale, collisionTolerance, skateTolerance,
                        generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
                        columns, cell, limit});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
@@ -282,15 +288,26 @@ int main(int argc, char* argv[])
         const auto clip = load(args[1], parser.value(take));
         if (!clip)
             return 1;
-        evo::FilterSettings settings = evo::FilterSettings::defaults(*clip);
+        std::optional<evo::Clip> input;
+        if (parser.isSet(reference)) {
+            input = load(parser.value(reference), parser.value(take));
+            if (!input)
+                return 1;
+        }
+        // Defaults are the input's: the tolerances of the clip a variant is judged against.
+        evo::FilterSettings settings = evo::FilterSettings::defaults(input ? *input : *clip);
         if (!number(balanceTolerance, settings.balance.tolerance) || !number(supportScale, settings.balance.supportScale)
             || !number(collisionTolerance, settings.collision.tolerance) || !number(skateTolerance, settings.skate.tolerance))
             return 2;
-        const evo::FilterReport report = evo::filterReport(*clip, settings);
+        const auto report = evo::filterReport(*clip, settings, input ? &*input : nullptr);
+        if (!report) {
+            printError(QStringLiteral("%1 against %2: %3").arg(args[1], parser.value(reference), report.error().message));
+            return 1;
+        }
         if (parser.isSet(json))
-            printLine(evo::filterReportJson(report));
+            printLine(evo::filterReportJson(report.value()));
         else
-            std::fputs(evo::filterReportText(report).constData(), stdout);
+            std::fputs(evo::filterReportText(report.value()).constData(), stdout);
         return 0;
     }
     if (command == QLatin1String("evolve")) {

@@ -256,9 +256,12 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
         std::iota(keep.begin(), keep.end(), 0);
         if (dispersing) {
             std::vector<PointCloud> clouds;
-            for (const Candidate& c : candidates)
+            std::vector<bool> passes;
+            for (const Candidate& c : candidates) {
                 clouds.push_back(c.cloud);
-            keep = maxMinSubset(clouds, fixed, kAmplifyBlock);
+                passes.push_back(c.scores.pass());
+            }
+            keep = passingFirstSubset(clouds, passes, fixed, kAmplifyBlock);
         }
         int sunk = 0;
         for (int j = 0; j < kAmplifyBlock; ++j) {

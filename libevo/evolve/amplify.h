@@ -98,7 +98,7 @@ using VariantSink = std::function<Status(const AmplifiedVariant&, const Motion&)
 // of the parents (makeChild with the session's GA settings, elitism ignored, frozen joints
 // kept), evaluated with the filters and bred again while it fails, up to maxTries, keeping
 // the least bad (as breedGeneration does); with dispersion on, each block breeds
-// extraCandidates(dispersion, B) more and keeps the B most spread (maxMinSubset, measured from
+// extraCandidates(dispersion, B) more and keeps the B most spread, passing ones first (passingFirstSubset, measured from
 // the parents). `control.progress(done, total)` counts this shard's variants (from worker
 // threads); `control.cancel` is polled between tries and gives an Error "cancelled" (the
 // variants already sunk stay sunk). Errors (before any work) name a bad count, shard, timing,

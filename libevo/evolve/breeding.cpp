@@ -140,12 +140,15 @@ Result<Generation> breedGeneration(const IndividualEvaluator& evaluator, const s
     std::iota(keep.begin(), keep.end(), elites);
     if (dispersing) {
         std::vector<PointCloud> candidates, fixed;
-        for (int i = elites; i < total; ++i)
+        std::vector<bool> passes;
+        for (int i = elites; i < total; ++i) {
             candidates.push_back(places[size_t(i)].cloud);
+            passes.push_back(places[size_t(i)].result.scores.pass());
+        }
         for (const Parent& p : parents)
             fixed.push_back(pointCloud(evaluator.evaluate(p.genome, filters.none()).poses, filters.dispersion.joints,
                                        evaluator.upAxis()));
-        keep = maxMinSubset(candidates, fixed, children);
+        keep = passingFirstSubset(candidates, passes, fixed, children);
         for (int& k : keep)
             k += elites;
         generation.dispersed = extra;

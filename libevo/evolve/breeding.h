@@ -33,7 +33,8 @@ TriedChild breedUntilPass(const IndividualEvaluator& evaluator, const std::vecto
 // parents fill the first places unchanged; every other place gets a child of the parents
 // (makeChild), evaluated, and while it fails an enabled filter bred again up to
 // `filters.maxTries` times, keeping the least bad. With dispersion on, extra children are
-// bred and the max–min most spread subset (seeded with the parents) is kept. Genes of
+// bred and the max–min most spread subset (seeded with the parents) is kept, chosen among the
+// children that pass their filters first (passingFirstSubset()). Genes of
 // `ga.frozenJoints` (frozenGenes(), computed once here) never mutate, in any child.
 // Determinism: one seed per place is drawn from `rng` first, in order; everything else a place
 // does uses its own generator, so the result is the same with 1 thread or many.

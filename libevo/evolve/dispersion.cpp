@@ -88,6 +88,32 @@ std::vector<int> maxMinSubset(const std::vector<PointCloud>& candidates, const s
     return chosen;
 }
 
+std::vector<int> passingFirstSubset(const std::vector<PointCloud>& candidates, const std::vector<bool>& passes,
+                                    const std::vector<PointCloud>& fixed, int count)
+{
+    std::vector<int> passing, failing;
+    for (int i = 0; i < int(candidates.size()); ++i)
+        (i < int(passes.size()) && passes[size_t(i)] ? passing : failing).push_back(i);
+    auto pick = [&](const std::vector<int>& from, const std::vector<PointCloud>& measuredFrom, int n) {
+        std::vector<PointCloud> clouds;
+        for (int i : from)
+            clouds.push_back(candidates[size_t(i)]);
+        std::vector<int> chosen;
+        for (int k : maxMinSubset(clouds, measuredFrom, n))
+            chosen.push_back(from[size_t(k)]);
+        return chosen;
+    };
+    if (int(passing.size()) >= count)
+        return pick(passing, fixed, count);
+    std::vector<PointCloud> kept = fixed;
+    for (int i : passing)
+        kept.push_back(candidates[size_t(i)]);
+    std::vector<int> chosen = pick(failing, kept, count - int(passing.size()));
+    chosen.insert(chosen.end(), passing.begin(), passing.end());
+    std::sort(chosen.begin(), chosen.end());
+    return chosen;
+}
+
 double smallestPairwiseDistance(const std::vector<PointCloud>& clouds)
 {
     double best = std::numeric_limits<double>::infinity();

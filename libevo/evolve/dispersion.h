@@ -42,6 +42,14 @@ int extraCandidates(const DispersionSettings& settings, int size);
 // clouds (the parents). Ties go to the lower index; the result is in ascending index order.
 std::vector<int> maxMinSubset(const std::vector<PointCloud>& candidates, const std::vector<PointCloud>& fixed, int count);
 
+// Dispersion among the children that pass their filters first (issue 12): with at least `count`
+// passing candidates (passes[i]), maxMinSubset() among those only; otherwise every passing one
+// is kept and the rest is the max–min choice among the failing ones, measured from the fixed
+// clouds and the kept passing ones. So a failure (an outlier, far from everything) is kept only
+// when too few pass. Ascending index order; `passes` has one entry per candidate.
+std::vector<int> passingFirstSubset(const std::vector<PointCloud>& candidates, const std::vector<bool>& passes,
+                                    const std::vector<PointCloud>& fixed, int count);
+
 // The smallest distance between two different clouds of a set (infinity below two).
 double smallestPairwiseDistance(const std::vector<PointCloud>& clouds);
 

@@ -1,12 +1,51 @@
 #include "libevo/evolve/evaluation.h"
 
+#include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <optional>
 
 namespace evo {
+
+namespace {
+
+bool same(double a, double b)
+{
+    return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+bool sameContacts(const ContactSettings& a, const ContactSettings& b)
+{
+    return a.upAxis == b.upAxis && same(a.contactHeight, b.contactHeight) && same(a.contactSpeed, b.contactSpeed)
+           && same(a.groundLevel, b.groundLevel) && same(a.maxSoleOffset, b.maxSoleOffset);
+}
+
+// Everything but `enabled` and `tolerance`: what the per-frame distances depend on.
+bool sameBalanceTerms(const BalanceSettings& a, const BalanceSettings& b)
+{
+    return sameContacts(a.contactSettings(), b.contactSettings()) && same(a.supportScale, b.supportScale)
+           && same(a.gravity, b.gravity) && same(a.footWidth, b.footWidth) && same(a.smoothingTime, b.smoothingTime);
+}
+
+} // namespace
+
+// The input's own per-frame terms at one set of settings (tolerances and switches ignored).
+struct IndividualEvaluator::Reference {
+    BalanceSettings balance;
+    FootSkateSettings skate;
+    std::vector<double> balanceFrames; // BalanceResult::frameError of the input
+    std::vector<double> skateSlides;   // FootSkateResult::slide of the input
+};
+
+struct IndividualEvaluator::References {
+    bool absolute = false;
+    Poses inputPoses;
+    std::mutex lock;
+    std::vector<std::shared_ptr<const Reference>> list;
+};
 
 FilterSettings FilterSettings::defaults(const Clip& input)
 {
@@ -41,7 +80,7 @@ double FilterScores::excess(const FilterSettings& settings) const
            + over(settings.skate.enabled, skate, settings.skate.tolerance);
 }
 
-Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& phenotyper)
+Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& phenotyper, Judged judged)
 {
     IndividualEvaluator e;
     e.mPhenotyper = phenotyper;
@@ -49,44 +88,119 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
     e.mMass = massModel(input.skeleton);
     e.mFeet = footPoints(input.skeleton);
     e.mUpAxis = evo::upAxis(input.skeleton);
-    // Pairs that already touch in the input are the clip's own business (seed 1 §4.3).
-    e.mCollision = SelfCollisionModel::prepare(input.skeleton, computePoses(input, true));
+    e.mCmPerUnit = centimetresPerUnit(input.skeleton);
+    e.mReferences = std::make_shared<References>();
+    e.mReferences->absolute = judged == Judged::Absolute;
+    e.mReferences->inputPoses = computePoses(input, true);
+    const Poses& poses = e.mReferences->inputPoses;
+    e.mCollision = SelfCollisionModel::prepare(input.skeleton, poses);
+    if (judged == Judged::Absolute)
+        e.mCollision = e.mCollision.withoutReference();
+
+    // What can apply to this input at all.
+    FilterApplicability& a = e.mApplicable;
+    const FilterSettings defaults = FilterSettings::defaults(input);
+    if (e.mFeet.ids.empty()) {
+        a.balance = a.skate = false;
+        a.balanceNote = a.skateNote = QStringLiteral("no feet found: the skeleton has no foot or toe joints");
+    } else {
+        const GroundContacts contacts = detectContacts(e.mFeet, poses, input.motion.frameTime(), defaults.balance.contactSettings());
+        const bool touches = std::any_of(contacts.frames.begin(), contacts.frames.end(),
+                                         [](const std::vector<int>& f) { return !f.empty(); });
+        if (!touches) {
+            a.balance = a.skate = false;
+            a.balanceNote = a.skateNote = QStringLiteral("the input never touches the ground: no frame has a planted foot");
+        }
+    }
+    if (e.mCollision.pairs().size() < 2) {
+        a.collision = false;
+        a.collisionNote = QStringLiteral("fewer than two testable bone pairs (%1): bones within two links of each other "
+                                         "or both in the trunk are never tested")
+                              .arg(e.mCollision.pairs().size());
+    }
+    (void)e.referenceFor(defaults); // the default reference, computed once here
     return e;
+}
+
+std::shared_ptr<const IndividualEvaluator::Reference> IndividualEvaluator::referenceFor(const FilterSettings& settings) const
+{
+    if (!mReferences)
+        return std::make_shared<const Reference>(); // an empty evaluator: nothing to subtract
+    References& refs = *mReferences;
+    std::lock_guard guard(refs.lock);
+    for (const auto& r : refs.list) {
+        if (sameBalanceTerms(r->balance, settings.balance) && sameContacts(r->skate.contactSettings(), settings.skate.contactSettings()))
+            return r;
+    }
+    auto r = std::make_shared<Reference>();
+    r->balance = settings.balance;
+    r->skate = settings.skate;
+    if (!refs.absolute && !mFeet.ids.empty()) {
+        const Motion& motion = mPhenotyper.input().motion;
+        const Poses& poses = refs.inputPoses;
+        BalanceSettings b = settings.balance;
+        b.enabled = true;
+        const GroundContacts contacts = detectContacts(mFeet, poses, motion.frameTime(), b.contactSettings());
+        r->balanceFrames = evaluateBalance(contacts, motion, poses, mMass, b, BalanceReference{{}, mCmPerUnit}).frameError;
+        FootSkateSettings k = settings.skate;
+        k.enabled = true;
+        r->skateSlides = sameContacts(k.contactSettings(), b.contactSettings())
+            ? evaluateFootSkate(contacts, motion, poses, k, FootSkateReference{{}, mCmPerUnit}).slide
+            : evaluateFootSkate(detectContacts(mFeet, poses, motion.frameTime(), k.contactSettings()), motion, poses, k,
+                                FootSkateReference{{}, mCmPerUnit})
+                  .slide;
+    }
+    refs.list.push_back(r);
+    return r;
+}
+
+FilterJudgement IndividualEvaluator::judge(const Motion& motion, const Poses& poses, const FilterSettings& settings) const
+{
+    FilterJudgement j;
+    j.applicable = mApplicable;
+    const bool balance = settings.balance.enabled && mApplicable.balance;
+    const bool skate = settings.skate.enabled && mApplicable.skate;
+    const bool collision = settings.collision.enabled && mApplicable.collision;
+    std::shared_ptr<const Reference> ref = balance || skate ? referenceFor(settings) : nullptr;
+    // One contact pass serves balance and skate when they agree on what a contact is.
+    std::optional<GroundContacts> contacts;
+    if (balance) {
+        contacts = detectContacts(mFeet, poses, motion.frameTime(), settings.balance.contactSettings());
+        j.balance = evaluateBalance(*contacts, motion, poses, mMass, settings.balance, BalanceReference{ref->balanceFrames, mCmPerUnit});
+    }
+    if (collision)
+        j.collision = mCollision.evaluate(poses, settings.collision);
+    if (skate) {
+        const FootSkateReference r{ref->skateSlides, mCmPerUnit};
+        const ContactSettings sc = settings.skate.contactSettings();
+        j.skate = contacts && sameContacts(sc, settings.balance.contactSettings())
+            ? evaluateFootSkate(*contacts, motion, poses, settings.skate, r)
+            : evaluateFootSkate(detectContacts(mFeet, poses, motion.frameTime(), sc), motion, poses, settings.skate, r);
+    }
+    return j;
 }
 
 FilterScores IndividualEvaluator::score(const Motion& motion, const Poses& poses, const FilterSettings& settings) const
 {
+    const FilterJudgement j = judge(motion, poses, settings);
     FilterScores s;
-    // One contact pass serves balance and skate when they agree on what a contact is.
-    std::optional<GroundContacts> contacts;
-    auto contactsFor = [&](const ContactSettings& c) -> const GroundContacts& {
-        if (!contacts)
-            contacts = detectContacts(mFeet, poses, motion.frameTime(), c);
-        return *contacts;
-    };
-    if (settings.balance.enabled) {
-        const BalanceResult b = evaluateBalance(contactsFor(settings.balance.contactSettings()), motion, poses, mMass, settings.balance);
-        s.balance = b.error;
-        s.balancePass = b.pass;
-    }
-    if (settings.collision.enabled) {
-        const CollisionResult c = mCollision.evaluate(poses, settings.collision);
-        s.collision = c.volume;
-        s.collisionPass = c.pass;
-    }
-    if (settings.skate.enabled) {
-        const ContactSettings sc = settings.skate.contactSettings();
-        const ContactSettings bc = settings.balance.contactSettings();
-        const bool same = settings.balance.enabled && sc.upAxis == bc.upAxis && sc.contactHeight == bc.contactHeight
-                          && sc.contactSpeed == bc.contactSpeed && sc.maxSoleOffset == bc.maxSoleOffset
-                          && (sc.groundLevel == bc.groundLevel || (std::isnan(sc.groundLevel) && std::isnan(bc.groundLevel)));
-        const FootSkateResult k = same ? evaluateFootSkate(*contacts, motion, poses, settings.skate)
-                                       : evaluateFootSkate(detectContacts(mFeet, poses, motion.frameTime(), sc), motion, poses,
-                                                           settings.skate);
-        s.skate = k.skate;
-        s.skatePass = k.pass;
-    }
+    s.balance = j.balance.error;
+    s.balancePass = j.balance.pass;
+    s.balanceFrame = worstFrame(j.balance.addedError);
+    s.collision = j.collision.volume;
+    s.collisionPass = j.collision.pass;
+    s.collisionFrame = worstFrame(j.collision.frameVolume);
+    if (!j.collision.worstPair.empty())
+        s.collisionPair = pairName(j.collision.worstPair.front());
+    s.skate = j.skate.skate;
+    s.skatePass = j.skate.pass;
+    s.skateFrame = worstFrame(j.skate.addedSlide);
     return s;
+}
+
+QString IndividualEvaluator::pairName(const std::pair<int, int>& pair) const
+{
+    return mCollision.boneName(pair.first) + QStringLiteral(" \u00d7 ") + mCollision.boneName(pair.second);
 }
 
 Evaluated IndividualEvaluator::evaluate(const Genome& genome, const FilterSettings& settings) const

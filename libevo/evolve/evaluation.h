@@ -9,6 +9,10 @@
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/massmodel.h"
 
+#include <QString>
+
+#include <memory>
+
 namespace evo {
 
 // Every filter's settings, and how many times an individual that fails may be bred again
@@ -28,8 +32,13 @@ struct FilterSettings {
     FilterSettings none() const;
 };
 
-// What the filters said of one phenotype. Scores are in each filter's units (see its header);
-// a disabled filter scores 0 and passes.
+// What the filters said of one phenotype, judged against the input (issue 12): balance in cm
+// (mean over frames of the ZMP distance outside support beyond the input's), collision in cm³
+// (mean over frames of the box overlap beyond the input's, per pair and frame), skate in cm/s
+// (sliding beyond the input's per second of clip). The input itself scores 0. A disabled or
+// not applicable filter (IndividualEvaluator::applicability()) scores 0 and passes.
+// The "why", cheap to keep: each filter's frame with the largest added term (-1: none) and the
+// bone pair that added the most volume ("LeftUpLeg→LeftLeg × RightUpLeg→RightLeg"; empty: none).
 struct FilterScores {
     double balance = 0.0;
     double collision = 0.0;
@@ -37,12 +46,37 @@ struct FilterScores {
     bool balancePass = true;
     bool collisionPass = true;
     bool skatePass = true;
+    int balanceFrame = -1;
+    int collisionFrame = -1;
+    int skateFrame = -1;
+    QString collisionPair;
 
     bool pass() const { return balancePass && collisionPass && skatePass; }
     // How far over its thresholds the phenotype is: Σ over enabled filters of
     // max(0, score / tolerance − 1). 0 when it passes; used to keep the best of several tries.
     double excess(const FilterSettings& settings) const;
     bool operator==(const FilterScores&) const = default;
+};
+
+// Whether each filter can judge this input at all, and if not why (a sentence for the
+// designer): no feet found, or the input never touches the ground (balance and skate); fewer
+// than two testable bone pairs (collision). A filter that cannot apply is off: it passes and
+// is reported as not applicable, never as a silent 0.
+struct FilterApplicability {
+    bool balance = true;
+    bool collision = true;
+    bool skate = true;
+    QString balanceNote;
+    QString collisionNote;
+    QString skateNote;
+};
+
+// Every filter's full result for one motion (for reports: per-frame terms, worst pairs).
+struct FilterJudgement {
+    BalanceResult balance;
+    CollisionResult collision;
+    FootSkateResult skate;
+    FilterApplicability applicable;
 };
 
 // A phenotype with its world poses and scores.
@@ -52,27 +86,47 @@ struct Evaluated {
     FilterScores scores;
 };
 
-// The phenotyper plus everything the filters prepare once per input clip (mass model,
-// self-collision boxes and the pairs the input itself already touches). Immutable after
-// prepare(); evaluate() is const and safe from many threads.
+// The phenotyper plus everything the filters prepare once per input clip: mass model, foot
+// points, self-collision boxes with the input's own overlap per pair and frame, the input's
+// per-frame balance distances and foot slides at the default settings (the reference every
+// child is judged against), and which filters apply. Immutable after prepare(); evaluate() is
+// const and safe from many threads. Settings whose contact or balance parameters differ from
+// the defaults get their own input reference, computed once on first use (under a lock shared
+// by copies of the evaluator) and then reused.
 class IndividualEvaluator {
 public:
+    // AgainstInput: scores are what a motion adds over the input (the filters' contract).
+    // Absolute: the reference is zero, so scores are the motion's own figures.
+    enum class Judged { AgainstInput, Absolute };
+
     IndividualEvaluator() = default; // empty; prepare() makes usable ones
-    static Result<IndividualEvaluator> prepare(const Phenotyper& phenotyper);
+    static Result<IndividualEvaluator> prepare(const Phenotyper& phenotyper, Judged judged = Judged::AgainstInput);
 
     // Phenotype, FK (with End Sites) and the enabled filters, for a genome valid for the space.
     Evaluated evaluate(const Genome& genome, const FilterSettings& settings) const;
     // The filters only, on a motion with the input's layout (e.g. a library motion).
     FilterScores score(const Motion& motion, const Poses& poses, const FilterSettings& settings) const;
+    // The enabled, applicable filters with every detail, on a motion with the input's layout.
+    FilterJudgement judge(const Motion& motion, const Poses& poses, const FilterSettings& settings) const;
 
     const Phenotyper& phenotyper() const { return mPhenotyper; }
     int upAxis() const { return mUpAxis; }
+    const FilterApplicability& applicability() const { return mApplicable; }
+    // Bone pair names for messages: "A→B × C→D".
+    QString pairName(const std::pair<int, int>& pair) const;
 
 private:
+    struct Reference; // the input's per-frame terms at one set of contact/balance settings
+    struct References;
+    std::shared_ptr<const Reference> referenceFor(const FilterSettings& settings) const;
+
     Phenotyper mPhenotyper;
     MassModel mMass;
-    FootPoints mFeet; // the contact candidates, found by joint names once
+    FootPoints mFeet; // the contact candidates, found once
     SelfCollisionModel mCollision;
+    FilterApplicability mApplicable;
+    std::shared_ptr<References> mReferences;
+    double mCmPerUnit = 1.0;
     int mUpAxis = 1;
 };
 

@@ -9,9 +9,9 @@ namespace evo {
 
 namespace {
 
-// File units are estimated from the skeleton's standing height, taken to be an adult's.
-constexpr double kAdultHeight = 1.75; // m
-constexpr double kGravity = 9.81;     // m/s^2
+// File units are estimated from the skeleton's standing height, taken to be an adult's
+// (judging.h, kAssumedBodyHeightCm).
+constexpr double kGravity = 9.81; // m/s^2
 
 // Speeds: central differences over about 1/60 s either side of a frame (one frame at 30 fps,
 // two at 120 fps), so a planted foot's mocap jitter does not read as motion.
@@ -136,39 +136,39 @@ GroundContacts detectContacts(const Skeleton& skeleton, const Poses& poses, doub
 //  - smoothingTime 0.1 s: walking's ZMP moves with the step (about 2 Hz); mocap position noise
 //    grows as 1 / dt^2 in the acceleration, and fits over +-0.05 s still put captured walks'
 //    ZMPs tens of cm off;
-//  - tolerance: an average of 0.03 H (5 cm) between the ZMP and the support polygon per frame,
-//    times the frame count. The error is a sum over frames, so a per-frame allowance means the
-//    same for any clip length and frame rate. Captured and hand-made walks that are balanced
-//    stay within about 0.01-0.02 H per frame (the heel is not a joint, feet are not boxes, and
-//    kinematic accelerations are noisy); a body falling or leaning far is tens of cm out in
-//    every frame.
+//  - tolerance: kBalanceToleranceCm (balance.h) of ZMP distance outside the support beyond the
+//    input's, on average over the frames. The input itself scores 0 (its own distances are the
+//    reference); measured on every clip of ../shared/motions with three scripted generations
+//    (README, "Filters"), see balance.h for the figures.
 BalanceSettings defaultBalanceSettings(const Skeleton& skeleton, double frameTime, int frameCount)
 {
     (void)frameTime; // per-frame allowances need no frame rate; kept for a uniform filter API
     const double height = bodyHeight(skeleton);
     BalanceSettings s;
     s.upAxis = upAxis(skeleton);
-    s.gravity = kGravity * height / kAdultHeight;
+    s.gravity = kGravity * 100.0 / centimetresPerUnit(skeleton);
     s.contactHeight = 0.05 * height;
     s.contactSpeed = 0.5 * height;
     s.footWidth = 0.055 * height;
     s.smoothingTime = 0.1;
     s.maxSoleOffset = 0.1 * height;
-    s.tolerance = 0.03 * height * std::max(frameCount, 0);
+    (void)frameCount; // a mean over frames needs no clip length either
+    s.tolerance = kBalanceToleranceCm;
     return s;
 }
 
 BalanceResult evaluateBalance(const Skeleton& skeleton, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings)
+                              const MassModel& model, const BalanceSettings& settings, const std::vector<double>& reference)
 {
     if (!settings.enabled)
         return {};
     return evaluateBalance(detectContacts(skeleton, poses, motion.frameTime(), settings.contactSettings()),
-                           motion, poses, model, settings);
+                           motion, poses, model, settings, BalanceReference{reference, centimetresPerUnit(skeleton)});
 }
 
 BalanceResult evaluateBalance(const GroundContacts& contacts, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings)
+                              const MassModel& model, const BalanceSettings& settings,
+                              const BalanceReference& reference)
 {
     BalanceResult result;
     if (!settings.enabled)
@@ -279,10 +279,22 @@ BalanceResult evaluateBalance(const GroundContacts& contacts, const Motion& moti
             hull = scaleAbout(hull, hullCentroid(hull), settings.supportScale);
         const double d = hull.empty() ? 0.0 : distanceToHull(*result.zmp[size_t(f)], hull);
         result.frameError[size_t(f)] = d;
-        result.error += d;
         if (!touching.empty())
             result.support[size_t(f)] = std::move(hull);
     }
+
+    // Judged against the input: only the distance beyond the input's own counts.
+    result.addedError.assign(size_t(frames), 0.0);
+    const int inputFrames = int(reference.frameError.size());
+    double sum = 0.0;
+    for (int f = 0; f < frames; ++f) {
+        const int r = referenceFrame(f, frames, inputFrames);
+        const double own = r >= 0 ? reference.frameError[size_t(r)] : 0.0;
+        const double added = std::max(0.0, result.frameError[size_t(f)] - own) * reference.cmPerUnit;
+        result.addedError[size_t(f)] = added;
+        sum += added;
+    }
+    result.error = frames > 0 ? sum / frames : 0.0;
     result.pass = result.error <= settings.tolerance;
     return result;
 }

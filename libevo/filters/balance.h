@@ -1,5 +1,6 @@
 #pragma once
 
+#include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/massmodel.h"
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace evo {
@@ -82,12 +84,14 @@ GroundContacts detectContacts(const Skeleton& skeleton, const Poses& poses, doub
                               const ContactSettings& settings);
 
 // ---------------------------------------------------------------------------------------------
-// Balance (seed 1, section 4.2, eq. 1): the sum over frames of the distance from the zero moment
-// point to the support polygon scaled by K about its centroid.
+// Balance (seed 1, section 4.2, eq. 1), judged against the input (issue 12): per frame, the
+// distance from the zero moment point to the support polygon scaled by K about its centroid,
+// beyond the input's own distance at that frame; the score is the mean of that added distance
+// over the frames, in cm.
 
 struct BalanceSettings {
     bool enabled = true;
-    double tolerance = 0.0;     // largest acceptable error: a sum over frames of file-unit distances
+    double tolerance = 0.0;     // cm: largest accepted BalanceResult::error (a mean over frames)
     double supportScale = 1.0;  // K
     double contactHeight = 0.0; // see ContactSettings
     double contactSpeed = 0.0;
@@ -101,12 +105,24 @@ struct BalanceSettings {
     ContactSettings contactSettings() const { return {upAxis, contactHeight, contactSpeed, groundLevel, maxSoleOffset}; }
 };
 
-// Defaults that fit any clip, from the skeleton's standing height H (bodyHeight()) and the clip
-// length. See balance.cpp for the numbers and why. frameTime in seconds.
+// The default tolerance, cm of ZMP outside the support beyond the input's, averaged over the
+// frames. MEASURED_BALANCE
+constexpr double kBalanceToleranceCm = 2.0;
+
+// Defaults that fit any clip, from the skeleton's standing height H (bodyHeight()); the
+// tolerance is kBalanceToleranceCm. See balance.cpp for the numbers and why. frameTime in
+// seconds.
 BalanceSettings defaultBalanceSettings(const Skeleton& skeleton, double frameTime, int frameCount);
 
+// The input's own distances that a child is judged against: per frame, the input's
+// BalanceResult::frameError (file units). Empty: nothing to subtract (the absolute figures).
+struct BalanceReference {
+    std::span<const double> frameError;
+    double cmPerUnit = 1.0; // centimetresPerUnit() of the skeleton
+};
+
 struct BalanceResult {
-    double error = 0.0;       // eq. 1, in file units summed over frames
+    double error = 0.0;       // cm: the mean over all frames of addedError
     int flightFrames = 0;     // frames without contact in which the body is airborne (skipped)
     int unsupportedFrames = 0; // frames without contact in which the body is not airborne
     double groundLevel = 0.0;
@@ -115,7 +131,10 @@ struct BalanceResult {
     std::vector<std::vector<Eigen::Vector2d>> support;  // per frame: K * support polygon (empty in flight)
     std::vector<std::vector<int>> contacts;             // per frame: foot point ids in contact
                                                         // (see FootPoints)
-    std::vector<double> frameError;                     // per frame: its term of the sum
+    std::vector<double> frameError;                     // per frame: the distance from the ZMP to the
+                                                        // support (file units, absolute; 0 in flight)
+    std::vector<double> addedError;                     // per frame, cm: max(0, frameError(f) −
+                                                        // reference(f')) with f' = referenceFrame()
     bool pass = true;                                   // error <= tolerance
 };
 
@@ -137,15 +156,23 @@ struct BalanceResult {
 // frame with contacts in which the body carries under 1 % of its weight has no ZMP and counts
 // as flight too.
 //
+// Judged against `reference` (the input's per-frame distances, see BalanceReference): frame f
+// adds max(0, frameError(f) − reference(referenceFrame(f))), in cm, and `error` is the mean of
+// that over every frame (flight frames add 0). With an empty reference every distance counts:
+// the absolute figures. A motion judged against its own reference scores exactly 0.
+//
 // `poses` is the FK of `motion` with End Sites; `contacts` come from detectContacts() on those
 // poses with settings.contactSettings() (the foot-skate filter can share them). Disabled
 // settings give an empty passing result. Pure; for the 32-frame sample walk it takes 10-20
 // microseconds given its contacts, 30-50 with the convenience overload (which also reads the
 // joint names).
 BalanceResult evaluateBalance(const GroundContacts& contacts, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings);
-// Convenience: detectContacts() from the skeleton, then the above.
+                              const MassModel& model, const BalanceSettings& settings,
+                              const BalanceReference& reference);
+// Convenience: detectContacts() from the skeleton, then the above, judged against `reference`
+// (empty: absolute) with the skeleton's centimetresPerUnit().
 BalanceResult evaluateBalance(const Skeleton& skeleton, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings);
+                              const MassModel& model, const BalanceSettings& settings,
+                              const std::vector<double>& reference = {});
 
 } // namespace evo

@@ -6,11 +6,9 @@
 namespace evo {
 
 // Contact detection uses the balance defaults (the same body-height-relative thresholds). The
-// tolerance lets the feet slide 0.15 H per second of clip (26 cm/s for a 1.75 m adult, summed
-// over both feet). The skate is a distance, independent of the frame rate, and grows with the
-// clip's duration as the number of steps does. Measured with these defaults, the bundled walk
-// slides 0.02 H/s (where a landing foot is caught a frame early) and captured walks (CMU,
-// MASS) 0.06-0.1 H/s, mostly as feet land and leave; an in-place (treadmill) shuffle 0.28 H/s.
+// tolerance, kSkateToleranceCm, is a speed: cm of sliding beyond the input's per second of clip
+// (both feet together), so it means the same for any clip length and frame rate; the input
+// itself scores 0.
 FootSkateSettings defaultFootSkateSettings(const Skeleton& skeleton, double frameTime, int frameCount)
 {
     const BalanceSettings balance = defaultBalanceSettings(skeleton, frameTime, frameCount);
@@ -19,21 +17,21 @@ FootSkateSettings defaultFootSkateSettings(const Skeleton& skeleton, double fram
     s.contactHeight = balance.contactHeight;
     s.contactSpeed = balance.contactSpeed;
     s.maxSoleOffset = balance.maxSoleOffset;
-    s.tolerance = 0.15 * bodyHeight(skeleton) * frameTime * std::max(frameCount, 0);
+    s.tolerance = kSkateToleranceCm;
     return s;
 }
 
 FootSkateResult evaluateFootSkate(const Skeleton& skeleton, const Motion& motion, const Poses& poses,
-                                  const FootSkateSettings& settings)
+                                  const FootSkateSettings& settings, const std::vector<double>& reference)
 {
     if (!settings.enabled)
         return {};
     return evaluateFootSkate(detectContacts(skeleton, poses, motion.frameTime(), settings.contactSettings()),
-                             motion, poses, settings);
+                             motion, poses, settings, FootSkateReference{reference, centimetresPerUnit(skeleton)});
 }
 
 FootSkateResult evaluateFootSkate(const GroundContacts& contacts, const Motion& motion, const Poses& poses,
-                                  const FootSkateSettings& settings)
+                                  const FootSkateSettings& settings, const FootSkateReference& reference)
 {
     FootSkateResult result;
     if (!settings.enabled)
@@ -43,10 +41,13 @@ FootSkateResult evaluateFootSkate(const GroundContacts& contacts, const Motion& 
     // Displacements over about 1/30 s (k frames) and divided by k: mocap jitter in a planted
     // foot would otherwise add up with the frame rate; a steady slide counts the same at any.
     const int k = std::max(1, int(std::lround((1.0 / 30.0) / motion.frameTime())));
-    for (int f = k; f < poses.frameCount; ++f) {
+    const int frames = poses.frameCount;
+    result.slide.assign(size_t(frames) * kFeet, 0.0);
+    for (int f = k; f < frames; ++f) {
         const std::vector<int>& before = contacts.frames[size_t(f - k)];
         const std::vector<int>& now = contacts.frames[size_t(f)];
-        for (const Side side : {Side::Left, Side::Right, Side::None}) {
+        for (int foot = 0; foot < kFeet; ++foot) {
+            const Side side = foot == 0 ? Side::Left : foot == 1 ? Side::Right : Side::None;
             double least = INFINITY;
             for (const int i : now) {
                 if (points.sides[size_t(i)] != side || std::find(before.begin(), before.end(), i) == before.end())
@@ -55,11 +56,28 @@ FootSkateResult evaluateFootSkate(const GroundContacts& contacts, const Motion& 
                                          - groundPlane(contacts.sole(f - k, size_t(i)), up)).norm());
             }
             if (std::isfinite(least)) {
-                result.skate += least / k;
+                result.slide[size_t(f) * kFeet + size_t(foot)] = least / k;
                 ++result.steps;
             }
         }
     }
+
+    // Judged against the input: only the slide beyond the input's own counts.
+    result.addedSlide.assign(size_t(frames), 0.0);
+    const int inputFrames = int(reference.slide.size() / kFeet);
+    double sum = 0.0;
+    for (int f = 0; f < frames; ++f) {
+        const int r = referenceFrame(f, frames, inputFrames);
+        double added = 0.0;
+        for (int foot = 0; foot < kFeet; ++foot) {
+            const double own = r >= 0 ? reference.slide[size_t(r) * kFeet + size_t(foot)] : 0.0;
+            added += std::max(0.0, result.slide[size_t(f) * kFeet + size_t(foot)] - own);
+        }
+        result.addedSlide[size_t(f)] = added * reference.cmPerUnit;
+        sum += result.addedSlide[size_t(f)];
+    }
+    const double duration = frames * motion.frameTime();
+    result.skate = duration > 0.0 ? sum / duration : 0.0;
     result.pass = result.skate <= settings.tolerance;
     return result;
 }

@@ -6,14 +6,17 @@
 #include "libevo/motion/skeleton.h"
 
 #include <cmath>
+#include <span>
+#include <vector>
 
 namespace evo {
 
-// Foot skate: planted feet that slide over the ground.
+// Foot skate: planted feet that slide over the ground, judged against the input (issue 12):
+// per foot and frame, the slide beyond the input's own at that frame, in cm per second of clip.
 
 struct FootSkateSettings {
     bool enabled = true;
-    double tolerance = 0.0;     // largest acceptable skate, file units
+    double tolerance = 0.0;     // cm/s: largest accepted FootSkateResult::skate
     double contactHeight = 0.0; // contact detection, as in BalanceSettings
     double contactSpeed = 0.0;
     int upAxis = 1;
@@ -23,12 +26,30 @@ struct FootSkateSettings {
     ContactSettings contactSettings() const { return {upAxis, contactHeight, contactSpeed, groundLevel, maxSoleOffset}; }
 };
 
-// Defaults relative to the body height H and the clip's duration (see footskate.cpp).
+// The default tolerance, cm/s of sliding beyond the input's (both feet together).
+// MEASURED_SKATE
+constexpr double kSkateToleranceCm = 4.0;
+
+// Contact detection as the balance defaults (relative to the body height H); the tolerance is
+// kSkateToleranceCm (see footskate.cpp).
 FootSkateSettings defaultFootSkateSettings(const Skeleton& skeleton, double frameTime, int frameCount);
 
+// Feet are told apart by their Side; kFeet slots per frame: Left, Right and None.
+constexpr int kFeet = 3;
+
+// The input's own slides a child is judged against: its FootSkateResult::slide (file units,
+// kFeet per frame). Empty: nothing to subtract (the absolute figures).
+struct FootSkateReference {
+    std::span<const double> slide;
+    double cmPerUnit = 1.0; // centimetresPerUnit() of the skeleton
+};
+
 struct FootSkateResult {
-    double skate = 0.0; // file units
-    int steps = 0;      // (foot, frame pair) terms in the sum
+    double skate = 0.0; // cm/s: Σ of addedSlide over the frames / the clip's duration
+    int steps = 0;      // (foot, frame) terms with a planted foot
+    std::vector<double> slide;      // frame-major, kFeet per frame: that foot's slide into the
+                                    // frame (file units, absolute; 0 where it is not planted)
+    std::vector<double> addedSlide; // per frame, cm: Σ over feet of max(0, slide − the input's)
     bool pass = true;   // skate <= tolerance
 };
 
@@ -38,15 +59,19 @@ struct FootSkateResult {
 // or toes keeps that point still while the others move: only a foot whose every touching point
 // moves is sliding. Displacements are taken over about 1/30 s (k frames: 1 at 30 fps, 4 at
 // 120 fps) and divided by k, so that mocap jitter does not add up with the frame rate. A foot
-// sliding d per frame adds d per term, however many of its points touch: skate = d * steps.
+// sliding d per frame adds d per term, however many of its points touch.
 // Slides faster than contactSpeed are not contact at all, so they escape this measure.
+// Judged against `reference`: each foot's slide into frame f counts only beyond the input's for
+// that foot at referenceFrame(f); skate = Σ of those (cm) / (frameCount · frameTime), so a foot
+// sliding d cm per frame more than the input's for the whole clip scores d / frameTime cm/s.
 // `poses` is the FK of `motion` with End Sites; `contacts` come from detectContacts() on those
 // poses with settings.contactSettings() (the same as the balance filter's with the defaults).
 // Disabled settings give an empty passing result. Pure.
 FootSkateResult evaluateFootSkate(const GroundContacts& contacts, const Motion& motion, const Poses& poses,
-                                  const FootSkateSettings& settings);
-// Convenience: detectContacts() from the skeleton, then the above.
+                                  const FootSkateSettings& settings, const FootSkateReference& reference);
+// Convenience: detectContacts() from the skeleton, then the above, judged against `reference`
+// (empty: absolute) with the skeleton's centimetresPerUnit().
 FootSkateResult evaluateFootSkate(const Skeleton& skeleton, const Motion& motion, const Poses& poses,
-                                  const FootSkateSettings& settings);
+                                  const FootSkateSettings& settings, const std::vector<double>& reference = {});
 
 } // namespace evo

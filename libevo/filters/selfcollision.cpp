@@ -1,5 +1,7 @@
 #include "libevo/filters/selfcollision.h"
 
+#include "libevo/filters/judging.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -88,12 +90,9 @@ struct UnionFind {
 
 CollisionSettings defaultCollisionSettings(const Skeleton& skeleton, double frameTime, int frameCount)
 {
+    (void)skeleton, (void)frameTime, (void)frameCount;
     CollisionSettings settings;
-    if (!(frameTime > 0.0) || !std::isfinite(frameTime) || frameCount < 1)
-        return settings;
-    const double side = 0.02 * skeleton.restSize();
-    const double contactSeconds = std::max(0.1, 0.05 * frameCount * frameTime);
-    settings.tolerance = side * side * side * contactSeconds / frameTime;
+    settings.tolerance = kCollisionToleranceCm3;
     return settings;
 }
 
@@ -104,6 +103,8 @@ SelfCollisionModel SelfCollisionModel::prepare(const Skeleton& skeleton, const P
     model.mJointCount = jointCount;
     if (jointCount == 0)
         return model;
+    const double cm = centimetresPerUnit(skeleton);
+    model.mCm3PerUnit3 = cm * cm * cm;
     const double size = skeleton.restSize();
     const bool withEndSites = !inputPoses.endSites.empty();
 
@@ -194,26 +195,51 @@ SelfCollisionModel SelfCollisionModel::prepare(const Skeleton& skeleton, const P
         }
     }
 
-    // Rule (3): drop the pairs that intersect somewhere in the input clip.
     if (inputPoses.jointCount != jointCount)
         return model;
-    std::vector<char> collides(candidates.size(), 0);
+    model.mPairs = std::move(candidates);
+
+    // The reference: the input's own intersection volume per pair and frame.
+    model.mInputFrames = inputPoses.frameCount;
+    model.mInputVolume.resize(model.mPairs.size());
     std::vector<Obb> boxes(static_cast<size_t>(boneCount));
     for (int f = 0; f < inputPoses.frameCount; ++f) {
         for (int b = 0; b < boneCount; ++b)
             boxes[size_t(b)] = model.boxAt(inputPoses, f, b);
-        for (size_t c = 0; c < candidates.size(); ++c) {
-            if (collides[c])
+        for (size_t c = 0; c < model.mPairs.size(); ++c) {
+            const Obb& p = boxes[size_t(model.mPairs[c].first)];
+            const Obb& q = boxes[size_t(model.mPairs[c].second)];
+            if (!aabbOverlap(p, q) || !obbOverlap(p, q))
                 continue;
-            const Obb& p = boxes[size_t(candidates[c].first)];
-            const Obb& q = boxes[size_t(candidates[c].second)];
-            if (aabbOverlap(p, q) && obbOverlap(p, q))
-                collides[c] = 1;
+            const double v = intersectionVolume(p, q);
+            if (!(v > 0.0))
+                continue;
+            std::vector<double>& volumes = model.mInputVolume[c];
+            if (volumes.empty())
+                volumes.assign(size_t(inputPoses.frameCount), 0.0);
+            volumes[size_t(f)] = v;
         }
     }
-    for (size_t c = 0; c < candidates.size(); ++c)
-        (collides[c] ? model.mInputCollisions : model.mPairs).push_back(candidates[c]);
+    for (size_t c = 0; c < model.mPairs.size(); ++c)
+        if (!model.mInputVolume[c].empty())
+            model.mInputCollisions.push_back(model.mPairs[c]);
     return model;
+}
+
+SelfCollisionModel SelfCollisionModel::withoutReference() const
+{
+    SelfCollisionModel model = *this;
+    model.mInputCollisions.clear();
+    model.mInputVolume.assign(mPairs.size(), {});
+    model.mInputFrames = 0;
+    return model;
+}
+
+double SelfCollisionModel::inputVolume(size_t pair, int frame) const
+{
+    if (pair >= mInputVolume.size() || mInputVolume[pair].empty() || frame < 0 || frame >= mInputFrames)
+        return 0.0;
+    return mInputVolume[pair][size_t(frame)];
 }
 
 Obb SelfCollisionModel::boxAt(const Poses& poses, int frame, int boneIndex) const
@@ -254,6 +280,7 @@ CollisionResult SelfCollisionModel::evaluate(const Poses& poses, const Collision
         result.pass = false;
         return result;
     }
+    result.frameVolume.assign(size_t(std::max(poses.frameCount, 0)), 0.0);
     if (mPairs.empty())
         return result;
     const size_t boneCount = mBones.size();
@@ -261,6 +288,7 @@ CollisionResult SelfCollisionModel::evaluate(const Poses& poses, const Collision
     std::vector<Eigen::Vector3d> halfAabb(boneCount);
     std::vector<double> pairVolume(mPairs.size(), 0.0);
     for (int f = 0; f < poses.frameCount; ++f) {
+        const int r = referenceFrame(f, poses.frameCount, mInputFrames);
         for (size_t b = 0; b < boneCount; ++b) {
             boxes[b] = boxAt(poses, f, int(b));
             halfAabb[b] = aabbHalfSize(boxes[b]);
@@ -274,13 +302,17 @@ CollisionResult SelfCollisionModel::evaluate(const Poses& poses, const Collision
             if (!obbOverlap(boxes[i], boxes[k]))
                 continue;
             const double v = intersectionVolume(boxes[i], boxes[k]);
-            pairVolume[c] += v;
-            frameVolume += v;
+            const double added = mInputVolume[c].empty() ? v : std::max(0.0, v - inputVolume(c, r));
+            pairVolume[c] += added;
+            frameVolume += added;
         }
-        result.volume += frameVolume;
+        result.frameVolume[size_t(f)] = frameVolume * mCm3PerUnit3;
+        result.volume += result.frameVolume[size_t(f)];
         if (frameVolume > 0.0)
             ++result.collidingFrames;
     }
+    const double frames = std::max(poses.frameCount, 1);
+    result.volume /= frames;
     result.pass = result.volume <= settings.tolerance;
 
     std::vector<size_t> hit;
@@ -288,8 +320,10 @@ CollisionResult SelfCollisionModel::evaluate(const Poses& poses, const Collision
         if (pairVolume[c] > 0.0)
             hit.push_back(c);
     std::stable_sort(hit.begin(), hit.end(), [&](size_t x, size_t y) { return pairVolume[x] > pairVolume[y]; });
-    for (size_t c : hit)
+    for (size_t c : hit) {
         result.worstPair.push_back(mPairs[c]);
+        result.worstPairVolume.push_back(pairVolume[c] * mCm3PerUnit3 / frames);
+    }
     return result;
 }
 

@@ -11,36 +11,38 @@
 
 namespace evo {
 
-// The self-collision filter of seed 1 §4.3, eq. 2: the intersection volume of the bones'
-// oriented boxes, summed over the non-adjacent pairs and over every frame.
+// The self-collision filter of seed 1 §4.3, eq. 2, judged against the input (issue 12): per
+// tested bone pair and frame, the intersection volume of the bones' oriented boxes beyond the
+// input's own for that pair at that frame; the score is the mean over frames of that added
+// volume summed over the pairs, in cm³.
 struct CollisionSettings {
     bool enabled = true;
-    // Largest accepted CollisionResult::volume, in file units³ summed over frames (so it is
-    // "volume × frames"); see defaultCollisionSettings().
+    // cm³: largest accepted CollisionResult::volume; see defaultCollisionSettings().
     double tolerance = 0.0;
 };
 
-// The default tolerance for a clip of this skeleton, frame time (seconds, > 0) and frame
-// count (>= 1). It accepts a grazing contact and nothing more:
-//   tolerance = (0.02 · S)³ · max(0.1 s, 5% of the clip) / frameTime,   S = restSize().
-// - Body size: (0.02 · S)³ is a cube with 2% of the body's size per side (3.6 cm for a
-//   1.78 m figure, ~45 cm³): boxes brushing by a centimetre or two over a few centimetres.
-// - Frame rate: the volume is a sum over frames, i.e. ≈ (1 / frameTime) · ∫ volume dt, so
-//   the tolerance is a volume-time divided by frameTime and the same motion passes or fails
-//   at 30 and 120 fps alike.
-// - Clip length: the contact may last 5% of the clip, but at least 0.1 s, so a short clip
-//   still tolerates a brief graze and a long clip is not failed by one brief graze either.
-// With frameTime <= 0 or frameCount < 1 the tolerance is 0.
+// The default tolerance, cm³ of box overlap beyond the input's, averaged over the frames.
+// MEASURED_COLLISION
+constexpr double kCollisionToleranceCm3 = 20.0;
+
+// The default settings: tolerance kCollisionToleranceCm3 whatever the clip (a mean over frames
+// of a volume in cm needs neither the frame rate nor the clip length; the arguments are kept
+// for a uniform filter API).
 CollisionSettings defaultCollisionSettings(const Skeleton& skeleton, double frameTime, int frameCount);
 
 struct CollisionResult {
-    // Σ over frames of Σ over the tested pairs of the boxes' intersection volume, file units³.
+    // cm³: the mean over frames of frameVolume.
     double volume = 0.0;
-    int collidingFrames = 0; // frames where some tested pair intersects with volume > 0
+    int collidingFrames = 0; // frames where some pair adds volume (> 0) over the input
     bool pass = true;        // !enabled, or volume <= tolerance
-    // Every pair that intersected, as indices into SelfCollisionModel::bones(), the one with
-    // the largest summed volume first (diagnostics; empty when nothing collides).
+    // Per frame, cm³: Σ over the tested pairs of max(0, v − v_input), v the boxes' intersection
+    // volume at this frame and v_input the input's for the pair at referenceFrame().
+    std::vector<double> frameVolume;
+    // Every pair that added volume, as indices into SelfCollisionModel::bones(), the one with
+    // the largest added volume first, and beside it that pair's share of `volume` (cm³, its
+    // added volume averaged over the frames). Empty when nothing is added.
     std::vector<std::pair<int, int>> worstPair;
+    std::vector<double> worstPairVolume;
 };
 
 // The bone boxes and the pairs worth testing for one skeleton and input clip: a plain value,
@@ -62,14 +64,15 @@ struct CollisionResult {
 // with L the rest bone length, S = restSize(), and every thickness clamped to
 // [0.005 · S, 0.06 · S]. The boxes follow the start joint's world rotation. They are slimmer
 // than flesh on purpose (a thigh box is 8.4 cm square for a 42 cm thigh): knees and hands
-// pass close by in real walks, and a pair touching in the input is never tested again.
+// pass close by in real walks.
 //
 // Pairs. Bones joined by zero-length bones count as meeting at one joint. A pair is tested
 // unless (1) the bones share a joint (parent/child or siblings) or have one bone between
 // them ("within 2 links": upper arm and hand, thigh and the other hip) — such boxes meet or
 // nearly meet at a joint whatever the pose; (2) both are trunk bones (the spine bends as one
-// body; its wide boxes would hit each other in a plain bow); (3) they already intersect
-// (obbOverlap) in some frame of the input clip: a design artefact of the model (seed 1).
+// body; its wide boxes would hit each other in a plain bow). A pair the input touches is
+// tested too: overlap the input has (a design artefact of the model, seed 1) is subtracted
+// per frame, so only what a variant adds counts, and only where it adds it.
 class SelfCollisionModel {
 public:
     enum class Part { Trunk, Head, Neck, Collar, Arm, Hand, Leg, Foot, Limb };
@@ -86,14 +89,18 @@ public:
     SelfCollisionModel() = default; // no bones: every evaluation gives 0 and passes
 
     // `inputPoses` are the input clip's poses (computePoses(clip, true)); without End Sites
-    // (`endSites` empty) the End Site bones are left out. Poses of another joint count give
-    // a model without pairs.
+    // (`endSites` empty) the End Site bones are left out. The input's intersection volume per
+    // pair and frame is kept as the reference variants are judged against. Poses of another
+    // joint count give a model without pairs.
     static SelfCollisionModel prepare(const Skeleton& skeleton, const Poses& inputPoses);
+    // The same boxes and pairs with a reference of zero: evaluate() gives absolute volumes.
+    SelfCollisionModel withoutReference() const;
 
-    // Eq. 2 over every frame of `poses` (same skeleton; End Sites as in prepare()). Pure:
-    // depends only on the model, the poses and the settings. !settings.enabled gives an
-    // empty, passing result without testing. Poses of another joint count give volume
-    // infinity and pass = false.
+    // Eq. 2 over every frame of `poses` (same skeleton; End Sites as in prepare()), judged
+    // against the input (see CollisionResult; frame f against referenceFrame(f)). The input
+    // itself scores exactly 0. Pure: depends only on the model, the poses and the settings.
+    // !settings.enabled gives an empty, passing result without testing. Poses of another
+    // joint count give volume infinity and pass = false.
     CollisionResult evaluate(const Poses& poses, const CollisionSettings& settings) const;
 
     // The box of bone `bone` in frame `frame` of `poses`; halfExtents (length/2, t, t),
@@ -103,8 +110,12 @@ public:
     const std::vector<Bone>& bones() const { return mBones; }
     // The tested pairs, as indices into bones() (i < j).
     const std::vector<std::pair<int, int>>& pairs() const { return mPairs; }
-    // Pairs left out by rule (3) because they intersect in the input clip.
+    // The tested pairs that intersect somewhere in the input clip (their input volume per frame
+    // is subtracted); a subset of pairs().
     const std::vector<std::pair<int, int>>& inputCollisions() const { return mInputCollisions; }
+    // The input's intersection volume of pair `pair` (index into pairs()) at input frame
+    // `frame`, file units³; 0 for pairs the input never touches.
+    double inputVolume(size_t pair, int frame) const;
     // "LeftUpLeg→LeftLeg", "Head→End Site": for messages.
     QString boneName(int bone) const;
 
@@ -114,6 +125,9 @@ private:
     std::vector<QString> mBoneNames;
     std::vector<std::pair<int, int>> mPairs;
     std::vector<std::pair<int, int>> mInputCollisions;
+    std::vector<std::vector<double>> mInputVolume; // per pair: per input frame, or empty (none)
+    int mInputFrames = 0;
+    double mCm3PerUnit3 = 1.0; // (centimetresPerUnit())³
 };
 
 } // namespace evo

@@ -1,28 +1,66 @@
 #include "libevo/io/filterreport.h"
 
 #include "libevo/core/numbers.h"
+#include "libevo/filters/judging.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 namespace evo {
 
-FilterReport filterReport(const Clip& clip, const FilterSettings& settings)
+namespace {
+
+// Why `clip` cannot be judged against `reference` frame by frame; empty when it can.
+QString layoutMismatch(const Clip& clip, const Clip& reference)
 {
+    const Skeleton& a = clip.skeleton;
+    const Skeleton& b = reference.skeleton;
+    if (a.jointCount() != b.jointCount())
+        return QStringLiteral("the clip has %1 joints and the reference %2: the same skeleton layout is required")
+            .arg(a.jointCount())
+            .arg(b.jointCount());
+    for (int j = 0; j < a.jointCount(); ++j) {
+        const Joint& x = a.joint(j);
+        const Joint& y = b.joint(j);
+        if (x.name != y.name || x.parent != y.parent || x.channels != y.channels)
+            return QStringLiteral("joint %1 is \"%2\" in the clip and \"%3\" in the reference, or differs in its parent "
+                                  "or channels: the same skeleton layout is required")
+                .arg(j)
+                .arg(x.name, y.name);
+    }
+    if (clip.motion.frameCount() != reference.motion.frameCount())
+        return QStringLiteral("the clip has %1 frames and the reference %2: frames are compared by index, so both need "
+                              "the same number (resample one of them first)")
+            .arg(clip.motion.frameCount())
+            .arg(reference.motion.frameCount());
+    return {};
+}
+
+} // namespace
+
+Result<FilterReport> filterReport(const Clip& clip, const FilterSettings& settings, const Clip* reference)
+{
+    if (reference) {
+        if (const QString why = layoutMismatch(clip, *reference); !why.isEmpty())
+            return Error{QString(), 0, why};
+    }
+    auto phenotyper = Phenotyper::prepare(SearchSpace{}, reference ? *reference : clip);
+    if (!phenotyper)
+        return phenotyper.error();
+    using Judged = IndividualEvaluator::Judged;
+    auto evaluator = IndividualEvaluator::prepare(phenotyper.value(), reference ? Judged::AgainstInput : Judged::Absolute);
+    if (!evaluator)
+        return evaluator.error();
     FilterReport r;
     r.settings = settings;
     r.frames = clip.motion.frameCount();
-    const Poses poses = computePoses(clip, true);
-    const MassModel mass = massModel(clip.skeleton);
-    BalanceSettings balance = settings.balance;
-    balance.enabled = true;
-    r.balance = evaluateBalance(clip.skeleton, clip.motion, poses, mass, balance);
-    Clip rest = clip;
-    rest.motion = Motion(clip.motion.channelCount(), 1, clip.motion.frameTime());
-    const SelfCollisionModel collision = SelfCollisionModel::prepare(clip.skeleton, computePoses(rest, true));
-    CollisionSettings c = settings.collision;
-    c.enabled = true;
-    r.collision = collision.evaluate(poses, c);
-    FootSkateSettings skate = settings.skate;
-    skate.enabled = true;
-    r.skate = evaluateFootSkate(clip.skeleton, clip.motion, poses, skate);
+    r.againstReference = reference != nullptr;
+    FilterSettings all = settings;
+    all.balance.enabled = all.collision.enabled = all.skate.enabled = true;
+    r.judgement = evaluator->judge(clip.motion, computePoses(clip, true), all);
+    for (const auto& pair : r.judgement.collision.worstPair)
+        r.worstPairNames << evaluator->pairName(pair);
     return r;
 }
 
@@ -49,18 +87,54 @@ void flag(QByteArray& out, const char* name, bool v)
     out += name;
     out += v ? "\":true," : "\":false,";
 }
+QJsonArray frameTerms(const std::vector<double>& perFrame)
+{
+    QJsonArray out;
+    for (const FrameTerm& t : worstFrames(perFrame, kReportedWorst))
+        out.append(QJsonObject{{"frame", t.frame}, {"value", t.value}});
+    return out;
+}
+// The keys a reader needs to trust the figures, as JSON members without the braces.
+QByteArray judgementMembers(const FilterReport& r)
+{
+    const FilterJudgement& j = r.judgement;
+    const FilterApplicability& a = j.applicable;
+    QJsonObject notes;
+    if (!a.balance)
+        notes[QStringLiteral("balance")] = a.balanceNote;
+    if (!a.collision)
+        notes[QStringLiteral("collision")] = a.collisionNote;
+    if (!a.skate)
+        notes[QStringLiteral("skate")] = a.skateNote;
+    QJsonArray pairs;
+    for (int i = 0; i < std::min(int(r.worstPairNames.size()), kReportedWorst); ++i)
+        pairs.append(QJsonObject{{"pair", r.worstPairNames[i]}, {"volume", j.collision.worstPairVolume[size_t(i)]}});
+    const QJsonObject o{
+        {"judged", r.againstReference ? QStringLiteral("reference") : QStringLiteral("absolute")},
+        {"applicable", QJsonObject{{"balance", a.balance}, {"collision", a.collision}, {"skate", a.skate}}},
+        {"notes", notes},
+        {"units", QJsonObject{{"balance", "cm"}, {"collision", "cm3"}, {"skate", "cm/s"}}},
+        {"worst_frames", QJsonObject{{"balance", frameTerms(j.balance.addedError)},
+                                     {"collision", frameTerms(j.collision.frameVolume)},
+                                     {"skate", frameTerms(j.skate.addedSlide)}}},
+        {"worst_pairs", pairs}};
+    QByteArray text = QJsonDocument(o).toJson(QJsonDocument::Compact);
+    return text.mid(1, text.size() - 2);
+}
 } // namespace
 
 QByteArray filterReportJson(const FilterReport& r)
 {
+    const FilterJudgement& j = r.judgement;
     QByteArray out = "{";
-    field(out, "balance_error", r.balance.error);
-    field(out, "collision_volume", r.collision.volume);
-    field(out, "foot_skate", r.skate.skate);
-    flag(out, "balance_pass", r.balance.pass);
-    flag(out, "collision_pass", r.collision.pass);
-    flag(out, "skate_pass", r.skate.pass);
-    out += "\"frames\":" + QByteArray::number(r.frames) + ",\"flight_frames\":" + QByteArray::number(r.balance.flightFrames);
+    field(out, "balance_error", j.balance.error);
+    field(out, "collision_volume", j.collision.volume);
+    field(out, "foot_skate", j.skate.skate);
+    flag(out, "balance_pass", j.balance.pass);
+    flag(out, "collision_pass", j.collision.pass);
+    flag(out, "skate_pass", j.skate.pass);
+    out += "\"frames\":" + QByteArray::number(r.frames) + ",\"flight_frames\":" + QByteArray::number(j.balance.flightFrames);
+    out += ',' + judgementMembers(r);
     out += ",\"tolerances\":{";
     field(out, "balance", r.settings.balance.tolerance);
     field(out, "collision", r.settings.collision.tolerance);
@@ -68,21 +142,21 @@ QByteArray filterReportJson(const FilterReport& r)
     field(out, "support_scale", r.settings.balance.supportScale);
     out.chop(1);
     out += "},\"zmp\":[";
-    for (size_t f = 0; f < r.balance.zmp.size(); ++f) {
+    for (size_t f = 0; f < j.balance.zmp.size(); ++f) {
         if (f)
             out += ',';
-        if (r.balance.zmp[f])
-            point(out, *r.balance.zmp[f]);
+        if (j.balance.zmp[f])
+            point(out, *j.balance.zmp[f]);
         else
             out += "null";
     }
     out += "],\"support\":[";
-    for (size_t f = 0; f < r.balance.support.size(); ++f) {
+    for (size_t f = 0; f < j.balance.support.size(); ++f) {
         out += f ? ",[" : "[";
-        for (size_t i = 0; i < r.balance.support[f].size(); ++i) {
+        for (size_t i = 0; i < j.balance.support[f].size(); ++i) {
             if (i)
                 out += ',';
-            point(out, r.balance.support[f][i]);
+            point(out, j.balance.support[f][i]);
         }
         out += ']';
     }
@@ -92,18 +166,32 @@ QByteArray filterReportJson(const FilterReport& r)
 
 QByteArray filterReportText(const FilterReport& r)
 {
-    auto line = [](const char* name, double score, double tolerance, bool pass) {
-        return QStringLiteral("%1 %2 (tolerance %3): %4\n")
-            .arg(QLatin1String(name), -16)
-            .arg(score, 0, 'g', 6)
-            .arg(tolerance, 0, 'g', 6)
-            .arg(pass ? QStringLiteral("pass") : QStringLiteral("FAIL"))
-            .toUtf8();
+    auto line = [](const char* name, bool applicable, const QString& note, double score, const char* unit,
+                   double tolerance, bool pass, int worst) {
+        if (!applicable)
+            return QStringLiteral("%1 not applicable: %2\n").arg(QLatin1String(name), -16).arg(note).toUtf8();
+        QString text = QStringLiteral("%1 %2 %3 (tolerance %4 %3): %5")
+                           .arg(QLatin1String(name), -16)
+                           .arg(score, 0, 'g', 6)
+                           .arg(QLatin1String(unit))
+                           .arg(tolerance, 0, 'g', 6)
+                           .arg(pass ? QStringLiteral("pass") : QStringLiteral("FAIL"));
+        if (worst >= 0)
+            text += QStringLiteral(", worst frame %1").arg(worst);
+        return (text + QLatin1Char('\n')).toUtf8();
     };
-    QByteArray out = line("balance", r.balance.error, r.settings.balance.tolerance, r.balance.pass);
-    out += line("self-collision", r.collision.volume, r.settings.collision.tolerance, r.collision.pass);
-    out += line("foot skate", r.skate.skate, r.settings.skate.tolerance, r.skate.pass);
-    out += QStringLiteral("%1 frames, %2 in flight\n").arg(r.frames).arg(r.balance.flightFrames).toUtf8();
+    const FilterJudgement& j = r.judgement;
+    const FilterApplicability& a = j.applicable;
+    QByteArray out = r.againstReference ? "judged against the reference (what the clip adds over it)\n" : "absolute figures\n";
+    out += line("balance", a.balance, a.balanceNote, j.balance.error, "cm", r.settings.balance.tolerance, j.balance.pass,
+                worstFrame(j.balance.addedError));
+    out += line("self-collision", a.collision, a.collisionNote, j.collision.volume, "cm3", r.settings.collision.tolerance,
+                j.collision.pass, worstFrame(j.collision.frameVolume));
+    if (a.collision && !r.worstPairNames.isEmpty())
+        out += QStringLiteral("  worst pair: %1\n").arg(r.worstPairNames.front()).toUtf8();
+    out += line("foot skate", a.skate, a.skateNote, j.skate.skate, "cm/s", r.settings.skate.tolerance, j.skate.pass,
+                worstFrame(j.skate.addedSlide));
+    out += QStringLiteral("%1 frames, %2 in flight\n").arg(r.frames).arg(j.balance.flightFrames).toUtf8();
     return out;
 }
 

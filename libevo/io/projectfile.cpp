@@ -314,6 +314,7 @@ Result<Project> readProject(const QByteArray& text, const QString& fileName)
     }
 
     Project project;
+    project.version = version;
     const QJsonObject clip = in.object(root["clip"], QStringLiteral("clip"));
     const QString clipName = in.string(clip["name"], QStringLiteral("clip.name"));
     const QString bvh = in.string(clip["bvh"], QStringLiteral("clip.bvh"));

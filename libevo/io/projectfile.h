@@ -21,12 +21,17 @@ struct Project {
     QJsonObject settings;
     QJsonObject history;
     QJsonObject library;
+    // The schema version it was read from (kProjectVersion for new ones); written files always
+    // carry kProjectVersion. openSession() upgrades older settings (see sessionfile.h).
+    int version = 2;
 
     bool operator==(const Project&) const = default;
 };
 
 // The schema version this build writes; it reads versions 1 … kProjectVersion.
-constexpr int kProjectVersion = 1;
+// 2: filter tolerances and scores are judged against the input, in cm (balance), cm³
+//    (collision) and cm/s (skate); version 1's were absolute sums in file units.
+constexpr int kProjectVersion = 2;
 
 // JSON text of a project (UTF-8, indented).
 QByteArray writeProject(const Project& project);

@@ -47,8 +47,18 @@ QJsonObject filtersJson(const FilterSettings& f)
 
 QJsonObject scoresJson(const FilterScores& s)
 {
-    return {{"balance", s.balance}, {"collision", s.collision}, {"skate", s.skate},
-            {"balancePass", s.balancePass}, {"collisionPass", s.collisionPass}, {"skatePass", s.skatePass}};
+    QJsonObject o{{"balance", s.balance}, {"collision", s.collision}, {"skate", s.skate},
+                  {"balancePass", s.balancePass}, {"collisionPass", s.collisionPass}, {"skatePass", s.skatePass}};
+    // The "why": only when there is one, so passing individuals stay short.
+    if (s.balanceFrame >= 0)
+        o[QStringLiteral("balanceFrame")] = s.balanceFrame;
+    if (s.collisionFrame >= 0)
+        o[QStringLiteral("collisionFrame")] = s.collisionFrame;
+    if (s.skateFrame >= 0)
+        o[QStringLiteral("skateFrame")] = s.skateFrame;
+    if (!s.collisionPair.isEmpty())
+        o[QStringLiteral("collisionPair")] = s.collisionPair;
+    return o;
 }
 
 // The session's values on top of the generic reader; `o[key]` lookups name their path.
@@ -149,6 +159,14 @@ public:
         s.balancePass = boolean(o, path, "balancePass");
         s.collisionPass = boolean(o, path, "collisionPass");
         s.skatePass = boolean(o, path, "skatePass");
+        auto frame = [&](const char* key) { // optional: -1 (no worst frame)
+            return o.contains(QLatin1String(key)) ? integer(o, path, key, 0, 100000000) : -1;
+        };
+        s.balanceFrame = frame("balanceFrame");
+        s.collisionFrame = frame("collisionFrame");
+        s.skateFrame = frame("skateFrame");
+        if (o.contains(QLatin1String("collisionPair")))
+            s.collisionPair = string(o, path, "collisionPair");
         return s;
     }
 };
@@ -187,7 +205,19 @@ void storeSession(const EvolutionSession& session, Project& project)
     project.library = QJsonObject{{"entries", entries}};
 }
 
-Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed)
+namespace {
+
+// Version 1 tolerances were in other units: the clip's defaults replace them.
+void upgradeTolerances(FilterSettings& f, const FilterSettings& defaults)
+{
+    f.balance.tolerance = defaults.balance.tolerance;
+    f.collision.tolerance = defaults.collision.tolerance;
+    f.skate.tolerance = defaults.skate.tolerance;
+}
+
+} // namespace
+
+Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed, QStringList* warnings)
 {
     auto created = EvolutionSession::create(project.space, project.input, seed);
     if (!created)
@@ -267,6 +297,24 @@ Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed)
     }
     if (in.failed())
         return in.error();
+    if (project.version < 2 && (!project.settings.isEmpty() || !gens.empty())) {
+        const FilterSettings defaults = FilterSettings::defaults(project.input);
+        upgradeTolerances(session.filters, defaults);
+        for (Generation& g : gens) {
+            upgradeTolerances(g.filters, defaults);
+            for (Individual& ind : g.individuals) {
+                if (validateGenome(project.space, ind.genome))
+                    ind.scores = session.evaluator().evaluate(ind.genome, g.filters).scores;
+            }
+        }
+        if (warnings)
+            *warnings << QStringLiteral("a version 1 project: its filter tolerances (absolute sums in file units) were "
+                                        "replaced by this clip's defaults (balance %1 cm, self-collision %2 cm³, foot skate "
+                                        "%3 cm/s) and its history's scores judged again against the input")
+                             .arg(defaults.balance.tolerance)
+                             .arg(defaults.collision.tolerance)
+                             .arg(defaults.skate.tolerance);
+    }
     if (Status s = session.restore(std::move(gens), std::move(library), current, rng); !s)
         return s.error();
     return created;

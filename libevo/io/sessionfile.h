@@ -3,6 +3,8 @@
 #include "libevo/evolve/session.h"
 #include "libevo/io/projectfile.h"
 
+#include <QStringList>
+
 namespace evo {
 
 // The evolution state inside a project file's "settings", "history" and "library" objects:
@@ -22,7 +24,11 @@ namespace evo {
 // A session for the project's search space and clip, with its saved state when the project
 // has one (empty objects start a new session whose generator is seeded with `seed`). Errors
 // name the JSON path of what is wrong.
-Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed = 1);
+// A version 1 project's filter tolerances were absolute sums in file units: they are replaced
+// by this clip's defaults (in the settings and in every generation), and its history's scores
+// are judged again against the input in the new units (tries and best-effort flags stay as
+// they were bred); `warnings`, when given, gets a sentence saying so.
+Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed = 1, QStringList* warnings = nullptr);
 // Writes the session's history, library, settings and generator into the project.
 void storeSession(const EvolutionSession& session, Project& project);
 

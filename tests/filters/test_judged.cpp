@@ -1,0 +1,230 @@
+// Filters judged against the input (issue 12, items 3 and 7): every real clip passes its own
+// filters with exactly 0; a 40° forward lean of the lower back, legs crossed by 35° at the
+// hips and the root's travel halved each fail against their input; a filter that cannot apply
+// says so.
+#include "libevo/evolve/evaluation.h"
+#include "libevo/filters/judging.h"
+#include "libevo/motion/bodyparts.h"
+#include "libevo/motion/rotation.h"
+#include "tests/support/testdata.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <functional>
+
+using namespace evo;
+
+namespace {
+
+const test::ClipInput kClips[] = {
+    {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
+    {"cmu_01_01_long", "cmu_01_01_long.bvh", ""},
+    {"mass_walk", "mass_walk.bvh", ""},
+    {"mass_run", "mass_run.bvh", ""},
+    {"makehuman_walk1", "makehuman_walk1.bvh", ""},
+    {"makehuman_zombieWalk1", "makehuman_zombieWalk1.bvh", ""},
+    {"cmu_07_01_walk_blender", "cmu_07_01_walk_blender.fbx", ""},
+    {"kenney_character", "ufbx_maya_kenney_character_7700_binary.fbx", ""},
+    {"assimp_skeleton", "assimp_animation_with_skeleton.fbx", ""},
+    {"fox_survey", "khronos_fox.glb", "0"},
+    {"fox_walk", "khronos_fox.glb", "1"},
+    {"fox_run", "khronos_fox.glb", "2"},
+    {"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""},
+};
+
+IndividualEvaluator evaluatorFor(const Clip& input)
+{
+    auto phenotyper = Phenotyper::prepare(SearchSpace{}, input);
+    EXPECT_TRUE(phenotyper) << qPrintable(phenotyper.error().toString());
+    auto evaluator = IndividualEvaluator::prepare(phenotyper.value());
+    EXPECT_TRUE(evaluator) << qPrintable(evaluator.error().toString());
+    return evaluator.value();
+}
+
+FilterSettings everyFilter(const Clip& input)
+{
+    FilterSettings f = FilterSettings::defaults(input);
+    f.balance.enabled = f.collision.enabled = f.skate.enabled = true;
+    return f;
+}
+
+FilterScores scoresOf(const IndividualEvaluator& evaluator, const Clip& input, const Motion& motion)
+{
+    Clip clip = input;
+    clip.motion = motion;
+    return evaluator.score(motion, computePoses(clip, true), everyFilter(input));
+}
+
+Eigen::Vector3d upVector(const Skeleton& s)
+{
+    return Eigen::Vector3d::Unit(upAxis(s));
+}
+
+// The body's left at a frame: from the right hip joint to the left one, along the ground.
+Eigen::Vector3d leftAt(const Poses& poses, const BodyLandmarks& m, int frame, const Eigen::Vector3d& up)
+{
+    Eigen::Vector3d left = poses.position(frame, m.legs[0].upper) - poses.position(frame, m.legs[1].upper);
+    left -= up * up.dot(left);
+    return left.normalized();
+}
+
+// Turns `joint` in every frame by `degrees` about a world axis (axisAt(frame)), writing its
+// rotation channels back in their own order. False when the joint has not three rotation
+// channels.
+bool turnJoint(const Clip& input, Motion& motion, int joint, double degrees,
+               const std::function<Eigen::Vector3d(int)>& axisAt)
+{
+    const Joint& j = input.skeleton.joint(joint);
+    RotationOrder order{};
+    std::vector<int> channels;
+    for (size_t c = 0; c < j.channels.size(); ++c) {
+        if (isRotation(j.channels[c]) && channels.size() < 3) {
+            order[channels.size()] = channelAxis(j.channels[c]);
+            channels.push_back(input.skeleton.firstChannel(joint) + int(c));
+        }
+    }
+    if (channels.size() != 3)
+        return false;
+    const Poses poses = computePoses(input);
+    for (int f = 0; f < motion.frameCount(); ++f) {
+        const Eigen::Matrix3d parent = j.parent >= 0 ? poses.rotation(f, j.parent) : Eigen::Matrix3d::Identity();
+        const Eigen::Vector3d angles(motion.value(f, channels[0]), motion.value(f, channels[1]), motion.value(f, channels[2]));
+        const Eigen::Matrix3d turn = Eigen::AngleAxisd(degrees * M_PI / 180.0, axisAt(f)).toRotationMatrix();
+        const Eigen::Matrix3d local = parent.transpose() * turn * parent * eulerToMatrix(order, angles);
+        const Eigen::Vector3d out = matrixToEuler(order, local, angles);
+        for (int k = 0; k < 3; ++k)
+            motion.setValue(f, channels[size_t(k)], out[k]);
+    }
+    return true;
+}
+
+struct Body {
+    BodyLandmarks marks;
+    int lowerBack = -1; // the pelvis's child on the way to the neck
+};
+
+Body bodyOf(const Skeleton& s)
+{
+    Body b;
+    b.marks = bodyLandmarks(s, bodyParts(s));
+    const int top = b.marks.neckBase >= 0 ? b.marks.neckBase : b.marks.head;
+    if (b.marks.pelvis < 0 || top < 0)
+        return b;
+    for (int j = top; j >= 0 && s.joint(j).parent >= 0; j = s.joint(j).parent) {
+        if (s.joint(j).parent == b.marks.pelvis) {
+            b.lowerBack = j;
+            break;
+        }
+    }
+    return b;
+}
+
+bool hasLegs(const Body& b)
+{
+    return b.marks.legs[0].upper >= 0 && b.marks.legs[1].upper >= 0;
+}
+
+class Judged : public ::testing::TestWithParam<test::ClipInput> {};
+
+TEST_P(Judged, InputPassesItsOwnFiltersWithZero)
+{
+    const Clip input = test::loadInput(GetParam());
+    ASSERT_GT(input.motion.frameCount(), 0);
+    const IndividualEvaluator evaluator = evaluatorFor(input);
+    const FilterScores s = scoresOf(evaluator, input, input.motion);
+    EXPECT_EQ(s.balance, 0.0);
+    EXPECT_EQ(s.collision, 0.0);
+    EXPECT_EQ(s.skate, 0.0);
+    EXPECT_TRUE(s.pass());
+    EXPECT_EQ(s.balanceFrame, -1);
+    EXPECT_EQ(s.collisionFrame, -1);
+    EXPECT_TRUE(s.collisionPair.isEmpty());
+}
+
+TEST_P(Judged, LowerBackLeanedForward40DegreesFailsBalance)
+{
+    const Clip input = test::loadInput(GetParam());
+    const Body body = bodyOf(input.skeleton);
+    const IndividualEvaluator evaluator = evaluatorFor(input);
+    if (body.lowerBack < 0 || !hasLegs(body) || !evaluator.applicability().balance)
+        GTEST_SKIP() << "no lower back and legs, or balance does not apply";
+    const Poses poses = computePoses(input);
+    const Eigen::Vector3d up = upVector(input.skeleton);
+    Motion leaned = input.motion;
+    // Forward = left × up; a turn about +left takes up towards forward.
+    ASSERT_TRUE(turnJoint(input, leaned, body.lowerBack, 40.0, [&](int f) { return leftAt(poses, body.marks, f, up); }));
+    const FilterScores s = scoresOf(evaluator, input, leaned);
+    std::printf("[ %s ] lean: balance %.2f cm (tolerance %.2f)\n", GetParam().label, s.balance, kBalanceToleranceCm);
+    EXPECT_FALSE(s.balancePass) << s.balance << " cm";
+    EXPECT_GT(s.balance, kBalanceToleranceCm);
+    EXPECT_GE(s.balanceFrame, 0);
+}
+
+TEST_P(Judged, LegsCrossed35DegreesAtTheHipsFailCollision)
+{
+    const Clip input = test::loadInput(GetParam());
+    const Body body = bodyOf(input.skeleton);
+    const IndividualEvaluator evaluator = evaluatorFor(input);
+    if (!hasLegs(body) || !evaluator.applicability().collision)
+        GTEST_SKIP() << "no legs, or collision does not apply";
+    const Poses poses = computePoses(input);
+    const Eigen::Vector3d up = upVector(input.skeleton);
+    Motion crossed = input.motion;
+    // Each thigh swings 35° towards the other side, about the forward axis.
+    auto forward = [&](int f) { return Eigen::Vector3d(leftAt(poses, body.marks, f, up).cross(up)); };
+    ASSERT_TRUE(turnJoint(input, crossed, body.marks.legs[0].upper, -35.0, forward));
+    ASSERT_TRUE(turnJoint(input, crossed, body.marks.legs[1].upper, 35.0, forward));
+    const FilterScores s = scoresOf(evaluator, input, crossed);
+    std::printf("[ %s ] crossed: collision %.2f cm3 (tolerance %.2f), worst %s\n", GetParam().label, s.collision,
+                kCollisionToleranceCm3, qPrintable(s.collisionPair));
+    EXPECT_FALSE(s.collisionPass) << s.collision << " cm³";
+    EXPECT_GT(s.collision, kCollisionToleranceCm3);
+    EXPECT_FALSE(s.collisionPair.isEmpty());
+}
+
+TEST_P(Judged, RootTravelHalvedFailsSkate)
+{
+    const Clip input = test::loadInput(GetParam());
+    const IndividualEvaluator evaluator = evaluatorFor(input);
+    const Skeleton& s = input.skeleton;
+    const int up = upAxis(s);
+    const int frames = input.motion.frameCount();
+    // The joint that carries the travel: the first along root → pelvis with ground position channels.
+    const Body body = bodyOf(s);
+    std::vector<int> path;
+    for (int j = body.marks.pelvis >= 0 ? body.marks.pelvis : 0; j >= 0; j = s.joint(j).parent)
+        path.insert(path.begin(), j);
+    Motion halved = input.motion;
+    double travel = 0.0;
+    for (int j : path) {
+        const Joint& joint = s.joint(j);
+        double moved = 0.0;
+        for (size_t c = 0; c < joint.channels.size(); ++c) {
+            if (!isPosition(joint.channels[c]) || channelAxis(joint.channels[c]) == up)
+                continue;
+            const int index = s.firstChannel(j) + int(c);
+            const double start = input.motion.value(0, index);
+            moved += std::pow(input.motion.value(frames - 1, index) - start, 2);
+            for (int f = 0; f < frames; ++f)
+                halved.setValue(f, index, start + 0.5 * (input.motion.value(f, index) - start));
+        }
+        travel = std::sqrt(moved);
+        if (travel > 0.0)
+            break;
+    }
+    // A clip that travels less than half a body height is (nearly) in place: halving changes little.
+    if (travel < 0.5 * bodyHeight(s) || !evaluator.applicability().skate)
+        GTEST_SKIP() << "in place (travel " << travel / bodyHeight(s) << " H), or skate does not apply";
+    const FilterScores k = scoresOf(evaluator, input, halved);
+    std::printf("[ %s ] halved travel: skate %.2f cm/s (tolerance %.2f)\n", GetParam().label, k.skate, kSkateToleranceCm);
+    EXPECT_FALSE(k.skatePass) << k.skate << " cm/s";
+    EXPECT_GT(k.skate, kSkateToleranceCm);
+    EXPECT_GE(k.skateFrame, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedMotions, Judged, ::testing::ValuesIn(kClips), test::labelName<test::ClipInput>);
+
+} // namespace
