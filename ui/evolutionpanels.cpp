@@ -28,11 +28,12 @@ QDoubleSpinBox* probabilityBox(QWidget* parent, const QString& tip)
     return box;
 }
 
-// Tolerances span orders of magnitude (a sum over frames, a volume × frames): four
-// significant digits whatever the size.
-QDoubleSpinBox* toleranceBox(QWidget* parent, const QString& tip)
+// Tolerances in physical units (cm, cm³, cm/s of what a child adds over the input), shown
+// with their unit.
+QDoubleSpinBox* toleranceBox(QWidget* parent, const QString& unit, const QString& tip)
 {
     auto* box = new QDoubleSpinBox(parent);
+    box->setSuffix(QLatin1Char(' ') + unit);
     box->setRange(0.0, 1e12);
     box->setDecimals(3);
     box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
@@ -131,8 +132,8 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
         return box;
     };
     mBalance = group(tr("Balance"), tr("Zero moment point against the support polygon (seed 1 §4.2)"));
-    mBalanceTolerance = toleranceBox(mBalance, tr("Largest accepted error: the sum over frames of the ZMP's distance "
-                                                  "outside the support polygon, in file units"));
+    mBalanceTolerance = toleranceBox(mBalance, tr("cm"), tr("Largest accepted distance of the ZMP outside the support "
+                                                            "polygon beyond the input's own, in the worst tenth of the frames (90th percentile)"));
     mSupportScale = new QDoubleSpinBox(mBalance);
     mSupportScale->setRange(0.1, 10.0);
     mSupportScale->setSingleStep(0.1);
@@ -142,12 +143,14 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
     balance->addRow(tr("Support K"), mSupportScale);
 
     mCollision = group(tr("Self-collision"), tr("Bones that pass through each other (seed 1 §4.3)"));
-    mCollisionTolerance = toleranceBox(mCollision, tr("Largest accepted intersection volume of the bones' boxes, "
-                                                      "summed over frames (file units³ × frames)"));
+    mCollisionTolerance = toleranceBox(mCollision, tr("cm³"), tr("Largest accepted overlap of the bones' boxes beyond the "
+                                                                 "input's own (per bone pair and frame), in the worst tenth of "
+                                                                 "the frames (90th percentile)"));
     (new QFormLayout(mCollision))->addRow(tr("Tolerance"), mCollisionTolerance);
 
     mSkate = group(tr("Foot skate"), tr("Planted feet that slide over the ground"));
-    mSkateTolerance = toleranceBox(mSkate, tr("Largest accepted slide of a planted foot, in file units"));
+    mSkateTolerance = toleranceBox(mSkate, tr("cm/s"), tr("Largest accepted sliding of planted feet beyond the input's "
+                                                          "own, per second of clip"));
     (new QFormLayout(mSkate))->addRow(tr("Tolerance"), mSkateTolerance);
 
     mDispersion = group(tr("Dispersion"), tr("Spread the children apart so they do not look alike (seed 1 §4.5)"));

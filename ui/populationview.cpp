@@ -411,6 +411,7 @@ void PopulationView::reloadSession()
     mWatcher.waitForFinished();
     const Project& project = mDocument->project();
     mSessionProblem.clear();
+    mSessionNote.clear();
     // Too long a clip for 25 characters' poses is refused before anything is computed.
     if (!tooLongToEvolve(project.input).isEmpty()) {
         mSession = nullptr;
@@ -418,7 +419,9 @@ void PopulationView::reloadSession()
         refresh(false);
         return;
     }
-    auto opened = openSession(project, 1);
+    QStringList warnings;
+    auto opened = openSession(project, 1, &warnings);
+    mSessionNote = warnings.join(QLatin1Char(' ')); // e.g. a version 1 project's tolerances upgraded
     if (!opened) {
         // A history that no longer fits the search space (genes were added or removed): a new
         // evolution starts; the old history stays in the undo stack and in the file until the
@@ -554,6 +557,8 @@ void PopulationView::updateInfo()
     }
     if (!mSessionProblem.isEmpty())
         text += tr("\nThe saved history does not fit the search space any more (%1): a new evolution starts.").arg(mSessionProblem);
+    if (!mSessionNote.isEmpty())
+        text += QLatin1Char('\n') + mSessionNote;
     mInfo->setText(text);
     mBack->setEnabled(mSession && mSession->current() >= 0 && mSession->currentGeneration().parentGeneration >= 0);
 }
@@ -1086,16 +1091,36 @@ QString PopulationView::describe(int individual) const
     const Generation& g = mSession->currentGeneration();
     const Individual& ind = g.individuals[size_t(individual)];
     const FilterSettings& f = g.filters;
-    auto line = [this](const QString& name, bool enabled, double score, bool pass, double tolerance) {
+    const FilterApplicability& a = mSession->evaluator().applicability();
+    const FilterScores& s = ind.scores;
+    // Scores are what the child adds over the input, with units, against the tolerance, and
+    // where it is worst.
+    auto line = [this](const QString& name, bool enabled, bool applicable, const QString& note, double score,
+                       const QString& unit, double tolerance, bool pass, int frame, const QString& pair = {}) {
+        if (!applicable)
+            return tr("%1: not applicable — %2").arg(name, note);
         if (!enabled)
             return tr("%1: off").arg(name);
-        return tr("%1: %2 of %3 — %4").arg(name).arg(score, 0, 'g', 3).arg(tolerance, 0, 'g', 3).arg(pass ? tr("pass") : tr("fail"));
+        QString text = tr("%1: %2 %3 over the input, tolerance %4 %3 — %5")
+                           .arg(name)
+                           .arg(score, 0, 'g', 3)
+                           .arg(unit)
+                           .arg(tolerance, 0, 'g', 3)
+                           .arg(pass ? tr("pass") : tr("fail"));
+        if (frame >= 0)
+            text += tr("; worst at frame %1").arg(frame);
+        if (!pair.isEmpty())
+            text += tr(", %1").arg(pair);
+        return text;
     };
     QStringList lines;
     lines << tr("#%1").arg(individual);
-    lines << line(tr("Balance"), f.balance.enabled, ind.scores.balance, ind.scores.balancePass, f.balance.tolerance);
-    lines << line(tr("Self-collision"), f.collision.enabled, ind.scores.collision, ind.scores.collisionPass, f.collision.tolerance);
-    lines << line(tr("Foot skate"), f.skate.enabled, ind.scores.skate, ind.scores.skatePass, f.skate.tolerance);
+    lines << line(tr("Balance"), f.balance.enabled, a.balance, a.balanceNote, s.balance, tr("cm"), f.balance.tolerance,
+                  s.balancePass, s.balanceFrame);
+    lines << line(tr("Self-collision"), f.collision.enabled, a.collision, a.collisionNote, s.collision, tr("cm³"),
+                  f.collision.tolerance, s.collisionPass, s.collisionFrame, s.collisionPair);
+    lines << line(tr("Foot skate"), f.skate.enabled, a.skate, a.skateNote, s.skate, tr("cm/s"), f.skate.tolerance,
+                  s.skatePass, s.skateFrame);
     if (ind.elite)
         lines << tr("Kept unchanged from the parents");
     else if (ind.bestEffort)

@@ -161,6 +161,7 @@ private:
     std::shared_ptr<EvolutionSession> mSession;
     FilterSettings mDefaultFilters;
     QString mSessionProblem;     // why the saved history could not be used, if it could not
+    QString mSessionNote;        // what opening the saved session changed (openSession's warnings)
     std::unique_ptr<CharacterScene> mScene;
     GaPanel* mGa = nullptr;
     FilterPanel* mFilters = nullptr;

@@ -38,6 +38,7 @@ struct IndividualEvaluator::Reference {
     FootSkateSettings skate;
     std::vector<double> balanceFrames; // BalanceResult::frameError of the input
     std::vector<double> skateSlides;   // FootSkateResult::slide of the input
+    std::vector<std::vector<int>> planted; // the input's contacts at the skate's settings
 };
 
 struct IndividualEvaluator::References {
@@ -144,11 +145,10 @@ std::shared_ptr<const IndividualEvaluator::Reference> IndividualEvaluator::refer
         r->balanceFrames = evaluateBalance(contacts, motion, poses, mMass, b, BalanceReference{{}, mCmPerUnit}).frameError;
         FootSkateSettings k = settings.skate;
         k.enabled = true;
-        r->skateSlides = sameContacts(k.contactSettings(), b.contactSettings())
-            ? evaluateFootSkate(contacts, motion, poses, k, FootSkateReference{{}, mCmPerUnit}).slide
-            : evaluateFootSkate(detectContacts(mFeet, poses, motion.frameTime(), k.contactSettings()), motion, poses, k,
-                                FootSkateReference{{}, mCmPerUnit})
-                  .slide;
+        const GroundContacts skating = sameContacts(k.contactSettings(), b.contactSettings())
+            ? contacts : detectContacts(mFeet, poses, motion.frameTime(), k.contactSettings());
+        r->skateSlides = evaluateFootSkate(skating, motion, poses, k, FootSkateReference{{}, mCmPerUnit}).slide;
+        r->planted = skating.frames;
     }
     refs.list.push_back(r);
     return r;
@@ -171,7 +171,7 @@ FilterJudgement IndividualEvaluator::judge(const Motion& motion, const Poses& po
     if (collision)
         j.collision = mCollision.evaluate(poses, settings.collision);
     if (skate) {
-        const FootSkateReference r{ref->skateSlides, mCmPerUnit};
+        const FootSkateReference r{ref->skateSlides, mCmPerUnit, &ref->planted};
         const ContactSettings sc = settings.skate.contactSettings();
         j.skate = contacts && sameContacts(sc, settings.balance.contactSettings())
             ? evaluateFootSkate(*contacts, motion, poses, settings.skate, r)

@@ -33,10 +33,10 @@ struct FilterSettings {
 };
 
 // What the filters said of one phenotype, judged against the input (issue 12): balance in cm
-// (mean over frames of the ZMP distance outside support beyond the input's), collision in cm³
-// (mean over frames of the box overlap beyond the input's, per pair and frame), skate in cm/s
-// (sliding beyond the input's per second of clip). The input itself scores 0. A disabled or
-// not applicable filter (IndividualEvaluator::applicability()) scores 0 and passes.
+// (90th percentile over frames of the ZMP distance outside support beyond the input's),
+// collision in cm³ (90th percentile over frames of the box overlap beyond the input's, per pair
+// and frame), skate in cm/s (sliding beyond the input's per second of clip). The input itself
+// scores 0. A disabled or not applicable filter (IndividualEvaluator::applicability()) scores 0 and passes.
 // The "why", cheap to keep: each filter's frame with the largest added term (-1: none) and the
 // bone pair that added the most volume ("LeftUpLeg→LeftLeg × RightUpLeg→RightLeg"; empty: none).
 struct FilterScores {

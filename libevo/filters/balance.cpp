@@ -20,14 +20,6 @@ int speedHalfWindow(double frameTime)
     return std::max(1, int(std::lround((1.0 / 60.0) / frameTime)));
 }
 
-// The p-quantile (0..1) of the values, reordering them.
-double quantile(std::vector<double>& values, double p)
-{
-    const auto at = values.begin() + std::ptrdiff_t(p * double(values.size() - 1));
-    std::nth_element(values.begin(), at, values.end());
-    return *at;
-}
-
 } // namespace
 
 FootPoints footPoints(const Skeleton& skeleton)
@@ -137,9 +129,7 @@ GroundContacts detectContacts(const Skeleton& skeleton, const Poses& poses, doub
 //    grows as 1 / dt^2 in the acceleration, and fits over +-0.05 s still put captured walks'
 //    ZMPs tens of cm off;
 //  - tolerance: kBalanceToleranceCm (balance.h) of ZMP distance outside the support beyond the
-//    input's, on average over the frames. The input itself scores 0 (its own distances are the
-//    reference); measured on every clip of ../shared/motions with three scripted generations
-//    (README, "Filters"), see balance.h for the figures.
+//    input's, at the 90th percentile of the frames (see balance.h for why and the figures).
 BalanceSettings defaultBalanceSettings(const Skeleton& skeleton, double frameTime, int frameCount)
 {
     (void)frameTime; // per-frame allowances need no frame rate; kept for a uniform filter API
@@ -286,15 +276,13 @@ BalanceResult evaluateBalance(const GroundContacts& contacts, const Motion& moti
     // Judged against the input: only the distance beyond the input's own counts.
     result.addedError.assign(size_t(frames), 0.0);
     const int inputFrames = int(reference.frameError.size());
-    double sum = 0.0;
     for (int f = 0; f < frames; ++f) {
         const int r = referenceFrame(f, frames, inputFrames);
         const double own = r >= 0 ? reference.frameError[size_t(r)] : 0.0;
         const double added = std::max(0.0, result.frameError[size_t(f)] - own) * reference.cmPerUnit;
         result.addedError[size_t(f)] = added;
-        sum += added;
     }
-    result.error = frames > 0 ? sum / frames : 0.0;
+    result.error = scoreOf(result.addedError);
     result.pass = result.error <= settings.tolerance;
     return result;
 }

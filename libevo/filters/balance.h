@@ -86,12 +86,12 @@ GroundContacts detectContacts(const Skeleton& skeleton, const Poses& poses, doub
 // ---------------------------------------------------------------------------------------------
 // Balance (seed 1, section 4.2, eq. 1), judged against the input (issue 12): per frame, the
 // distance from the zero moment point to the support polygon scaled by K about its centroid,
-// beyond the input's own distance at that frame; the score is the mean of that added distance
-// over the frames, in cm.
+// beyond the input's own distance at that frame; the score is the 90th percentile of that added
+// distance over the frames, in cm.
 
 struct BalanceSettings {
     bool enabled = true;
-    double tolerance = 0.0;     // cm: largest accepted BalanceResult::error (a mean over frames)
+    double tolerance = 0.0;     // cm: largest accepted BalanceResult::error (a 90th percentile over frames)
     double supportScale = 1.0;  // K
     double contactHeight = 0.0; // see ContactSettings
     double contactSpeed = 0.0;
@@ -105,9 +105,14 @@ struct BalanceSettings {
     ContactSettings contactSettings() const { return {upAxis, contactHeight, contactSpeed, groundLevel, maxSoleOffset}; }
 };
 
-// The default tolerance, cm of ZMP outside the support beyond the input's, averaged over the
-// frames. MEASURED_BALANCE
-constexpr double kBalanceToleranceCm = 2.0;
+// The score is the kScoreQuantile (90th percentile) of the per-frame added distance, not its
+// mean: leaning the upper body forward pushes the ZMP out of the support in single support
+// only (a third to a half of a walk's frames; in double support the polygon spans both feet).
+// Measured: 40° of lower-back lean adds only 1.4-2.4 cm on average over the frames of kenney,
+// CMU 01_01, CMU 02_01 and MASS walk, about what three unfiltered generations of their starter
+// spaces add (medians 0.1-1.8 cm), but 3.5-7.2 cm at the 90th percentile.
+// The default tolerance, cm (see kScoreQuantile). MEASURED_BALANCE
+constexpr double kBalanceToleranceCm = 3.0;
 
 // Defaults that fit any clip, from the skeleton's standing height H (bodyHeight()); the
 // tolerance is kBalanceToleranceCm. See balance.cpp for the numbers and why. frameTime in
@@ -122,7 +127,7 @@ struct BalanceReference {
 };
 
 struct BalanceResult {
-    double error = 0.0;       // cm: the mean over all frames of addedError
+    double error = 0.0;       // cm: the kScoreQuantile quantile of addedError over all frames
     int flightFrames = 0;     // frames without contact in which the body is airborne (skipped)
     int unsupportedFrames = 0; // frames without contact in which the body is not airborne
     double groundLevel = 0.0;
@@ -157,8 +162,8 @@ struct BalanceResult {
 // as flight too.
 //
 // Judged against `reference` (the input's per-frame distances, see BalanceReference): frame f
-// adds max(0, frameError(f) − reference(referenceFrame(f))), in cm, and `error` is the mean of
-// that over every frame (flight frames add 0). With an empty reference every distance counts:
+// adds max(0, frameError(f) − reference(referenceFrame(f))), in cm, and `error` is the
+// kScoreQuantile quantile of that over every frame (flight frames add 0). With an empty reference every distance counts:
 // the absolute figures. A motion judged against its own reference scores exactly 0.
 //
 // `poses` is the FK of `motion` with End Sites; `contacts` come from detectContacts() on those

@@ -43,9 +43,22 @@ FootSkateResult evaluateFootSkate(const GroundContacts& contacts, const Motion& 
     const int k = std::max(1, int(std::lround((1.0 / 30.0) / motion.frameTime())));
     const int frames = poses.frameCount;
     result.slide.assign(size_t(frames) * kFeet, 0.0);
+    // Planted points: the motion's own contacts, and where the input has a point planted, that
+    // point whenever it is at most contactHeight above the ground, however fast it moves (a
+    // foot sliding faster than contactSpeed where the input stands is skating all the more).
+    std::vector<std::vector<int>> planted(contacts.frames.begin(), contacts.frames.end());
+    const int plantedFrames = reference.planted ? int(reference.planted->size()) : 0;
+    for (int f = 0; f < frames && plantedFrames > 0; ++f) {
+        std::vector<int>& touching = planted[size_t(f)];
+        for (const int i : (*reference.planted)[size_t(referenceFrame(f, frames, plantedFrames))]) {
+            if (size_t(i) < points.ids.size() && contacts.sole(f, size_t(i))[up] - contacts.groundLevel <= settings.contactHeight
+                && std::find(touching.begin(), touching.end(), i) == touching.end())
+                touching.push_back(i);
+        }
+    }
     for (int f = k; f < frames; ++f) {
-        const std::vector<int>& before = contacts.frames[size_t(f - k)];
-        const std::vector<int>& now = contacts.frames[size_t(f)];
+        const std::vector<int>& before = planted[size_t(f - k)];
+        const std::vector<int>& now = planted[size_t(f)];
         for (int foot = 0; foot < kFeet; ++foot) {
             const Side side = foot == 0 ? Side::Left : foot == 1 ? Side::Right : Side::None;
             double least = INFINITY;

@@ -28,7 +28,7 @@ struct FootSkateSettings {
 
 // The default tolerance, cm/s of sliding beyond the input's (both feet together).
 // MEASURED_SKATE
-constexpr double kSkateToleranceCm = 4.0;
+constexpr double kSkateToleranceCm = 10.0;
 
 // Contact detection as the balance defaults (relative to the body height H); the tolerance is
 // kSkateToleranceCm (see footskate.cpp).
@@ -42,6 +42,8 @@ constexpr int kFeet = 3;
 struct FootSkateReference {
     std::span<const double> slide;
     double cmPerUnit = 1.0; // centimetresPerUnit() of the skeleton
+    // The input's GroundContacts::frames (same foot points): where the input stands. Null: none.
+    const std::vector<std::vector<int>>* planted = nullptr;
 };
 
 struct FootSkateResult {
@@ -60,8 +62,11 @@ struct FootSkateResult {
 // moves is sliding. Displacements are taken over about 1/30 s (k frames: 1 at 30 fps, 4 at
 // 120 fps) and divided by k, so that mocap jitter does not add up with the frame rate. A foot
 // sliding d per frame adds d per term, however many of its points touch.
-// Slides faster than contactSpeed are not contact at all, so they escape this measure.
-// Judged against `reference`: each foot's slide into frame f counts only beyond the input's for
+// Without a reference, slides faster than contactSpeed are not contact at all, so they escape.
+// Judged against `reference`: a point the input has planted at referenceFrame(f) counts as
+// planted in the motion too whenever its sole point is within contactHeight of the ground, at
+// any speed (so halving a walk's travel, which drags the feet faster than contactSpeed, is
+// caught); each foot's slide into frame f counts only beyond the input's for
 // that foot at referenceFrame(f); skate = Σ of those (cm) / (frameCount · frameTime), so a foot
 // sliding d cm per frame more than the input's for the whole clip scores d / frameTime cm/s.
 // `poses` is the FK of `motion` with End Sites; `contacts` come from detectContacts() on those

@@ -9,6 +9,29 @@ double centimetresPerUnit(const Skeleton& skeleton)
     return kAssumedBodyHeightCm / bodyHeight(skeleton); // bodyHeight() is never below 1e-9
 }
 
+double quantile(std::vector<double>& values, double p)
+{
+    if (values.empty())
+        return 0.0;
+    const auto at = values.begin() + std::ptrdiff_t(std::clamp(p, 0.0, 1.0) * double(values.size() - 1));
+    std::nth_element(values.begin(), at, values.end());
+    return *at;
+}
+
+double scoreOf(std::vector<double> perFrame)
+{
+    if (perFrame.empty())
+        return 0.0;
+    const double at = kScoreQuantile * double(perFrame.size() - 1);
+    const size_t below = size_t(at);
+    std::nth_element(perFrame.begin(), perFrame.begin() + std::ptrdiff_t(below), perFrame.end());
+    const double low = perFrame[below];
+    if (below + 1 >= perFrame.size())
+        return low;
+    const double high = *std::min_element(perFrame.begin() + std::ptrdiff_t(below + 1), perFrame.end());
+    return low + (at - double(below)) * (high - low);
+}
+
 std::vector<FrameTerm> worstFrames(const std::vector<double>& perFrame, int count)
 {
     std::vector<FrameTerm> terms;

@@ -31,6 +31,21 @@ inline int referenceFrame(int frame, int frames, int inputFrames)
     return int(scaled);
 }
 
+// The share of frames, from the top, a filter's score looks at: its score is the
+// kScoreQuantile quantile of the per-frame added terms (balance, collision), so "for a tenth of
+// the clip it is at least this much worse than the input". A mean over all frames would dilute
+// a fault the body shows in part of every cycle (single support, legs passing) to the level of
+// a harmless variant's noise; the maximum would follow a single noisy frame.
+constexpr double kScoreQuantile = 0.9;
+
+// The p-quantile (0..1) of the values (the element at index floor(p · (n − 1)) in sorted
+// order), reordering them. 0 for no values.
+double quantile(std::vector<double>& values, double p);
+// A filter's score from its per-frame terms: their kScoreQuantile quantile, interpolated
+// linearly between the two nearest order statistics (so a 17-frame clip's score does not jump
+// from one frame's term to the next). 0 for no frames.
+double scoreOf(std::vector<double> perFrame);
+
 // A frame and its term, for "why did it fail" reports.
 struct FrameTerm {
     int frame = -1;

@@ -1,6 +1,7 @@
 #include "libevo/filters/selfcollision.h"
 
 #include "libevo/filters/judging.h"
+#include "libevo/motion/bodyparts.h"
 
 #include <Eigen/Geometry>
 
@@ -122,6 +123,7 @@ SelfCollisionModel SelfCollisionModel::prepare(const Skeleton& skeleton, const P
     UnionFind merged(nodeCount);
     struct Edge { int a, b; };
     std::vector<Edge> edges; // one per boxed bone, same order as mBones
+    std::vector<Edge> links; // every bone, boxed or not: what adjacency is measured along
     auto addBone = [&](int start, int end, const Eigen::Vector3d& offset) {
         const double length = offset.norm();
         const int endNode = end >= 0 ? end : jointCount + start;
@@ -129,6 +131,10 @@ SelfCollisionModel SelfCollisionModel::prepare(const Skeleton& skeleton, const P
             merged.unite(start, endNode);
             return;
         }
+        links.push_back({start, endNode});
+        // A rig helper at either end (an IK control, a roll pivot, a mesh helper) is no limb.
+        if (isRigHelperName(skeleton.joint(start).name) || (end >= 0 && isRigHelperName(skeleton.joint(end).name)))
+            return;
         Bone bone;
         bone.start = start;
         bone.end = end;
@@ -151,7 +157,7 @@ SelfCollisionModel SelfCollisionModel::prepare(const Skeleton& skeleton, const P
 
     // Distances (in bones) between merged nodes: the bones form a forest over them.
     std::vector<std::vector<int>> adjacent(static_cast<size_t>(nodeCount));
-    for (const Edge& e : edges) {
+    for (const Edge& e : links) {
         const int a = merged.find(e.a), b = merged.find(e.b);
         adjacent[size_t(a)].push_back(b);
         adjacent[size_t(b)].push_back(a);
@@ -307,12 +313,11 @@ CollisionResult SelfCollisionModel::evaluate(const Poses& poses, const Collision
             frameVolume += added;
         }
         result.frameVolume[size_t(f)] = frameVolume * mCm3PerUnit3;
-        result.volume += result.frameVolume[size_t(f)];
         if (frameVolume > 0.0)
             ++result.collidingFrames;
     }
     const double frames = std::max(poses.frameCount, 1);
-    result.volume /= frames;
+    result.volume = scoreOf(result.frameVolume);
     result.pass = result.volume <= settings.tolerance;
 
     std::vector<size_t> hit;

@@ -13,25 +13,25 @@ namespace evo {
 
 // The self-collision filter of seed 1 §4.3, eq. 2, judged against the input (issue 12): per
 // tested bone pair and frame, the intersection volume of the bones' oriented boxes beyond the
-// input's own for that pair at that frame; the score is the mean over frames of that added
-// volume summed over the pairs, in cm³.
+// input's own for that pair at that frame, summed over the pairs; the score is the 90th
+// percentile over frames of that added volume (kScoreQuantile, judging.h), in cm³.
 struct CollisionSettings {
     bool enabled = true;
     // cm³: largest accepted CollisionResult::volume; see defaultCollisionSettings().
     double tolerance = 0.0;
 };
 
-// The default tolerance, cm³ of box overlap beyond the input's, averaged over the frames.
-// MEASURED_COLLISION
-constexpr double kCollisionToleranceCm3 = 20.0;
+// The default tolerance, cm³ of box overlap beyond the input's in the worst tenth of the frames:
+// a cube of 3.7 cm, boxes brushing by a centimetre or two. MEASURED_COLLISION
+constexpr double kCollisionToleranceCm3 = 50.0;
 
-// The default settings: tolerance kCollisionToleranceCm3 whatever the clip (a mean over frames
-// of a volume in cm needs neither the frame rate nor the clip length; the arguments are kept
-// for a uniform filter API).
+// The default settings: tolerance kCollisionToleranceCm3 whatever the clip (a percentile over
+// frames of a volume in cm³ needs neither the frame rate nor the clip length; the arguments
+// are kept for a uniform filter API).
 CollisionSettings defaultCollisionSettings(const Skeleton& skeleton, double frameTime, int frameCount);
 
 struct CollisionResult {
-    // cm³: the mean over frames of frameVolume.
+    // cm³: the kScoreQuantile quantile over frames of frameVolume.
     double volume = 0.0;
     int collidingFrames = 0; // frames where some pair adds volume (> 0) over the input
     bool pass = true;        // !enabled, or volume <= tolerance
@@ -39,8 +39,8 @@ struct CollisionResult {
     // volume at this frame and v_input the input's for the pair at referenceFrame().
     std::vector<double> frameVolume;
     // Every pair that added volume, as indices into SelfCollisionModel::bones(), the one with
-    // the largest added volume first, and beside it that pair's share of `volume` (cm³, its
-    // added volume averaged over the frames). Empty when nothing is added.
+    // the largest added volume first, and beside it that pair's added volume averaged over the
+    // frames (cm³). Empty when nothing is added.
     std::vector<std::pair<int, int>> worstPair;
     std::vector<double> worstPairVolume;
 };
@@ -49,7 +49,9 @@ struct CollisionResult {
 // built once per input clip and then used for every variant of it.
 //
 // Boxes. One per bone — joint → child joint, or joint → its End Site — with a length under
-// 1e-6 of the body size (restSize()) skipped. The box runs from joint to joint (half length
+// 1e-6 of the body size (restSize()) skipped, and none for a bone with a rig helper at either
+// end (isRigHelperName(): IK controls, roll pivots, mesh helpers are no limbs; such bones
+// still count as links for the adjacency rules below). The box runs from joint to joint (half length
 // = bone length / 2) and is square in section; its half thickness depends on the body part,
 // told from the bone's start joint's name (case-insensitive keywords) or, failing that, from
 // the hierarchy (a joint with 3 or more leaves under it is trunk, otherwise limb):

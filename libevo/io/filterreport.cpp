@@ -94,6 +94,13 @@ QJsonArray frameTerms(const std::vector<double>& perFrame)
         out.append(QJsonObject{{"frame", t.frame}, {"value", t.value}});
     return out;
 }
+QJsonArray numbers(const std::vector<double>& values)
+{
+    QJsonArray out;
+    for (double v : values)
+        out.append(v);
+    return out;
+}
 // The keys a reader needs to trust the figures, as JSON members without the braces.
 QByteArray judgementMembers(const FilterReport& r)
 {
@@ -117,7 +124,9 @@ QByteArray judgementMembers(const FilterReport& r)
         {"worst_frames", QJsonObject{{"balance", frameTerms(j.balance.addedError)},
                                      {"collision", frameTerms(j.collision.frameVolume)},
                                      {"skate", frameTerms(j.skate.addedSlide)}}},
-        {"worst_pairs", pairs}};
+        {"worst_pairs", pairs},
+        {"added", QJsonObject{{"balance", numbers(j.balance.addedError)}, {"collision", numbers(j.collision.frameVolume)},
+                              {"skate", numbers(j.skate.addedSlide)}}}};
     QByteArray text = QJsonDocument(o).toJson(QJsonDocument::Compact);
     return text.mid(1, text.size() - 2);
 }

@@ -34,7 +34,8 @@ constexpr int kReportedWorst = 5;
 //  filters that do not apply), "units": {"balance": "cm", "collision": "cm3", "skate": "cm/s"},
 //  "tolerances": {... in those units, "support_scale"}, "worst_frames": {filter: [{"frame",
 //  "value"}…] (the kReportedWorst largest added terms: cm, cm³, cm of slide)},
-//  "worst_pairs": [{"pair": "A→B × C→D", "volume": cm³}…], "zmp": [[u, v] or null per frame],
+//  "worst_pairs": [{"pair": "A→B × C→D", "volume": cm³}…], "added": {filter: [per frame: the
+//  added term, cm, cm³ or cm of slide; empty when the filter does not apply]}, "zmp": [[u, v] or null per frame],
 //  "support": [[[u, v], …] per frame]} — ground-plane coordinates in file units (Y up: x, z).
 QByteArray filterReportJson(const FilterReport& report);
 // A few readable lines for a terminal.

@@ -317,6 +317,11 @@ JointPart classifyJointName(QStringView name)
     return {part, p.side};
 }
 
+bool isRigHelperName(QStringView name)
+{
+    return parseName(name).helper;
+}
+
 std::vector<JointPart> bodyParts(const Skeleton& skeleton)
 {
     std::vector<JointPart> parts;

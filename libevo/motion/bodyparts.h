@@ -43,6 +43,11 @@ QString sideName(Side side);
 // Case-insensitive.
 JointPart classifyJointName(QStringView name);
 
+// Whether a joint name is a rig helper rather than anatomy (the ones classifyJointName() calls
+// Other for that reason: IK and roll controls, twist bones, "__" and "*_RIGMESH" helpers,
+// "*_End" markers). Unknown names are not helpers.
+bool isRigHelperName(QStringView name);
+
 // classifyJointName() for every joint, refined by the hierarchy: the pelvis (the joint where
 // the legs and the spine meet) is LowerTrunk even when its name is unknown (MakeHuman "Root").
 std::vector<JointPart> bodyParts(const Skeleton& skeleton);

@@ -67,6 +67,22 @@ BalanceSettings defaults(const Clip& clip)
     return defaultBalanceSettings(clip.skeleton, clip.motion.frameTime(), clip.motion.frameCount());
 }
 
+// `clip` judged against `input` (same skeleton): only what it adds over the input's distances.
+BalanceResult balanceAgainst(const Clip& clip, const Clip& input, const BalanceSettings& settings)
+{
+    return evaluateBalance(clip.skeleton, clip.motion, computePoses(clip, true), massModel(clip.skeleton), settings,
+                           balanceOf(input, settings).frameError);
+}
+
+// The mean over frames of the absolute distances (eq. 1 divided by the frame count), file units.
+double meanDistance(const BalanceResult& r)
+{
+    double sum = 0.0;
+    for (double d : r.frameError)
+        sum += d;
+    return r.frameError.empty() ? 0.0 : sum / double(r.frameError.size());
+}
+
 // Whether any point of the foot on `side` touches the ground in each frame.
 std::vector<bool> footDown(const GroundContacts& contacts, Side side)
 {
@@ -320,9 +336,14 @@ TEST(Balance, SampleWalkPassesWithDefaults)
     const BalanceResult r = balanceOf(clip, settings);
     EXPECT_EQ(r.flightFrames, 0);
     EXPECT_EQ(r.unsupportedFrames, 0);
-    EXPECT_TRUE(r.pass) << r.error << " > " << settings.tolerance;
     // On average the ZMP stays within about 2 % of the body height of the support polygon.
-    EXPECT_LT(r.error / clip.motion.frameCount(), 0.025 * 175.0);
+    EXPECT_LT(meanDistance(r), 0.025 * 175.0);
+    // Absolute, its worst tenth of the frames is some 10 cm out (a keyframed walk's ZMP runs
+    // ahead of the toes at push-off); judged against itself it adds nothing and passes.
+    EXPECT_NEAR(r.error, 10.35, 0.05);
+    const BalanceResult self = balanceAgainst(clip, clip, settings);
+    EXPECT_EQ(self.error, 0.0);
+    EXPECT_TRUE(self.pass);
     ASSERT_EQ(r.support.size(), 32u);
     for (int f = 0; f < 32; ++f) {
         EXPECT_FALSE(r.support[size_t(f)].empty()) << f;
@@ -337,20 +358,21 @@ TEST(Balance, TiltedSampleFails)
     for (int f = 0; f < tilted.motion.frameCount(); ++f)
         tilted.motion.setValue(f, rootX, tilted.motion.value(f, rootX) + 40.0);
     const BalanceSettings settings = defaults(tilted);
-    const BalanceResult r = balanceOf(tilted, settings);
+    const BalanceResult r = balanceAgainst(tilted, sampleWalk(), settings);
     EXPECT_FALSE(r.pass);
     EXPECT_GT(r.error, 3.0 * settings.tolerance);
+    EXPECT_EQ(settings.tolerance, kBalanceToleranceCm); // cm, whatever the clip
 }
 
 TEST(Balance, SupportScaleKTightensOrRelaxes)
 {
     const Clip clip = sampleWalk();
     BalanceSettings settings = defaults(clip);
-    const double base = balanceOf(clip, settings).error;
+    const double base = meanDistance(balanceOf(clip, settings));
     settings.supportScale = 0.5;
-    const double shrunk = balanceOf(clip, settings).error;
+    const double shrunk = meanDistance(balanceOf(clip, settings));
     settings.supportScale = 2.0;
-    const double grown = balanceOf(clip, settings).error;
+    const double grown = meanDistance(balanceOf(clip, settings));
     EXPECT_GT(shrunk, base + 0.01 * 175.0);
     EXPECT_LT(grown, base - 0.01 * 175.0);
 }
@@ -368,8 +390,8 @@ TEST(Balance, DisabledPassesWithoutWork)
 
 TEST(Balance, DefaultsScaleWithTheBody)
 {
-    // The same clip in metres instead of centimetres: every default scales by 1/100 and the
-    // error with it, so the verdict does not change.
+    // The same clip in metres instead of centimetres: every default in file units scales by
+    // 1/100, the distances with it, and the score (cm, from the body height) stays the same.
     const Clip cm = sampleWalk();
     Clip m = cm;
     Skeleton scaled;
@@ -385,8 +407,9 @@ TEST(Balance, DefaultsScaleWithTheBody)
             m.motion.setValue(f, c, cm.motion.value(f, c) / 100.0);
     const BalanceSettings a = defaults(cm), b = defaults(m);
     EXPECT_NEAR(b.gravity, a.gravity / 100.0, 1e-9);
-    EXPECT_NEAR(b.tolerance, a.tolerance / 100.0, 1e-9);
-    EXPECT_NEAR(balanceOf(m, b).error, balanceOf(cm, a).error / 100.0, 1e-6);
+    EXPECT_EQ(b.tolerance, a.tolerance); // cm for both
+    EXPECT_NEAR(meanDistance(balanceOf(m, b)), meanDistance(balanceOf(cm, a)) / 100.0, 1e-6);
+    EXPECT_NEAR(balanceOf(m, b).error, balanceOf(cm, a).error, 1e-6);
 }
 
 // --- Foot skate -------------------------------------------------------------------------------
@@ -395,12 +418,17 @@ TEST(FootSkate, SampleWalkBarelySlides)
 {
     const Clip clip = sampleWalk();
     const FootSkateSettings settings = defaultFootSkateSettings(clip.skeleton, clip.motion.frameTime(), clip.motion.frameCount());
-    const FootSkateResult r = evaluateFootSkate(clip.skeleton, clip.motion, computePoses(clip, true), settings);
-    EXPECT_TRUE(r.pass);
+    const Poses poses = computePoses(clip, true);
+    const FootSkateResult r = evaluateFootSkate(clip.skeleton, clip.motion, poses, settings);
     // Planted feet do not slide; the sum only picks up the frame a landing foot is caught
-    // early: under 2.5 % of the 139 cm the clip walks.
-    EXPECT_LT(r.skate, 0.025 * 175.0);
+    // early: under 2.5 % of the 139 cm the clip walks, over its 32 / 30 s.
+    const double duration = 32.0 / 30.0;
+    EXPECT_LT(r.skate * duration, 0.025 * 175.0);
     EXPECT_GE(r.steps, 32);
+    // Judged against itself it adds nothing.
+    const FootSkateResult self = evaluateFootSkate(clip.skeleton, clip.motion, poses, settings, r.slide);
+    EXPECT_EQ(self.skate, 0.0);
+    EXPECT_TRUE(self.pass);
 }
 
 TEST(FootSkate, SlidingRootAddsItsSlidePerContactStep)
@@ -415,9 +443,10 @@ TEST(FootSkate, SlidingRootAddsItsSlidePerContactStep)
     for (int f = 0; f < sliding.motion.frameCount(); ++f)
         sliding.motion.setValue(f, 0, clip.motion.value(f, 0) + slide * f);
     const FootSkateResult r = evaluateFootSkate(sliding.skeleton, sliding.motion, computePoses(sliding, true), settings);
-    // Each (foot, frame) term is the still pivot's displacement, now 1 cm: skate = steps * 1 cm,
-    // give or take what the feet moved before.
-    EXPECT_NEAR(r.skate, slide * r.steps, base + 1e-9);
+    // Each (foot, frame) term is the still pivot's displacement, now 1 cm: skate = steps * 1 cm
+    // per clip duration (cm/s), give or take what the feet moved before.
+    const double duration = clip.motion.frameCount() * clip.motion.frameTime();
+    EXPECT_NEAR(r.skate * duration, slide * r.steps, base * duration + 1e-9);
     EXPECT_GT(r.skate, 5.0 * base);
     EXPECT_FALSE(r.pass);
 }
@@ -435,13 +464,20 @@ TEST_P(CapturedClips, PassBalanceAndFootSkateWithDefaults)
     // One set of contacts serves both filters.
     const GroundContacts contacts = detectContacts(footPoints(clip.skeleton), poses, clip.motion.frameTime(),
                                                    balance.contactSettings());
-    const BalanceResult b = evaluateBalance(contacts, clip.motion, poses, massModel(clip.skeleton), balance);
-    EXPECT_TRUE(b.pass) << b.error << " > " << balance.tolerance;
-    EXPECT_LT(b.error, 0.5 * balance.tolerance); // captured walks sit well inside it
+    const double cm = centimetresPerUnit(clip.skeleton);
+    const BalanceResult b = evaluateBalance(contacts, clip.motion, poses, massModel(clip.skeleton), balance, {{}, cm});
+    // Captured walks' ZMPs stay within 1.5 % of the body height of the support on average.
+    EXPECT_LT(meanDistance(b) * cm, 0.015 * 175.0);
     EXPECT_LT(b.unsupportedFrames, clip.motion.frameCount() / 20);
-    const FootSkateResult k = evaluateFootSkate(contacts, clip.motion, poses, skate);
-    EXPECT_TRUE(k.pass) << k.skate << " > " << skate.tolerance;
+    const FootSkateResult k = evaluateFootSkate(contacts, clip.motion, poses, skate, {{}, cm});
     EXPECT_EQ(k.skate, evaluateFootSkate(clip.skeleton, clip.motion, poses, skate).skate);
+    // Judged against themselves (the evolution's view) they add nothing and pass.
+    const BalanceResult bSelf = evaluateBalance(contacts, clip.motion, poses, massModel(clip.skeleton), balance, {b.frameError, cm});
+    const FootSkateResult kSelf = evaluateFootSkate(contacts, clip.motion, poses, skate, {k.slide, cm, &contacts.frames});
+    EXPECT_EQ(bSelf.error, 0.0);
+    EXPECT_TRUE(bSelf.pass);
+    EXPECT_EQ(kSelf.skate, 0.0);
+    EXPECT_TRUE(kSelf.pass);
 }
 
 // CMU 02_01 (walk), CMU 01_01 (forward jumps: its airborne frames are skipped), MASS walk.
@@ -463,6 +499,7 @@ TEST(Contacts, MakeHumanStandsAlongZ)
     const BalanceSettings settings = defaults(clip);
     EXPECT_EQ(settings.upAxis, 2);
     EXPECT_NEAR(settings.gravity, 9.81 * bodyHeight(clip.skeleton) / 1.75, 1e-9); // ~ 92 dm/s^2
+    EXPECT_NEAR(centimetresPerUnit(clip.skeleton), 175.0 / bodyHeight(clip.skeleton), 1e-12);
     const Poses poses = computePoses(clip, true);
     const GroundContacts c = detectContacts(clip.skeleton, poses, clip.motion.frameTime(), settings.contactSettings());
     double lowest = INFINITY;

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <algorithm>
 #include <functional>
 
 using namespace evo;
@@ -127,6 +128,18 @@ bool hasLegs(const Body& b)
     return b.marks.legs[0].upper >= 0 && b.marks.legs[1].upper >= 0;
 }
 
+// Four legs on the ground (the Fox): in the clip's first frame its "arms" end within a quarter
+// of the body height of its lowest foot. A forward lean of a quadruped's back is no fall.
+bool fourLegged(const Clip& clip, const Body& b)
+{
+    if (b.marks.arms[0].end < 0 || b.marks.legs[0].end < 0 || b.marks.legs[1].end < 0)
+        return false;
+    const Poses poses = computePoses(clip);
+    const int up = upAxis(clip.skeleton);
+    const double foot = std::min(poses.position(0, b.marks.legs[0].end)[up], poses.position(0, b.marks.legs[1].end)[up]);
+    return poses.position(0, b.marks.arms[0].end)[up] - foot < 0.25 * bodyHeight(clip.skeleton);
+}
+
 class Judged : public ::testing::TestWithParam<test::ClipInput> {};
 
 TEST_P(Judged, InputPassesItsOwnFiltersWithZero)
@@ -149,8 +162,8 @@ TEST_P(Judged, LowerBackLeanedForward40DegreesFailsBalance)
     const Clip input = test::loadInput(GetParam());
     const Body body = bodyOf(input.skeleton);
     const IndividualEvaluator evaluator = evaluatorFor(input);
-    if (body.lowerBack < 0 || !hasLegs(body) || !evaluator.applicability().balance)
-        GTEST_SKIP() << "no lower back and legs, or balance does not apply";
+    if (body.lowerBack < 0 || !hasLegs(body) || fourLegged(input, body) || !evaluator.applicability().balance)
+        GTEST_SKIP() << "no lower back and two legs, or balance does not apply";
     const Poses poses = computePoses(input);
     const Eigen::Vector3d up = upVector(input.skeleton);
     Motion leaned = input.motion;

@@ -230,15 +230,23 @@ TEST(SelfCollision, CrossedLegsCollideAndFail)
     const Poses original = computePoses(walk, true);
     const auto model = SelfCollisionModel::prepare(walk.skeleton, original);
     const auto settings = defaultCollisionSettings(walk.skeleton, walk.motion.frameTime(), walk.motion.frameCount());
-    ASSERT_NEAR(settings.tolerance, 135.35, 0.01); // cm³ · frames
+    ASSERT_EQ(settings.tolerance, kCollisionToleranceCm3); // cm³, whatever the clip
 
     const CollisionResult before = model.evaluate(original, settings);
     EXPECT_EQ(before.volume, 0.0);
     EXPECT_TRUE(before.pass);
 
     const CollisionResult after = model.evaluate(computePoses(crossedLegs(), true), settings);
-    // About 3,100 cm³ over 11 of the 32 frames: the legs cross while they pass each other.
-    EXPECT_GT(after.volume, 10.0 * settings.tolerance);
+    // About 3,100 cm³ over 11 of the 32 frames (a mean of 97 cm³ per frame; 175 cm tall, so
+    // file units are cm): the legs cross while they pass each other.
+    EXPECT_NEAR(after.volume * 32.0, 3100.0, 150.0);
+    EXPECT_GT(after.volume, 4.0 * settings.tolerance);
+    double sum = 0.0;
+    for (double v : after.frameVolume)
+        sum += v;
+    EXPECT_NEAR(sum / 32.0, after.volume, 1e-9);
+    ASSERT_EQ(after.worstPairVolume.size(), after.worstPair.size());
+    EXPECT_GT(after.worstPairVolume[0], 0.3 * after.volume);
     EXPECT_FALSE(after.pass);
     EXPECT_GE(after.collidingFrames, 8);
     EXPECT_LT(after.collidingFrames, 32); // at full stride the legs are apart
@@ -260,9 +268,10 @@ TEST(SelfCollision, CrossedLegsCollideAndFail)
     EXPECT_TRUE(skipped.pass);
 }
 
-// Pairs that intersect anywhere in the input are design artefacts (seed 1): prepared from the
-// crossed-legs clip, that clip gives 0 — and so does a clip crossed in only one frame.
-TEST(SelfCollision, PairsCollidingInTheInputAreIgnored)
+// Overlap the input has is a design artefact (seed 1), subtracted per pair and frame: prepared
+// from the crossed-legs clip, that clip gives 0 — but a pair the input touches in one frame
+// gets no free pass for the others (issue 12).
+TEST(SelfCollision, InputOverlapIsSubtractedPerPairAndFrame)
 {
     const Clip walk = sampleWalk();
     const Clip crossed = crossedLegs();
@@ -276,13 +285,16 @@ TEST(SelfCollision, PairsCollidingInTheInputAreIgnored)
     const auto fromCrossed = SelfCollisionModel::prepare(crossed.skeleton, crossedPoses);
     for (const auto& [a, b] : flagged.worstPair) // every colliding pair was recognised…
         EXPECT_TRUE(contains(fromCrossed.inputCollisions(), a, b)) << qPrintable(fromCrossed.boneName(a));
-    EXPECT_EQ(fromCrossed.evaluate(crossedPoses, settings).volume, 0.0); // …and is not tested
+    EXPECT_EQ(fromCrossed.evaluate(crossedPoses, settings).volume, 0.0); // …and adds nothing over itself
     EXPECT_TRUE(fromCrossed.evaluate(crossedPoses, settings).pass);
-    // The other pairs are still tested: the original walk also gives 0 with this model.
-    EXPECT_EQ(fromCrossed.pairs().size() + fromCrossed.inputCollisions().size(), fromWalk.pairs().size());
+    // Every pair is still tested: the original walk (less overlap everywhere) gives 0 too.
+    EXPECT_EQ(fromCrossed.pairs().size(), fromWalk.pairs().size());
     EXPECT_EQ(fromCrossed.evaluate(computePoses(walk, true), settings).volume, 0.0);
+    // Without the reference the same model gives the absolute figures.
+    EXPECT_EQ(fromCrossed.withoutReference().evaluate(crossedPoses, settings).volume, flagged.volume);
 
-    // One crossed frame in the input is enough to drop the thigh pair.
+    // One crossed frame in the input: the thigh pair's overlap in that frame is the input's,
+    // and every other frame of the crossed clip still counts.
     Clip once = walk;
     int worstFrame = -1;
     double worst = 0.0;
@@ -299,8 +311,17 @@ TEST(SelfCollision, PairsCollidingInTheInputAreIgnored)
     addRotation(once, QStringLiteral("LeftUpLeg"), Channel::Zrotation, -30.0, worstFrame);
     const auto fromOnce = SelfCollisionModel::prepare(once.skeleton, computePoses(once, true));
     EXPECT_TRUE(contains(fromOnce.inputCollisions(), leftThigh, rightThigh));
-    EXPECT_FALSE(contains(fromOnce.pairs(), leftThigh, rightThigh));
+    EXPECT_TRUE(contains(fromOnce.pairs(), leftThigh, rightThigh));
     EXPECT_EQ(fromOnce.evaluate(computePoses(once, true), settings).volume, 0.0);
+    const CollisionResult again = fromOnce.evaluate(crossedPoses, settings);
+    EXPECT_FALSE(again.pass);
+    EXPECT_GT(again.volume, 0.5 * flagged.volume);
+    EXPECT_LT(again.volume, flagged.volume);
+    double otherFrames = 0.0;
+    for (int f = 0; f < crossedPoses.frameCount; ++f)
+        if (f != worstFrame)
+            otherFrames += std::abs(again.frameVolume[size_t(f)] - flagged.frameVolume[size_t(f)]);
+    EXPECT_EQ(otherFrames, 0.0); // only the frame the input itself crosses is forgiven
 }
 
 TEST(SelfCollision, PosesOfAnotherSkeletonFail)
