@@ -233,9 +233,23 @@ TEST(Cli, FiltersReportsBalanceCollisionAndSkatePerFrame)
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
     const QJsonObject o = json(r.out);
     EXPECT_EQ(o[QStringLiteral("frames")].toInt(), 32);
-    EXPECT_TRUE(o[QStringLiteral("balance_pass")].toBool());
+    // Without --reference the figures are absolute: the keyframed walk's ZMP is 11.2 cm out of
+    // its support in the worst tenth of its frames (more than a variant may add, 3 cm).
+    EXPECT_EQ(o[QStringLiteral("judged")].toString(), QStringLiteral("absolute"));
+    EXPECT_NEAR(o[QStringLiteral("balance_error")].toDouble(), 11.23, 0.05);
+    EXPECT_FALSE(o[QStringLiteral("balance_pass")].toBool());
     EXPECT_TRUE(o[QStringLiteral("collision_pass")].toBool());
     EXPECT_EQ(o[QStringLiteral("collision_volume")].toDouble(), 0.0);
+    EXPECT_EQ(o[QStringLiteral("units")].toObject(),
+              (QJsonObject{{"balance", "cm"}, {"collision", "cm3"}, {"skate", "cm/s"}}));
+    EXPECT_EQ(o[QStringLiteral("applicable")].toObject(), (QJsonObject{{"balance", true}, {"collision", true}, {"skate", true}}));
+    EXPECT_TRUE(o[QStringLiteral("notes")].toObject().isEmpty());
+    EXPECT_EQ(o[QStringLiteral("tolerances")].toObject()[QStringLiteral("balance")].toDouble(), 3.0);
+    const QJsonArray worst = o[QStringLiteral("worst_frames")].toObject()[QStringLiteral("balance")].toArray();
+    ASSERT_EQ(worst.size(), 5);
+    EXPECT_GE(worst[0].toObject()[QStringLiteral("value")].toDouble(), worst[4].toObject()[QStringLiteral("value")].toDouble());
+    EXPECT_GT(worst[4].toObject()[QStringLiteral("value")].toDouble(), 0.0);
+    EXPECT_EQ(o[QStringLiteral("added")].toObject()[QStringLiteral("balance")].toArray().size(), 32);
     const QJsonArray zmp = o[QStringLiteral("zmp")].toArray();
     const QJsonArray support = o[QStringLiteral("support")].toArray();
     ASSERT_EQ(zmp.size(), 32);
@@ -255,6 +269,42 @@ TEST(Cli, FiltersReportsBalanceCollisionAndSkatePerFrame)
                             QStringLiteral("--balance-tolerance"), QStringLiteral("lots")});
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_EQ(bad.err, "motionevo-cli: --balance-tolerance: \"lots\" is not a number\n");
+}
+
+// Issue 12: judged against the input, a clip adds nothing over itself; another skeleton or
+// another frame count is refused with a message that says why.
+TEST(Cli, FiltersAgainstAReference)
+{
+    const QString walk = QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh");
+    const CliRun self = cli({QStringLiteral("filters"), walk, QStringLiteral("--reference"), walk, QStringLiteral("--json")});
+    ASSERT_EQ(self.exitCode, 0) << self.err.constData();
+    const QJsonObject o = json(self.out);
+    EXPECT_EQ(o[QStringLiteral("judged")].toString(), QStringLiteral("reference"));
+    for (const char* key : {"balance_error", "collision_volume", "foot_skate"})
+        EXPECT_EQ(o[QLatin1String(key)].toDouble(), 0.0) << key;
+    for (const char* key : {"balance_pass", "collision_pass", "skate_pass"})
+        EXPECT_TRUE(o[QLatin1String(key)].toBool()) << key;
+    EXPECT_TRUE(o[QStringLiteral("worst_frames")].toObject()[QStringLiteral("balance")].toArray().isEmpty());
+    EXPECT_TRUE(o[QStringLiteral("worst_pairs")].toArray().isEmpty());
+
+    const CliRun other = cli({QStringLiteral("filters"), walk, QStringLiteral("--reference"),
+                              QStringLiteral(EVO_SHARED_MOTIONS "/cmu_02_01_walk.bvh")});
+    EXPECT_EQ(other.exitCode, 1);
+    EXPECT_TRUE(other.err.contains("the clip has 21 joints and the reference 31: the same skeleton layout is required"))
+        << other.err.constData();
+
+    QTemporaryDir dir;
+    QByteArray text = test::fileContents(walk);
+    text.replace("Frames: 32", "Frames: 20"); // the reader keeps the first 20 rows
+    const QString shorter = dir.filePath(QStringLiteral("short.bvh"));
+    QFile file(shorter);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(text);
+    file.close();
+    const CliRun frames = cli({QStringLiteral("filters"), shorter, QStringLiteral("--reference"), walk});
+    EXPECT_EQ(frames.exitCode, 1);
+    EXPECT_TRUE(frames.err.contains("the clip has 20 frames and the reference 32: frames are compared by index"))
+        << frames.err.constData();
 }
 
 TEST(Cli, EvolveWritesEveryGenerationAndTheProjectWithItsHistory)

@@ -123,7 +123,7 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
     const IndividualEvaluator& evaluator = session.evaluator();
     const SearchSpace& space = evaluator.phenotyper().space();
     int differing = 0;
-    double skateSum = 0.0;
+    double skateSum = 0.0, balanceSum = 0.0;
     for (qsizetype k = 0; k < variants.size(); ++k) {
         const QJsonObject v = variants[k].toObject();
         const QString file = v[QStringLiteral("file")].toString();
@@ -153,7 +153,7 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
         EXPECT_EQ(s[QStringLiteral("bestEffort")].toBool(), !again.pass()) << k;
         EXPECT_GE(s[QStringLiteral("tries")].toInt(), 1);
         EXPECT_LE(s[QStringLiteral("tries")].toInt(), report.filters.maxTries);
-        EXPECT_GT(s[QStringLiteral("balance")].toDouble(), 0.0); // a real score, not a disabled filter's 0
+        balanceSum += s[QStringLiteral("balance")].toDouble(); // what a child adds: 0 for some
         skateSum += s[QStringLiteral("skate")].toDouble();
         const QJsonObject t = v[QStringLiteral("timing")].toObject();
         EXPECT_EQ(t[QStringLiteral("offset")].toInt(), 0);
@@ -162,6 +162,7 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
     }
     EXPECT_GE(differing, 28); // 14 genes mutating at 30%: a clone is unchanged with probability 0.7^14 ≈ 0.7%
     EXPECT_GT(skateSum, 0.0);
+    EXPECT_GT(balanceSum, 0.0); // real scores, not a disabled filter's 0
 }
 
 TEST(Amplify, SameSeedSameBytesWithAnyThreadCountOtherSeedOtherFiles)

@@ -180,9 +180,11 @@ TEST(Session, SavedWithTheProjectAndResumedExactly)
 TEST(Session, FailingChildrenAreReplacedAndTheBestKept)
 {
     EvolutionSession s = sessionFor(sampleProject());
-    // A balance threshold no walk meets: every place uses all its tries and keeps its best.
+    // A balance threshold no variant meets (scores are what a child adds over the input, >= 0;
+    // a negative tolerance fails even a child that adds nothing): every place uses all its
+    // tries and keeps its best.
     s.filters.balance.enabled = true;
-    s.filters.balance.tolerance = 1e-9;
+    s.filters.balance.tolerance = -1.0;
     s.filters.collision.enabled = false;
     s.filters.maxTries = 3;
     ASSERT_TRUE(s.breed({}).ok());

@@ -340,7 +340,7 @@ TEST(Balance, SampleWalkPassesWithDefaults)
     EXPECT_LT(meanDistance(r), 0.025 * 175.0);
     // Absolute, its worst tenth of the frames is some 10 cm out (a keyframed walk's ZMP runs
     // ahead of the toes at push-off); judged against itself it adds nothing and passes.
-    EXPECT_NEAR(r.error, 10.35, 0.05);
+    EXPECT_NEAR(r.error, 11.23, 0.05);
     const BalanceResult self = balanceAgainst(clip, clip, settings);
     EXPECT_EQ(self.error, 0.0);
     EXPECT_TRUE(self.pass);

@@ -238,6 +238,104 @@ TEST_P(Judged, RootTravelHalvedFailsSkate)
     EXPECT_GE(k.skateFrame, 0);
 }
 
+// --- Filters that cannot apply say so --------------------------------------------------------
+
+// Four joints in a line, none named like a body part, the last with an End Site.
+Clip fourJointChain()
+{
+    Skeleton s;
+    for (int j = 0; j < 4; ++j) {
+        Joint joint;
+        joint.name = QStringLiteral("j%1").arg(j);
+        joint.parent = j - 1;
+        joint.offset = j == 0 ? Eigen::Vector3d(0, 50, 0) : Eigen::Vector3d(0, 30, 0);
+        joint.channels = {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
+        if (j == 3)
+            joint.endSite = Eigen::Vector3d(0, 30, 0);
+        s.addJoint(joint);
+    }
+    Motion m(s.channelCount(), 10, 1.0 / 30.0);
+    for (int f = 0; f < 10; ++f)
+        m.setValue(f, 0, 3.0 * f); // the chain sways
+    return Clip{QStringLiteral("chain"), s, m};
+}
+
+TEST(Applicability, AFourJointChainHasNothingToJudge)
+{
+    const Clip chain = fourJointChain();
+    const IndividualEvaluator evaluator = evaluatorFor(chain);
+    const FilterApplicability& a = evaluator.applicability();
+    EXPECT_FALSE(a.balance);
+    EXPECT_FALSE(a.skate);
+    EXPECT_EQ(a.balanceNote, QStringLiteral("no feet found: the skeleton has no foot or toe joints"));
+    EXPECT_EQ(a.skateNote, a.balanceNote);
+    // Bones j0→j1 and j3→End Site are the only pair more than one bone apart.
+    EXPECT_FALSE(a.collision);
+    EXPECT_TRUE(a.collisionNote.startsWith(QStringLiteral("fewer than two testable bone pairs (1)"))) << qPrintable(a.collisionNote);
+    // Off: a bent chain scores 0 and passes, and the judgement says it was not applicable.
+    Motion bent = chain.motion;
+    for (int f = 0; f < bent.frameCount(); ++f)
+        bent.setValue(f, 3, 170.0);
+    const FilterScores s = scoresOf(evaluator, chain, bent);
+    EXPECT_TRUE(s.pass());
+    EXPECT_EQ(s.balance, 0.0);
+    EXPECT_EQ(s.collision, 0.0);
+    Clip c = chain;
+    c.motion = bent;
+    const FilterJudgement j = evaluator.judge(bent, computePoses(c, true), everyFilter(chain));
+    EXPECT_FALSE(j.applicable.balance);
+    EXPECT_TRUE(j.balance.frameError.empty()); // never computed
+}
+
+TEST(Applicability, ARealWalkHasEveryFilter)
+{
+    const Clip walk = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"))).clip;
+    const FilterApplicability a = evaluatorFor(walk).applicability();
+    EXPECT_TRUE(a.balance && a.collision && a.skate);
+    EXPECT_TRUE(a.balanceNote.isEmpty() && a.collisionNote.isEmpty() && a.skateNote.isEmpty());
+}
+
+TEST(Applicability, AGlideThatNeverTouchesTheGround)
+{
+    // The sample walk pushed sideways at 3 m/s: no foot point is ever still enough to stand.
+    Clip glide = test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
+    for (int f = 0; f < glide.motion.frameCount(); ++f)
+        glide.motion.setValue(f, 0, glide.motion.value(f, 0) + 10.0 * f);
+    const FilterApplicability a = evaluatorFor(glide).applicability();
+    EXPECT_FALSE(a.balance);
+    EXPECT_FALSE(a.skate);
+    EXPECT_EQ(a.balanceNote, QStringLiteral("the input never touches the ground: no frame has a planted foot"));
+    EXPECT_TRUE(a.collision);
+}
+
+// --- Units ------------------------------------------------------------------------------------
+
+TEST(Units, BodyHeightIs175Centimetres)
+{
+    const Clip cmu = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"))).clip;
+    // CMU's units are about 5.64 cm (SOURCES.md: × 0.0564 m), so subject 02 stands 142 cm in
+    // the rest pose; taken as 175 cm tall a unit is 6.94 cm (a convention, not a measurement).
+    EXPECT_NEAR(centimetresPerUnit(cmu.skeleton), 175.0 / bodyHeight(cmu.skeleton), 1e-12);
+    EXPECT_NEAR(centimetresPerUnit(cmu.skeleton), 6.94, 0.01);
+    const Clip walk = test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
+    EXPECT_NEAR(centimetresPerUnit(walk.skeleton), 1.0, 0.02); // made in cm, 175 cm tall
+}
+
+TEST(Units, ReferenceFramesMapByIndexOrProportionally)
+{
+    EXPECT_EQ(referenceFrame(7, 32, 32), 7);
+    EXPECT_EQ(referenceFrame(0, 64, 32), 0);
+    EXPECT_EQ(referenceFrame(63, 64, 32), 31);
+    EXPECT_EQ(referenceFrame(32, 65, 33), 16);
+    EXPECT_EQ(referenceFrame(3, 10, 0), -1);
+    EXPECT_EQ(worstFrames({0.0, 2.0, 1.0, 2.0, 0.0}, 2), (std::vector<FrameTerm>{{1, 2.0}, {3, 2.0}}));
+    EXPECT_EQ(worstFrame({0.0, 0.0}), -1);
+    // The score: the 90th percentile, interpolated (0, 1, …, 10: 9).
+    EXPECT_DOUBLE_EQ(scoreOf({10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0}), 9.0);
+    EXPECT_DOUBLE_EQ(scoreOf({0, 0, 0, 0, 10}), 6.0); // between the 4th (0) and 5th (10) value
+    EXPECT_EQ(scoreOf({}), 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(SharedMotions, Judged, ::testing::ValuesIn(kClips), test::labelName<test::ClipInput>);
 
 } // namespace

@@ -68,23 +68,18 @@ Clip crossedLegs()
 
 } // namespace
 
-// tolerance = (0.02 S)³ · max(0.1 s, 5% of the clip) / frameTime.
-TEST(SelfCollision, DefaultToleranceScalesWithBodySizeFrameRateAndLength)
+// The tolerance is cm³ of overlap a variant adds over its input in the worst tenth of the
+// frames: the same for any body size, frame rate and clip length.
+TEST(SelfCollision, DefaultToleranceIsCubicCentimetresForAnyClip)
 {
     const Clip clip = sampleWalk();
     const Skeleton& s = clip.skeleton;
-    ASSERT_DOUBLE_EQ(s.restSize(), 178.0); // arm span of the sample (cm)
-    const double cube = std::pow(0.02 * 178.0, 3); // 45.118 cm³
-    // 32 frames at 30 fps last 1.07 s: 5% is below 0.1 s, so 0.1 s = 3 frames' worth.
-    EXPECT_NEAR(defaultCollisionSettings(s, 1.0 / 30, 32).tolerance, 3.0 * cube, 1e-9 * cube);
-    // The same second at 120 fps sums 4× as many frames: 4× the tolerance.
-    EXPECT_NEAR(defaultCollisionSettings(s, 1.0 / 120, 128).tolerance, 12.0 * cube, 1e-9 * cube);
-    // 20 s at 30 fps: 5% = 1 s = 30 frames' worth.
-    EXPECT_NEAR(defaultCollisionSettings(s, 1.0 / 30, 600).tolerance, 30.0 * cube, 1e-9 * cube);
+    EXPECT_EQ(defaultCollisionSettings(s, 1.0 / 30, 32).tolerance, kCollisionToleranceCm3);
+    EXPECT_EQ(defaultCollisionSettings(s, 1.0 / 120, 128).tolerance, kCollisionToleranceCm3);
+    EXPECT_EQ(defaultCollisionSettings(s, 1.0 / 30, 600).tolerance, kCollisionToleranceCm3);
+    EXPECT_EQ(defaultCollisionSettings(s, 0.0, 0).tolerance, kCollisionToleranceCm3);
+    EXPECT_EQ(kCollisionToleranceCm3, 50.0);
     EXPECT_TRUE(defaultCollisionSettings(s, 1.0 / 30, 32).enabled);
-    // Nonsense timing gives a zero tolerance rather than NaN.
-    EXPECT_EQ(defaultCollisionSettings(s, 0.0, 32).tolerance, 0.0);
-    EXPECT_EQ(defaultCollisionSettings(s, 1.0 / 30, 0).tolerance, 0.0);
 }
 
 // One box per bone, from joint to joint, thickness by body part (see selfcollision.h).
@@ -191,7 +186,8 @@ TEST(SelfCollision, InputClipsGiveZero)
         const Clip clip = test::loadOrFail(file).clip;
         const Poses poses = computePoses(clip, true);
         const auto model = SelfCollisionModel::prepare(clip.skeleton, poses);
-        EXPECT_GT(model.pairs().size(), 200u) << qPrintable(file);
+        // MASS's *_RIGMESH helper bones get no boxes: 192 pairs there, 235 to 435 elsewhere.
+        EXPECT_GT(model.pairs().size(), 190u) << qPrintable(file);
         const auto result = model.evaluate(
             poses, defaultCollisionSettings(clip.skeleton, clip.motion.frameTime(), clip.motion.frameCount()));
         EXPECT_EQ(result.volume, 0.0) << qPrintable(file);
@@ -239,12 +235,13 @@ TEST(SelfCollision, CrossedLegsCollideAndFail)
     const CollisionResult after = model.evaluate(computePoses(crossedLegs(), true), settings);
     // About 3,100 cm³ over 11 of the 32 frames (a mean of 97 cm³ per frame; 175 cm tall, so
     // file units are cm): the legs cross while they pass each other.
-    EXPECT_NEAR(after.volume * 32.0, 3100.0, 150.0);
-    EXPECT_GT(after.volume, 4.0 * settings.tolerance);
     double sum = 0.0;
     for (double v : after.frameVolume)
         sum += v;
-    EXPECT_NEAR(sum / 32.0, after.volume, 1e-9);
+    EXPECT_NEAR(sum, 3100.0, 150.0);
+    // The score, the 90th percentile of the frames, is what the worst tenth adds.
+    EXPECT_NEAR(after.volume, 264.5, 1.0);
+    EXPECT_GT(after.volume, 4.0 * settings.tolerance);
     ASSERT_EQ(after.worstPairVolume.size(), after.worstPair.size());
     EXPECT_GT(after.worstPairVolume[0], 0.3 * after.volume);
     EXPECT_FALSE(after.pass);

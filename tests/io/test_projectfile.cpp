@@ -5,6 +5,7 @@
 
 #include "libevo/io/bvhformat.h"
 #include "libevo/io/motionformat.h"
+#include "libevo/io/sessionfile.h"
 
 #include <QDir>
 #include <QFile>
@@ -214,7 +215,7 @@ TEST(ProjectFile, LayoutIsReadable)
 {
     const QJsonObject root = QJsonDocument::fromJson(writeProject(walkProject())).object();
     EXPECT_EQ(root["format"].toString(), QStringLiteral("motionevo-project"));
-    EXPECT_EQ(root["version"].toInt(), 1);
+    EXPECT_EQ(root["version"].toInt(), 2);
     EXPECT_TRUE(root["clip"]["bvh"].toString().startsWith(QStringLiteral("HIERARCHY\n")));
     const QJsonObject lattice = root["searchSpace"]["deformers"][0].toObject();
     EXPECT_EQ(lattice["kind"].toString(), QStringLiteral("lattice"));
@@ -326,6 +327,74 @@ TEST(ProjectFile, V1FixtureLoads)
     EXPECT_EQ(p.settings["population"].toInt(), 12);
 }
 
+// A version 1 project with an evolution in it (tests/data/projects/v1_session.motionevo, written
+// by the version 1 code: two generations of 6 and a library entry). Its tolerances were absolute
+// sums in file units; they are replaced by the clip's defaults in cm, cm³ and cm/s with a
+// warning, its history's scores are judged again, and history and library load as they were.
+TEST(ProjectFile, V1SessionLoads)
+{
+    auto loaded = loadProject(QStringLiteral(EVO_TEST_DATA "/projects/v1_session.motionevo"));
+    ASSERT_TRUE(loaded) << qPrintable(loaded.error().toString());
+    const Project& p = loaded.value();
+    EXPECT_EQ(p.version, 1);
+    // As written by version 1: balance 168 (5.25 cm × 32 frames), collision 135.35.
+    EXPECT_EQ(p.settings["filters"]["balance"]["tolerance"].toDouble(), 168.0);
+    QStringList warnings;
+    auto opened = openSession(p, 1, &warnings);
+    ASSERT_TRUE(opened) << qPrintable(opened.error().toString());
+    const EvolutionSession& session = opened.value();
+    ASSERT_EQ(warnings.size(), 1);
+    EXPECT_TRUE(warnings[0].startsWith(QStringLiteral("a version 1 project: its filter tolerances"))) << qPrintable(warnings[0]);
+    EXPECT_TRUE(warnings[0].contains(QStringLiteral("balance 3 cm, self-collision 50 cm³, foot skate 10 cm/s")))
+        << qPrintable(warnings[0]);
+    EXPECT_EQ(session.filters.balance.tolerance, 3.0);
+    EXPECT_EQ(session.filters.collision.tolerance, 50.0);
+    EXPECT_EQ(session.filters.skate.tolerance, 10.0);
+    EXPECT_TRUE(session.filters.balance.enabled); // switches and the rest are kept
+    EXPECT_TRUE(session.filters.collision.enabled);
+    EXPECT_FALSE(session.filters.skate.enabled);
+    EXPECT_EQ(session.filters.balance.contactHeight, 8.75);
+
+    ASSERT_EQ(session.generations().size(), 2u);
+    EXPECT_EQ(session.current(), 1);
+    const Generation& g = session.generations()[1];
+    EXPECT_EQ(g.parentGeneration, 0);
+    ASSERT_EQ(g.individuals.size(), 6u);
+    EXPECT_EQ(g.filters.balance.tolerance, 3.0);
+    EXPECT_EQ(g.filters.collision.tolerance, 50.0);
+    const Individual& first = g.individuals[0];
+    EXPECT_EQ(first.genome[0], 0.870138881617672); // genomes load bit for bit
+    EXPECT_EQ(first.parents, (std::vector<int>{1, 0}));
+    EXPECT_EQ(first.tries, 1);
+    EXPECT_FALSE(first.bestEffort);
+    // Version 1 recorded balance 114.99 (file units summed over frames); now what the child adds
+    // over the input, in cm, as the evaluator judges it.
+    const FilterScores again = session.evaluator().evaluate(first.genome, g.filters).scores;
+    EXPECT_EQ(first.scores, again);
+    EXPECT_LT(first.scores.balance, 20.0);
+    EXPECT_GE(first.scores.balance, 0.0);
+
+    ASSERT_EQ(session.library().size(), 1u);
+    const LibraryEntry& entry = session.library()[0];
+    EXPECT_EQ(entry.name, QStringLiteral("input walk"));
+    EXPECT_EQ(entry.tags, (QStringList{QStringLiteral("neutral"), QStringLiteral("v1")}));
+    EXPECT_EQ(entry.genome, session.evaluator().phenotyper().space().defaultGenome());
+    EXPECT_EQ(entry.motion.values(), p.input.motion.values());
+
+    // Saved again it is a version 2 project that opens without a warning.
+    Project saved = p;
+    storeSession(session, saved);
+    auto reread = readProject(writeProject(saved), QStringLiteral("saved.motionevo"));
+    ASSERT_TRUE(reread);
+    EXPECT_EQ(reread->version, 2);
+    QStringList none;
+    auto reopened = openSession(reread.value(), 1, &none);
+    ASSERT_TRUE(reopened);
+    EXPECT_TRUE(none.isEmpty());
+    EXPECT_EQ(reopened->filters.balance.tolerance, 3.0);
+    EXPECT_EQ(reopened->generations()[1].individuals[0].scores, first.scores);
+}
+
 namespace {
 
 struct BadCase {
@@ -360,12 +429,12 @@ std::vector<BadCase> badCases()
          p + "not a MotionEvo project (expected \"format\": \"motionevo-project\")"},
         {"no format", without({QStringLiteral("format")}),
          p + "not a MotionEvo project (expected \"format\": \"motionevo-project\")"},
-        {"newer version", with({QStringLiteral("version")}, 2),
-         p + "made by a newer MotionEvo (project version 2); this build reads project versions 1 to 1"},
+        {"newer version", with({QStringLiteral("version")}, 3),
+         p + "made by a newer MotionEvo (project version 3); this build reads project versions 1 to 2"},
         {"version 0", with({QStringLiteral("version")}, 0),
-         p + "version: 0 is not a project version; this build reads project versions 1 to 1"},
+         p + "version: 0 is not a project version; this build reads project versions 1 to 2"},
         {"version -1", with({QStringLiteral("version")}, -1),
-         p + "version: -1 is not a project version; this build reads project versions 1 to 1"},
+         p + "version: -1 is not a project version; this build reads project versions 1 to 2"},
         {"version as text", with({QStringLiteral("version")}, "1"), p + "version: expected an integer, found a string"},
         {"fractional version", with({QStringLiteral("version")}, 1.5), p + "version: expected an integer, found 1.5"},
         {"huge version", with({QStringLiteral("version")}, 1e300),
