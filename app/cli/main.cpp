@@ -475,12 +475,13 @@ int main(int argc, char* argv[])
         const QJsonObject o{{"population", t->population}, {"genes", t->genes}, {"frames", t->frames},
                             {"phenotype_ms", t->phenotypeMs}, {"none_ms", t->noneMs}, {"balance_ms", t->balanceMs},
                             {"collision_ms", t->collisionMs}, {"skate_ms", t->skateMs},
-                            {"dispersion_ms", t->dispersionMs}, {"all_ms", t->allMs}};
+                            {"dispersion_ms", t->dispersionMs}, {"all_ms", t->allMs}, {"evaluate_ms", t->evaluateMs}};
         if (parser.isSet(json)) {
             printLine(QJsonDocument(o).toJson(QJsonDocument::Compact));
         } else {
             std::printf("one generation of %d, %d genes, %d frames (median wall time)\n", t->population, t->genes, t->frames);
-            for (const char* key : {"phenotype_ms", "none_ms", "balance_ms", "collision_ms", "skate_ms", "dispersion_ms", "all_ms"})
+            for (const char* key : {"phenotype_ms", "none_ms", "balance_ms", "collision_ms", "skate_ms", "dispersion_ms", "all_ms",
+                                    "evaluate_ms"})
                 std::printf("  %-14s %8.2f ms\n", key, o[QLatin1String(key)].toDouble());
         }
         return 0;

@@ -53,6 +53,13 @@ Result<GenerationTimings> benchmarkGeneration(const SearchSpace& space, const Cl
         for (const Genome& g : genomes)
             phenotyper.applyInto(g, scratch);
     });
+    FilterSettings judged = defaults;
+    judged.balance.enabled = judged.collision.enabled = judged.skate.enabled = true;
+    judged.dispersion.enabled = false;
+    t.evaluateMs = medianMs(runs, [&] {
+        for (const Genome& g : genomes)
+            (void)session.evaluator().evaluate(g, judged);
+    });
     auto timeWith = [&](FilterSettings filters) {
         return medianMs(runs, [&] {
             auto job = session.makeJob(parents).value();

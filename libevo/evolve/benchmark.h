@@ -13,6 +13,9 @@ struct GenerationTimings {
     int genes = 0;
     int frames = 0;
     double phenotypeMs = 0, noneMs = 0, balanceMs = 0, collisionMs = 0, skateMs = 0, dispersionMs = 0, allMs = 0;
+    // Evaluating `population` fixed children (phenotype, FK, balance + collision + skate) on
+    // one thread, no replacement: the per-child cost, whatever the filters reject.
+    double evaluateMs = 0;
 };
 Result<GenerationTimings> benchmarkGeneration(const SearchSpace& space, const Clip& input, int population = 25,
                                               int runs = 15);

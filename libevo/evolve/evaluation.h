@@ -24,9 +24,10 @@ struct FilterSettings {
     DispersionSettings dispersion;
     int maxTries = 8;
 
-    // Defaults for a clip, relative to its body height, frame rate and length (each filter's
-    // own defaults), with balance and self-collision on, foot skate and dispersion off —
-    // seed 1's advice: filters early, dispersion late.
+    // Defaults for a clip (each filter's own: contact thresholds relative to its body height,
+    // tolerances in cm, cm³ and cm/s of what a child adds over the input), with balance and
+    // self-collision on, foot skate and dispersion off — seed 1's advice: filters early,
+    // dispersion late.
     static FilterSettings defaults(const Clip& input);
     // These settings with every filter off (thresholds kept).
     FilterSettings none() const;

@@ -2,6 +2,7 @@
 
 #include "libevo/core/numbers.h"
 #include "libevo/filters/judging.h"
+#include "libevo/io/jsonreader.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -94,13 +95,6 @@ QJsonArray frameTerms(const std::vector<double>& perFrame)
         out.append(QJsonObject{{"frame", t.frame}, {"value", t.value}});
     return out;
 }
-QJsonArray numbers(const std::vector<double>& values)
-{
-    QJsonArray out;
-    for (double v : values)
-        out.append(v);
-    return out;
-}
 // The keys a reader needs to trust the figures, as JSON members without the braces.
 QByteArray judgementMembers(const FilterReport& r)
 {
@@ -125,8 +119,8 @@ QByteArray judgementMembers(const FilterReport& r)
                                      {"collision", frameTerms(j.collision.frameVolume)},
                                      {"skate", frameTerms(j.skate.addedSlide)}}},
         {"worst_pairs", pairs},
-        {"added", QJsonObject{{"balance", numbers(j.balance.addedError)}, {"collision", numbers(j.collision.frameVolume)},
-                              {"skate", numbers(j.skate.addedSlide)}}}};
+        {"added", QJsonObject{{"balance", numbersJson(j.balance.addedError)}, {"collision", numbersJson(j.collision.frameVolume)},
+                              {"skate", numbersJson(j.skate.addedSlide)}}}};
     QByteArray text = QJsonDocument(o).toJson(QJsonDocument::Compact);
     return text.mid(1, text.size() - 2);
 }

@@ -18,6 +18,9 @@ namespace evo {
 // A "ga" object has "populationSize", "crossoverProbability", "mutationProbability",
 // "mutationAmount", "elitism" and, only when some joints are frozen, "frozenJoints": [names]
 // (missing: none frozen).
+// "scores" has "balance" (cm), "collision" (cm³), "skate" (cm/s), the three "…Pass" flags and,
+// only when there is one, the why: "balanceFrame", "collisionFrame", "skateFrame" and
+// "collisionPair" (version 1 files have none).
 // A ground level of NaN ("estimate it from each clip") and a tolerance of infinity ("no
 // limit") are written as null.
 
