@@ -40,6 +40,7 @@ set(EVO_SOURCES
   motion/bodyparts.cpp
   motion/massmodel.cpp
   filters/convexhull.cpp
+  filters/contacts.cpp
   filters/balance.cpp
   filters/footskate.cpp
   filters/judging.cpp
@@ -47,6 +48,7 @@ set(EVO_SOURCES
   evolve/reproduction.cpp
   evolve/dispersion.cpp
   evolve/evaluation.cpp
+  evolve/filtertable.cpp
   evolve/breeding.cpp
   evolve/session.cpp
   io/sessionfile.cpp

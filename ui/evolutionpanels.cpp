@@ -1,5 +1,6 @@
 #include "ui/evolutionpanels.h"
 
+#include "libevo/evolve/filtertable.h"
 #include "libevo/motion/bodyparts.h"
 
 #include <QCheckBox>
@@ -131,8 +132,10 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
         box->setToolTip(tip);
         return box;
     };
-    mBalance = group(tr("Balance"), tr("Zero moment point against the support polygon (seed 1 §4.2)"));
-    mBalanceTolerance = toleranceBox(mBalance, tr("cm"), tr("Largest accepted distance of the ZMP outside the support "
+    const auto label = [this](FilterId id) { return tr(filterDescriptor(id).label); };
+    mBalance = group(label(FilterId::Balance), tr("Zero moment point against the support polygon (seed 1 §4.2)"));
+    const auto unit = [](FilterId id) { return QString::fromUtf8(filterDescriptor(id).unit); };
+    mBalanceTolerance = toleranceBox(mBalance, unit(FilterId::Balance), tr("Largest accepted distance of the ZMP outside the support "
                                                             "polygon beyond the input's own, in the worst tenth of the frames (90th percentile)"));
     mSupportScale = new QDoubleSpinBox(mBalance);
     mSupportScale->setRange(0.1, 10.0);
@@ -142,14 +145,14 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
     balance->addRow(tr("Tolerance"), mBalanceTolerance);
     balance->addRow(tr("Support K"), mSupportScale);
 
-    mCollision = group(tr("Self-collision"), tr("Bones that pass through each other (seed 1 §4.3)"));
-    mCollisionTolerance = toleranceBox(mCollision, tr("cm³"), tr("Largest accepted overlap of the bones' boxes beyond the "
+    mCollision = group(label(FilterId::Collision), tr("Bones that pass through each other (seed 1 §4.3)"));
+    mCollisionTolerance = toleranceBox(mCollision, unit(FilterId::Collision), tr("Largest accepted overlap of the bones' boxes beyond the "
                                                                  "input's own (per bone pair and frame), in the worst tenth of "
                                                                  "the frames (90th percentile)"));
     (new QFormLayout(mCollision))->addRow(tr("Tolerance"), mCollisionTolerance);
 
-    mSkate = group(tr("Foot skate"), tr("Planted feet that slide over the ground"));
-    mSkateTolerance = toleranceBox(mSkate, tr("cm/s"), tr("Largest accepted sliding of planted feet beyond the input's "
+    mSkate = group(label(FilterId::Skate), tr("Planted feet that slide over the ground"));
+    mSkateTolerance = toleranceBox(mSkate, unit(FilterId::Skate), tr("Largest accepted sliding of planted feet beyond the input's "
                                                           "own, per second of clip"));
     (new QFormLayout(mSkate))->addRow(tr("Tolerance"), mSkateTolerance);
 

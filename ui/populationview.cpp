@@ -10,6 +10,7 @@
 #include "ui/render/sheet.h"
 
 #include "libevo/core/limits.h"
+#include "libevo/evolve/filtertable.h"
 #include "libevo/io/sessionfile.h"
 #include "libevo/motion/bodyparts.h"
 
@@ -1115,12 +1116,9 @@ QString PopulationView::describe(int individual) const
     };
     QStringList lines;
     lines << tr("#%1").arg(individual);
-    lines << line(tr("Balance"), f.balance.enabled, a.balance, a.balanceNote, s.balance, tr("cm"), f.balance.tolerance,
-                  s.balancePass, s.balanceFrame);
-    lines << line(tr("Self-collision"), f.collision.enabled, a.collision, a.collisionNote, s.collision, tr("cm³"),
-                  f.collision.tolerance, s.collisionPass, s.collisionFrame, s.collisionPair);
-    lines << line(tr("Foot skate"), f.skate.enabled, a.skate, a.skateNote, s.skate, tr("cm/s"), f.skate.tolerance,
-                  s.skatePass, s.skateFrame);
+    for (const FilterDescriptor& d : filterTable())
+        lines << line(tr(d.label), d.enabled(f), d.applicable(a), d.note(a), d.score(s), QString::fromUtf8(d.unit), d.tolerance(f),
+                      d.pass(s), d.worstFrame(s), d.id == FilterId::Collision ? s.collisionPair : QString());
     if (ind.elite)
         lines << tr("Kept unchanged from the parents");
     else if (ind.bestEffort)

@@ -3,6 +3,7 @@
 
 #include "libevo/deform/starterspace.h"
 #include "libevo/evolve/benchmark.h"
+#include "libevo/evolve/filtertable.h"
 #include "libevo/io/amplifyfolder.h"
 #include "libevo/io/filterreport.h"
 #include "libevo/io/jsonreport.h"
@@ -157,10 +158,13 @@ int main(int argc, char* argv[])
     const QCommandLineOption reference(QStringLiteral("reference"),
                                        QStringLiteral("filters: judge FILE against this input (same skeleton and frame count)."),
                                        QStringLiteral("INPUT"));
-    const QCommandLineOption balanceTolerance(QStringLiteral("balance-tolerance"), QStringLiteral("Balance threshold."), QStringLiteral("value"));
+    std::vector<QCommandLineOption> tolerances; // --balance-tolerance, … one per row of the filter table
+    for (const evo::FilterDescriptor& d : evo::filterTable())
+        tolerances.emplace_back(QStringLiteral("%1-tolerance").arg(QLatin1String(d.key)),
+                                QStringLiteral("%1 tolerance, %2 a child may add over its input.")
+                                    .arg(QString::fromUtf8(d.label), QString::fromUtf8(d.unit)),
+                                QStringLiteral("value"));
     const QCommandLineOption supportScale(QStringLiteral("support-scale"), QStringLiteral("Support polygon scale K."), QStringLiteral("K"));
-    const QCommandLineOption collisionTolerance(QStringLiteral("collision-tolerance"), QStringLiteral("Self-collision threshold."), QStringLiteral("value"));
-    const QCommandLineOption skateTolerance(QStringLiteral("skate-tolerance"), QStringLiteral("Foot skate threshold."), QStringLiteral("value"));
     const QCommandLineOption generations(QStringLiteral("generations"), QStringLiteral("Generations to breed."), QStringLiteral("N"), QStringLiteral("3"));
     const QCommandLineOption population(QStringLiteral("population"), QStringLiteral("Population size."), QStringLiteral("P"), QStringLiteral("25"));
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Parents picked per generation."), QStringLiteral("K"), QStringLiteral("3"));
@@ -179,7 +183,9 @@ int main(int argc, char* argv[])
                                   QStringLiteral("320x220"));
     const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Most motions on a contact sheet."), QStringLiteral("N"),
                                    QStringLiteral("100"));
-    parser.addOptions({take, out, genome, json, reference, balanceTolerance, supportScale, collisionTolerance, skateTolerance,
+    for (const QCommandLineOption& o : tolerances)
+        parser.addOption(o);
+    parser.addOptions({take, out, genome, json, reference, supportScale,
                        generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
                        columns, cell, limit});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
@@ -296,9 +302,14 @@ int main(int argc, char* argv[])
         }
         // Defaults are the input's: the tolerances of the clip a variant is judged against.
         evo::FilterSettings settings = evo::FilterSettings::defaults(input ? *input : *clip);
-        if (!number(balanceTolerance, settings.balance.tolerance) || !number(supportScale, settings.balance.supportScale)
-            || !number(collisionTolerance, settings.collision.tolerance) || !number(skateTolerance, settings.skate.tolerance))
+        if (!number(supportScale, settings.balance.supportScale))
             return 2;
+        for (size_t i = 0; i < tolerances.size(); ++i) {
+            double tolerance = evo::filterTable()[i].tolerance(settings);
+            if (!number(tolerances[i], tolerance))
+                return 2;
+            evo::filterTable()[i].setTolerance(settings, tolerance);
+        }
         const auto report = evo::filterReport(*clip, settings, input ? &*input : nullptr);
         if (!report) {
             printError(QStringLiteral("%1 against %2: %3").arg(args[1], parser.value(reference), report.error().message));

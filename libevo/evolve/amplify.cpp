@@ -1,5 +1,7 @@
 #include "libevo/evolve/amplify.h"
 
+#include "libevo/evolve/filtertable.h"
+
 #include <QMutex>
 #include <QThreadPool>
 #include <QtConcurrent/QtConcurrentMap>
@@ -102,16 +104,14 @@ VariantRange shardVariants(int count, int index, int shards)
 
 Status enableFilters(FilterSettings& settings, const QStringList& names)
 {
-    static const QStringList known{QStringLiteral("balance"), QStringLiteral("collision"), QStringLiteral("skate"),
-                                   QStringLiteral("dispersion")};
+    const QStringList known = filterNames();
     for (const QString& name : names) {
         if (!known.contains(name))
-            return failure(QStringLiteral("unknown filter \"%1\"; expected balance, collision, skate or dispersion").arg(name));
+            return failure(QStringLiteral("unknown filter \"%1\"; expected %2").arg(name, filterNameList()));
     }
-    settings.balance.enabled = names.contains(known[0]);
-    settings.collision.enabled = names.contains(known[1]);
-    settings.skate.enabled = names.contains(known[2]);
-    settings.dispersion.enabled = names.contains(known[3]);
+    for (const FilterDescriptor& d : filterTable())
+        d.setEnabled(settings, names.contains(QLatin1String(d.key)));
+    settings.dispersion.enabled = names.contains(QLatin1String(kDispersionName));
     return Ok{};
 }
 

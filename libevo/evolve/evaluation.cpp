@@ -1,5 +1,6 @@
 #include "libevo/evolve/evaluation.h"
 
+#include "libevo/evolve/filtertable.h"
 #include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
 
@@ -71,14 +72,14 @@ FilterSettings FilterSettings::none() const
 
 double FilterScores::excess(const FilterSettings& settings) const
 {
-    auto over = [](bool enabled, double score, double tolerance) {
-        if (!enabled)
-            return 0.0;
-        return tolerance > 0 ? std::max(0.0, score / tolerance - 1.0) : (score > 0 ? 1.0 + score : 0.0);
-    };
-    return over(settings.balance.enabled, balance, settings.balance.tolerance)
-           + over(settings.collision.enabled, collision, settings.collision.tolerance)
-           + over(settings.skate.enabled, skate, settings.skate.tolerance);
+    double sum = 0.0;
+    for (const FilterDescriptor& d : filterTable()) {
+        if (!d.enabled(settings))
+            continue;
+        const double score = d.score(*this), tolerance = d.tolerance(settings);
+        sum += tolerance > 0 ? std::max(0.0, score / tolerance - 1.0) : (score > 0 ? 1.0 + score : 0.0);
+    }
+    return sum;
 }
 
 Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& phenotyper, Judged judged)
@@ -184,17 +185,13 @@ FilterScores IndividualEvaluator::score(const Motion& motion, const Poses& poses
 {
     const FilterJudgement j = judge(motion, poses, settings);
     FilterScores s;
-    s.balance = j.balance.error;
-    s.balancePass = j.balance.pass;
-    s.balanceFrame = worstFrame(j.balance.addedError);
-    s.collision = j.collision.volume;
-    s.collisionPass = j.collision.pass;
-    s.collisionFrame = worstFrame(j.collision.frameVolume);
+    for (const FilterDescriptor& d : filterTable()) {
+        d.scoreRef(s) = d.judgedScore(j);
+        d.passRef(s) = d.judgedPass(j);
+        d.worstFrameRef(s) = worstFrame(d.perFrame(j));
+    }
     if (!j.collision.worstPair.empty())
         s.collisionPair = pairName(j.collision.worstPair.front());
-    s.skate = j.skate.skate;
-    s.skatePass = j.skate.pass;
-    s.skateFrame = worstFrame(j.skate.addedSlide);
     return s;
 }
 

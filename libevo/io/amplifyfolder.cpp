@@ -1,5 +1,7 @@
 #include "libevo/io/amplifyfolder.h"
 
+#include "libevo/evolve/filtertable.h"
+
 #include "libevo/io/jsonreader.h"
 #include "libevo/io/motionformat.h"
 #include "libevo/io/sessionfile.h"
@@ -29,14 +31,11 @@ QJsonArray sources(const std::vector<Parent>& parents, const std::vector<int>& i
 QStringList enabledNames(const FilterSettings& f)
 {
     QStringList names;
-    if (f.balance.enabled)
-        names << QStringLiteral("balance");
-    if (f.collision.enabled)
-        names << QStringLiteral("collision");
-    if (f.skate.enabled)
-        names << QStringLiteral("skate");
+    for (const FilterDescriptor& d : filterTable())
+        if (d.enabled(f))
+            names << QLatin1String(d.key);
     if (f.dispersion.enabled)
-        names << QStringLiteral("dispersion");
+        names << QLatin1String(kDispersionName);
     return names;
 }
 
@@ -87,9 +86,9 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
     const QString format = output.format.toLower();
     QJsonArray variants;
     for (const AmplifiedVariant& v : report.variants) {
-        const QJsonObject scores{{"balance", v.scores.balance},     {"collision", v.scores.collision},
-                                 {"skate", v.scores.skate},         {"pass", v.scores.pass()},
-                                 {"tries", v.tries},                {"bestEffort", v.bestEffort}};
+        QJsonObject scores{{"pass", v.scores.pass()}, {"tries", v.tries}, {"bestEffort", v.bestEffort}};
+        for (const FilterDescriptor& d : filterTable())
+            scores[QLatin1String(d.key)] = d.score(v.scores);
         variants.append(QJsonObject{{"file", variantFileName(v.index, report.count, format)},
                                     {"genome", numbersJson(v.genome)},
                                     {"parents", sources(report.parents, v.parents)},

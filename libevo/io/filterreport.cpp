@@ -1,6 +1,7 @@
 #include "libevo/io/filterreport.h"
 
 #include "libevo/core/numbers.h"
+#include "libevo/evolve/filtertable.h"
 #include "libevo/filters/judging.h"
 #include "libevo/io/jsonreader.h"
 
@@ -58,7 +59,8 @@ Result<FilterReport> filterReport(const Clip& clip, const FilterSettings& settin
     r.frames = clip.motion.frameCount();
     r.againstReference = reference != nullptr;
     FilterSettings all = settings;
-    all.balance.enabled = all.collision.enabled = all.skate.enabled = true;
+    for (const FilterDescriptor& d : filterTable())
+        d.setEnabled(all, true);
     r.judgement = evaluator->judge(clip.motion, computePoses(clip, true), all);
     for (const auto& pair : r.judgement.collision.worstPair)
         r.worstPairNames << evaluator->pairName(pair);
@@ -100,27 +102,27 @@ QByteArray judgementMembers(const FilterReport& r)
 {
     const FilterJudgement& j = r.judgement;
     const FilterApplicability& a = j.applicable;
-    QJsonObject notes;
-    if (!a.balance)
-        notes[QStringLiteral("balance")] = a.balanceNote;
-    if (!a.collision)
-        notes[QStringLiteral("collision")] = a.collisionNote;
-    if (!a.skate)
-        notes[QStringLiteral("skate")] = a.skateNote;
+    QJsonObject applicable, notes, units, worst, added;
+    for (const FilterDescriptor& d : filterTable()) {
+        const QString key = QLatin1String(d.key);
+        applicable[key] = d.applicable(a);
+        if (!d.applicable(a))
+            notes[key] = d.note(a);
+        units[key] = QLatin1String(d.asciiUnit);
+        worst[key] = frameTerms(d.perFrame(j));
+        added[key] = numbersJson(d.perFrame(j));
+    }
     QJsonArray pairs;
     for (int i = 0; i < std::min(int(r.worstPairNames.size()), kReportedWorst); ++i)
         pairs.append(QJsonObject{{"pair", r.worstPairNames[i]}, {"volume", j.collision.worstPairVolume[size_t(i)]}});
     const QJsonObject o{
         {"judged", r.againstReference ? QStringLiteral("reference") : QStringLiteral("absolute")},
-        {"applicable", QJsonObject{{"balance", a.balance}, {"collision", a.collision}, {"skate", a.skate}}},
+        {"applicable", applicable},
         {"notes", notes},
-        {"units", QJsonObject{{"balance", "cm"}, {"collision", "cm3"}, {"skate", "cm/s"}}},
-        {"worst_frames", QJsonObject{{"balance", frameTerms(j.balance.addedError)},
-                                     {"collision", frameTerms(j.collision.frameVolume)},
-                                     {"skate", frameTerms(j.skate.addedSlide)}}},
+        {"units", units},
+        {"worst_frames", worst},
         {"worst_pairs", pairs},
-        {"added", QJsonObject{{"balance", numbersJson(j.balance.addedError)}, {"collision", numbersJson(j.collision.frameVolume)},
-                              {"skate", numbersJson(j.skate.addedSlide)}}}};
+        {"added", added}};
     QByteArray text = QJsonDocument(o).toJson(QJsonDocument::Compact);
     return text.mid(1, text.size() - 2);
 }
@@ -130,18 +132,15 @@ QByteArray filterReportJson(const FilterReport& r)
 {
     const FilterJudgement& j = r.judgement;
     QByteArray out = "{";
-    field(out, "balance_error", j.balance.error);
-    field(out, "collision_volume", j.collision.volume);
-    field(out, "foot_skate", j.skate.skate);
-    flag(out, "balance_pass", j.balance.pass);
-    flag(out, "collision_pass", j.collision.pass);
-    flag(out, "skate_pass", j.skate.pass);
+    for (const FilterDescriptor& d : filterTable())
+        field(out, d.reportKey, d.judgedScore(j));
+    for (const FilterDescriptor& d : filterTable())
+        flag(out, d.passKey, d.judgedPass(j));
     out += "\"frames\":" + QByteArray::number(r.frames) + ",\"flight_frames\":" + QByteArray::number(j.balance.flightFrames);
     out += ',' + judgementMembers(r);
     out += ",\"tolerances\":{";
-    field(out, "balance", r.settings.balance.tolerance);
-    field(out, "collision", r.settings.collision.tolerance);
-    field(out, "skate", r.settings.skate.tolerance);
+    for (const FilterDescriptor& d : filterTable())
+        field(out, d.key, d.tolerance(r.settings));
     field(out, "support_scale", r.settings.balance.supportScale);
     out.chop(1);
     out += "},\"zmp\":[";
@@ -169,31 +168,27 @@ QByteArray filterReportJson(const FilterReport& r)
 
 QByteArray filterReportText(const FilterReport& r)
 {
-    auto line = [](const char* name, bool applicable, const QString& note, double score, const char* unit,
-                   double tolerance, bool pass, int worst) {
-        if (!applicable)
-            return QStringLiteral("%1 not applicable: %2\n").arg(QLatin1String(name), -16).arg(note).toUtf8();
-        QString text = QStringLiteral("%1 %2 %3 (tolerance %4 %3): %5")
-                           .arg(QLatin1String(name), -16)
-                           .arg(score, 0, 'g', 6)
-                           .arg(QLatin1String(unit))
-                           .arg(tolerance, 0, 'g', 6)
-                           .arg(pass ? QStringLiteral("pass") : QStringLiteral("FAIL"));
-        if (worst >= 0)
-            text += QStringLiteral(", worst frame %1").arg(worst);
-        return (text + QLatin1Char('\n')).toUtf8();
-    };
     const FilterJudgement& j = r.judgement;
     const FilterApplicability& a = j.applicable;
     QByteArray out = r.againstReference ? "judged against the reference (what the clip adds over it)\n" : "absolute figures\n";
-    out += line("balance", a.balance, a.balanceNote, j.balance.error, "cm", r.settings.balance.tolerance, j.balance.pass,
-                worstFrame(j.balance.addedError));
-    out += line("self-collision", a.collision, a.collisionNote, j.collision.volume, "cm3", r.settings.collision.tolerance,
-                j.collision.pass, worstFrame(j.collision.frameVolume));
-    if (a.collision && !r.worstPairNames.isEmpty())
-        out += QStringLiteral("  worst pair: %1\n").arg(r.worstPairNames.front()).toUtf8();
-    out += line("foot skate", a.skate, a.skateNote, j.skate.skate, "cm/s", r.settings.skate.tolerance, j.skate.pass,
-                worstFrame(j.skate.addedSlide));
+    for (const FilterDescriptor& d : filterTable()) {
+        const QString name = QString::fromUtf8(d.label).toLower();
+        if (!d.applicable(a)) {
+            out += QStringLiteral("%1 not applicable: %2\n").arg(name, -16).arg(d.note(a)).toUtf8();
+            continue;
+        }
+        QString text = QStringLiteral("%1 %2 %3 (tolerance %4 %3): %5")
+                           .arg(name, -16)
+                           .arg(d.judgedScore(j), 0, 'g', 6)
+                           .arg(QString::fromUtf8(d.unit))
+                           .arg(d.tolerance(r.settings), 0, 'g', 6)
+                           .arg(d.judgedPass(j) ? QStringLiteral("pass") : QStringLiteral("FAIL"));
+        if (const int worst = worstFrame(d.perFrame(j)); worst >= 0)
+            text += QStringLiteral(", worst frame %1").arg(worst);
+        out += (text + QLatin1Char('\n')).toUtf8();
+        if (d.id == FilterId::Collision && !r.worstPairNames.isEmpty())
+            out += QStringLiteral("  worst pair: %1\n").arg(r.worstPairNames.front()).toUtf8();
+    }
     out += QStringLiteral("%1 frames, %2 in flight\n").arg(r.frames).arg(j.balance.flightFrames).toUtf8();
     return out;
 }

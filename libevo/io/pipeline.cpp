@@ -1,5 +1,7 @@
 #include "libevo/io/pipeline.h"
 
+#include "libevo/evolve/amplify.h"
+
 #include "libevo/io/motionformat.h"
 #include "libevo/io/sessionfile.h"
 
@@ -16,11 +18,9 @@ Status runScriptedEvolution(const Project& project, const QString& projectName, 
 {
     if (run.generations < 1 || run.population < 1 || run.select < 1)
         return Error{QString(), 0, QStringLiteral("generations, population and select must be at least 1")};
-    for (const QString& f : run.filters) {
-        if (!QStringList{QStringLiteral("balance"), QStringLiteral("collision"), QStringLiteral("skate"), QStringLiteral("dispersion")}
-                 .contains(f))
-            return Error{QString(), 0, QStringLiteral("unknown filter \"%1\"; expected balance, collision, skate or dispersion").arg(f)};
-    }
+    FilterSettings chosen;
+    if (Status s = enableFilters(chosen, run.filters); !s) // the names are checked before any work
+        return s.error();
     // A fresh run: the project's search space and clip, seeded by `run.seed`, whatever history
     // the project already holds (the result replaces it).
     auto opened = EvolutionSession::create(project.space, project.input, run.seed);
@@ -28,11 +28,7 @@ Status runScriptedEvolution(const Project& project, const QString& projectName, 
         return opened.error();
     EvolutionSession& session = opened.value();
     session.ga.populationSize = run.population;
-    session.filters = session.filters.none();
-    session.filters.balance.enabled = run.filters.contains(QStringLiteral("balance"));
-    session.filters.collision.enabled = run.filters.contains(QStringLiteral("collision"));
-    session.filters.skate.enabled = run.filters.contains(QStringLiteral("skate"));
-    session.filters.dispersion.enabled = run.filters.contains(QStringLiteral("dispersion"));
+    (void)enableFilters(session.filters, run.filters); // exactly the ones listed, checked above
 
     const QDir out(run.outDir);
     if (!out.mkpath(QStringLiteral(".")))

@@ -1,5 +1,6 @@
 #include "libevo/io/sessionfile.h"
 
+#include "libevo/evolve/filtertable.h"
 #include "libevo/io/jsonreader.h"
 
 #include <cmath>
@@ -47,15 +48,14 @@ QJsonObject filtersJson(const FilterSettings& f)
 
 QJsonObject scoresJson(const FilterScores& s)
 {
-    QJsonObject o{{"balance", s.balance}, {"collision", s.collision}, {"skate", s.skate},
-                  {"balancePass", s.balancePass}, {"collisionPass", s.collisionPass}, {"skatePass", s.skatePass}};
-    // The "why": only when there is one, so passing individuals stay short.
-    if (s.balanceFrame >= 0)
-        o[QStringLiteral("balanceFrame")] = s.balanceFrame;
-    if (s.collisionFrame >= 0)
-        o[QStringLiteral("collisionFrame")] = s.collisionFrame;
-    if (s.skateFrame >= 0)
-        o[QStringLiteral("skateFrame")] = s.skateFrame;
+    QJsonObject o;
+    for (const FilterDescriptor& d : filterTable()) {
+        const QString key = QLatin1String(d.key);
+        o[key] = d.score(s);
+        o[key + QStringLiteral("Pass")] = d.pass(s);
+        if (d.worstFrame(s) >= 0) // the "why": only when there is one, so passing individuals stay short
+            o[key + QStringLiteral("Frame")] = d.worstFrame(s);
+    }
     if (!s.collisionPair.isEmpty())
         o[QStringLiteral("collisionPair")] = s.collisionPair;
     return o;
@@ -153,18 +153,13 @@ public:
     FilterScores scores(const QJsonObject& o, const QString& path)
     {
         FilterScores s;
-        s.balance = number(o, path, "balance");
-        s.collision = number(o, path, "collision");
-        s.skate = number(o, path, "skate");
-        s.balancePass = boolean(o, path, "balancePass");
-        s.collisionPass = boolean(o, path, "collisionPass");
-        s.skatePass = boolean(o, path, "skatePass");
-        auto frame = [&](const char* key) { // optional: -1 (no worst frame)
-            return o.contains(QLatin1String(key)) ? integer(o, path, key, 0, 100000000) : -1;
-        };
-        s.balanceFrame = frame("balanceFrame");
-        s.collisionFrame = frame("collisionFrame");
-        s.skateFrame = frame("skateFrame");
+        for (const FilterDescriptor& d : filterTable()) {
+            const QByteArray key = d.key;
+            d.scoreRef(s) = number(o, path, key.constData());
+            d.passRef(s) = boolean(o, path, (key + "Pass").constData());
+            const QByteArray frame = key + "Frame"; // optional: -1 (no worst frame)
+            d.worstFrameRef(s) = o.contains(QLatin1String(frame)) ? integer(o, path, frame.constData(), 0, 100000000) : -1;
+        }
         if (o.contains(QLatin1String("collisionPair")))
             s.collisionPair = string(o, path, "collisionPair");
         return s;

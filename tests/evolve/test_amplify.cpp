@@ -289,7 +289,8 @@ TEST(Amplify, LibraryParentsAreTheOnlyParents)
 TEST(Amplify, EveryVariantPassesOrIsMarkedBestEffort)
 {
     EvolutionSession session = sampleSession();
-    // A balance threshold at the input's own error: about half the children fail at first.
+    // A balance threshold at the input's own score, 0 (judged against itself): only children
+    // that add nothing in the worst tenth of their frames pass at first.
     const FilterScores input = session.evaluator()
                                    .evaluate(session.evaluator().phenotyper().space().defaultGenome(), session.filters)
                                    .scores;
