@@ -15,4 +15,10 @@ namespace evo::limits {
 // A 100,000-frame clip of that skeleton would need 18.6 GB.
 constexpr std::int64_t kPopulationFrameJoints = 200'000;
 
+// An evaluator keeps the input's own per-frame filter terms for each set of contact and balance
+// settings it has been asked about (a designer trying support scales K in the dock): a few
+// doubles and contact lists per frame each, 60 kB for a 3,000-frame clip. The oldest is dropped
+// past this many; it is computed again if asked for again.
+constexpr int kInputReferences = 8;
+
 } // namespace evo::limits

@@ -1,5 +1,6 @@
 #include "libevo/evolve/evaluation.h"
 
+#include "libevo/core/limits.h"
 #include "libevo/evolve/filtertable.h"
 #include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
@@ -151,6 +152,8 @@ std::shared_ptr<const IndividualEvaluator::Reference> IndividualEvaluator::refer
         r->skateSlides = evaluateFootSkate(skating, motion, poses, k, FootSkateReference{{}, mCmPerUnit}).slide;
         r->planted = skating.frames;
     }
+    if (int(refs.list.size()) >= limits::kInputReferences)
+        refs.list.erase(refs.list.begin() + 1); // the defaults (first) stay
     refs.list.push_back(r);
     return r;
 }

@@ -45,7 +45,10 @@ struct BalanceSettings {
 // Measured: 40° of lower-back lean adds only 1.4-2.4 cm on average over the frames of kenney,
 // CMU 01_01, CMU 02_01 and MASS walk, about what three unfiltered generations of their starter
 // spaces add (medians 0.1-1.8 cm), but 3.5-7.2 cm at the 90th percentile.
-// The default tolerance, cm (see kScoreQuantile). MEASURED_BALANCE
+// The default tolerance, cm (see kScoreQuantile). Measured 2026-12-18 against their inputs: a 40°
+// forward lean of the lower back scores 3.7 (kenney) to 43 cm (MakeHuman walk1) on every shared
+// biped; three unfiltered scripted generations of the starter spaces have medians of 0.1-4.3 cm;
+// with the filters on no generation of any shared clip keeps a best-effort child.
 constexpr double kBalanceToleranceCm = 3.0;
 
 // Defaults that fit any clip, from the skeleton's standing height H (bodyHeight()); the

@@ -26,8 +26,9 @@ struct FootSkateSettings {
     ContactSettings contactSettings() const { return {upAxis, contactHeight, contactSpeed, groundLevel, maxSoleOffset}; }
 };
 
-// The default tolerance, cm/s of sliding beyond the input's (both feet together).
-// MEASURED_SKATE
+// The default tolerance, cm/s of sliding beyond the input's (both feet together). Measured
+// 2026-12-18: the root's travel halved scores 21 (CMU 01_01) to 81 cm/s on every travelling
+// shared clip; three unfiltered generations of the starter spaces have medians of 0-6.8 cm/s.
 constexpr double kSkateToleranceCm = 10.0;
 
 // Contact detection as the balance defaults (relative to the body height H); the tolerance is

@@ -22,7 +22,9 @@ struct CollisionSettings {
 };
 
 // The default tolerance, cm³ of box overlap beyond the input's in the worst tenth of the frames:
-// a cube of 3.7 cm, boxes brushing by a centimetre or two. MEASURED_COLLISION
+// a cube of 3.7 cm, boxes brushing by a centimetre or two. Measured 2026-12-18: legs crossed
+// 35° at the hips score 63 (kenney) to 1,400 cm³ on every shared clip; three unfiltered
+// generations of the starter spaces have medians of 0-36 cm³.
 constexpr double kCollisionToleranceCm3 = 50.0;
 
 // The default settings: tolerance kCollisionToleranceCm3 whatever the clip (a percentile over

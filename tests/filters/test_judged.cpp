@@ -308,6 +308,33 @@ TEST(Applicability, AGlideThatNeverTouchesTheGround)
     EXPECT_TRUE(a.collision);
 }
 
+// The input's reference follows the settings: at any support scale K (more than the evaluator
+// keeps at once) the input still adds nothing over itself, and a lean still fails.
+TEST(Judged, OtherSettingsGetTheirOwnReference)
+{
+    const Clip walk = test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
+    const IndividualEvaluator evaluator = evaluatorFor(walk);
+    const Poses poses = computePoses(walk, true);
+    FilterSettings f = everyFilter(walk);
+    for (int k = 0; k < 12; ++k) {
+        f.balance.supportScale = 0.5 + 0.1 * k;
+        f.skate.contactHeight = f.balance.contactHeight * (k % 2 ? 1.0 : 0.8); // skate and balance apart
+        const FilterScores s = evaluator.score(walk.motion, poses, f);
+        EXPECT_EQ(s.balance, 0.0) << k;
+        EXPECT_EQ(s.skate, 0.0) << k;
+    }
+    // The same scores as an evaluator asked only about these settings.
+    Motion tilted = walk.motion;
+    for (int fr = 0; fr < tilted.frameCount(); ++fr)
+        tilted.setValue(fr, 4, tilted.value(fr, 4) + 30.0); // root Xrotation: tipped forward
+    Clip c = walk;
+    c.motion = tilted;
+    const Poses tiltedPoses = computePoses(c, true);
+    f.balance.supportScale = 0.7;
+    EXPECT_EQ(evaluator.score(tilted, tiltedPoses, f), evaluatorFor(walk).score(tilted, tiltedPoses, f));
+    EXPECT_FALSE(evaluator.score(tilted, tiltedPoses, f).balancePass);
+}
+
 // --- Units ------------------------------------------------------------------------------------
 
 TEST(Units, BodyHeightIs175Centimetres)

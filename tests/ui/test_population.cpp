@@ -358,6 +358,9 @@ TEST(Population, SelectionShortcutsEnlargeAndSketchbook)
     EXPECT_TRUE(text.contains(QStringLiteral("Balance: "))) << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("Self-collision: "))) << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("Foot skate: off"))) << text.toStdString();
+    // With units, against the tolerance: what the child adds over the input (issue 12).
+    EXPECT_TRUE(text.contains(QStringLiteral(" cm over the input, tolerance 3 cm — "))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral(" cm³ over the input, tolerance 50 cm³ — "))) << text.toStdString();
 }
 
 TEST(Population, MinutesOfPlaybackNeitherLeakNorStall)
