@@ -10,6 +10,7 @@
 #include "libevo/io/pipeline.h"
 #include "libevo/io/motionformat.h"
 #include "libevo/io/projectfile.h"
+#include "libevo/io/sessionfile.h"
 #include "ui/render/sheet.h"
 
 #include <QCommandLineParser>
@@ -416,7 +417,15 @@ int main(int argc, char* argv[])
             sinceLine.restart();
             std::fprintf(stderr, "amplify: %d/%d variants\n", done, total);
         };
-        const auto report = evo::amplifyToFolder(*project, options, output, control);
+        QStringList warnings; // e.g. a version 1 project's tolerances replaced by the defaults
+        auto session = evo::openSession(*project, 1, &warnings);
+        if (!session) {
+            printError(session.error().toString());
+            return 1;
+        }
+        for (const QString& w : warnings)
+            printError(QStringLiteral("%1: %2").arg(args[1], w));
+        const auto report = evo::amplifyToFolder(session.value(), options, output, control);
         if (!report) {
             printError(report.error().toString());
             return 1;

@@ -46,19 +46,30 @@ FootSkateResult evaluateFootSkate(const GroundContacts& contacts, const Motion& 
     // Planted points: the motion's own contacts, and where the input has a point planted, that
     // point whenever it is at most contactHeight above the ground, however fast it moves (a
     // foot sliding faster than contactSpeed where the input stands is skating all the more).
-    std::vector<std::vector<int>> planted(contacts.frames.begin(), contacts.frames.end());
+    // Flat, frame after frame (two allocations, not one per frame): frame f's points are
+    // plantedPoints[plantedStart[f] .. plantedStart[f + 1]).
+    std::vector<int> plantedPoints, plantedStart(size_t(frames) + 1, 0);
+    plantedPoints.reserve(size_t(frames) * points.ids.size()); // at most every point in every frame
     const int plantedFrames = reference.planted ? int(reference.planted->size()) : 0;
-    for (int f = 0; f < frames && plantedFrames > 0; ++f) {
-        std::vector<int>& touching = planted[size_t(f)];
-        for (const int i : (*reference.planted)[size_t(referenceFrame(f, frames, plantedFrames))]) {
-            if (size_t(i) < points.ids.size() && contacts.sole(f, size_t(i))[up] - contacts.groundLevel <= settings.contactHeight
-                && std::find(touching.begin(), touching.end(), i) == touching.end())
-                touching.push_back(i);
+    for (int f = 0; f < frames; ++f) {
+        const std::vector<int>& own = contacts.frames[size_t(f)];
+        plantedPoints.insert(plantedPoints.end(), own.begin(), own.end());
+        if (plantedFrames > 0) {
+            for (const int i : (*reference.planted)[size_t(referenceFrame(f, frames, plantedFrames))]) {
+                if (size_t(i) < points.ids.size() && contacts.sole(f, size_t(i))[up] - contacts.groundLevel <= settings.contactHeight
+                    && std::find(own.begin(), own.end(), i) == own.end())
+                    plantedPoints.push_back(i);
+            }
         }
+        plantedStart[size_t(f) + 1] = int(plantedPoints.size());
     }
+    auto planted = [&](int f) {
+        return std::span<const int>(plantedPoints.data() + plantedStart[size_t(f)],
+                                    size_t(plantedStart[size_t(f) + 1] - plantedStart[size_t(f)]));
+    };
     for (int f = k; f < frames; ++f) {
-        const std::vector<int>& before = planted[size_t(f - k)];
-        const std::vector<int>& now = planted[size_t(f)];
+        const std::span<const int> before = planted(f - k);
+        const std::span<const int> now = planted(f);
         for (int foot = 0; foot < kFeet; ++foot) {
             const Side side = foot == 0 ? Side::Left : foot == 1 ? Side::Right : Side::None;
             double least = INFINITY;
