@@ -25,7 +25,12 @@ struct Project {
     // carry kProjectVersion. openSession() upgrades older settings (see sessionfile.h).
     int version = 2;
 
-    bool operator==(const Project&) const = default;
+    // The content: `version` says where it came from, not what it holds (a version 1 file read
+    // and written again is the same project).
+    bool operator==(const Project& o) const
+    {
+        return input == o.input && space == o.space && settings == o.settings && history == o.history && library == o.library;
+    }
 };
 
 // The schema version this build writes; it reads versions 1 … kProjectVersion.
