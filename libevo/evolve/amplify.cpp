@@ -199,6 +199,7 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
     AmplifyReport report;
     report.parents = std::move(parentList.value());
     report.filters = filters;
+    report.applicable = evaluator.applicability();
     report.count = options.count;
     const VariantRange range = shardVariants(options.count, options.shardIndex, options.shardCount);
     report.firstVariant = range.first;

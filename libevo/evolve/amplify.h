@@ -81,6 +81,7 @@ struct AmplifiedVariant {
 struct AmplifyReport {
     std::vector<Parent> parents;
     FilterSettings filters;               // as used
+    FilterApplicability applicable;       // which filters could judge the input at all
     int count = 0;                        // of the whole run
     int firstVariant = 0, endVariant = 0; // this shard's variants: [firstVariant, endVariant)
     std::vector<AmplifiedVariant> variants; // this shard's, in index order

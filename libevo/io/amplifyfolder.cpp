@@ -99,7 +99,17 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
     QJsonArray parents;
     for (const Parent& p : report.parents)
         parents.append(p.source);
+    QJsonObject applicable, notes, units; // a filter that cannot apply says so, never a silent 0
+    for (const FilterDescriptor& d : filterTable()) {
+        applicable[QLatin1String(d.key)] = d.applicable(report.applicable);
+        if (!d.applicable(report.applicable))
+            notes[QLatin1String(d.key)] = d.note(report.applicable);
+        units[QLatin1String(d.key)] = QLatin1String(d.asciiUnit);
+    }
     QJsonObject o{{"project", output.projectName},
+                  {"applicable", applicable},
+                  {"notes", notes},
+                  {"units", units},
                   {"count", report.count},
                   {"seed", QString::number(options.seed)},
                   {"format", format},

@@ -26,7 +26,9 @@ QString manifestFileName(int shardIndex, int shardCount);
 
 // The manifest (JSON, indented):
 //   {"project", "count", "seed", "format", "block": 25, ["shard": "i/n" when sharded,]
-//    "filters": [names on], "timing": {"maxOffset", "minSpeed", "maxSpeed"},
+//    "filters": [names on], "applicable": {filter: bool}, "notes": {filter: why not},
+//    "units": {"balance": "cm", "collision": "cm3", "skate": "cm/s"},
+//    "timing": {"maxOffset", "minSpeed", "maxSpeed"},
 //    "parents": [sources],
 //    "variants": [{"file", "genome": [...], "parents": [sources], "seed",
 //                  "scores": {"balance", "collision", "skate", "pass", "tries", "bestEffort"},

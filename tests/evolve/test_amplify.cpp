@@ -117,6 +117,9 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
     EXPECT_EQ(m[QStringLiteral("parents")].toArray(), QJsonArray{QStringLiteral("default")}); // no generation yet
     EXPECT_EQ(m[QStringLiteral("filters")].toArray(),
               (QJsonArray{QStringLiteral("balance"), QStringLiteral("collision"), QStringLiteral("skate")}));
+    EXPECT_EQ(m[QStringLiteral("applicable")].toObject(), (QJsonObject{{"balance", true}, {"collision", true}, {"skate", true}}));
+    EXPECT_TRUE(m[QStringLiteral("notes")].toObject().isEmpty());
+    EXPECT_EQ(m[QStringLiteral("units")].toObject(), (QJsonObject{{"balance", "cm"}, {"collision", "cm3"}, {"skate", "cm/s"}}));
     const QJsonArray variants = m[QStringLiteral("variants")].toArray();
     ASSERT_EQ(variants.size(), 30);
 
