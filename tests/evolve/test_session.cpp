@@ -222,6 +222,36 @@ TEST(Session, DispersionRaisesTheSmallestDistance)
     EXPECT_GT(with, without * 1.2) << "without " << without << ", with " << with;
 }
 
+// Issue 12: dispersion keeps passing children first. With one try per place, `rejected` counts
+// the failing candidates among all 50 bred (25 places + 25 extra), so exactly
+// min(25, 50 − rejected) of the kept 25 must pass, whatever the tolerance.
+TEST(Session, DispersionKeepsPassingChildrenFirst)
+{
+    const Project project = sampleProject();
+    int sawTooFew = 0, sawEnough = 0;
+    for (const double tolerance : {0.0, 0.5, 1.0, 2.0, 4.0}) {
+        EvolutionSession s = sessionFor(project, 21);
+        s.filters = s.filters.none();
+        s.filters.balance.enabled = true;
+        s.filters.balance.tolerance = tolerance;
+        s.filters.dispersion.enabled = true;
+        s.filters.dispersion.level = 1.0;
+        s.filters.maxTries = 1;
+        ASSERT_TRUE(s.breed({}).ok());
+        const Generation& g = s.currentGeneration();
+        ASSERT_EQ(g.dispersed, 25);
+        int passing = 0;
+        for (const Individual& i : g.individuals)
+            passing += i.scores.pass();
+        const int candidatesPassing = 50 - g.rejected;
+        EXPECT_EQ(passing, std::min(25, candidatesPassing)) << "tolerance " << tolerance << " cm";
+        (candidatesPassing < 25 ? sawTooFew : sawEnough) += 1;
+    }
+    // Both cases were met: too few pass (all passing kept, the rest filled) and enough pass.
+    EXPECT_GT(sawTooFew, 0);
+    EXPECT_GT(sawEnough, 0);
+}
+
 TEST(Session, ElitesAreTheParentsUnchanged)
 {
     EvolutionSession s = sessionFor(sampleProject());
