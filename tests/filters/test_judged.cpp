@@ -2,7 +2,9 @@
 // filters with exactly 0; a 40° forward lean of the lower back, legs crossed by 35° at the
 // hips and the root's travel halved each fail against their input; a filter that cannot apply
 // says so.
+#include "libevo/deform/starterspace.h"
 #include "libevo/evolve/evaluation.h"
+#include "libevo/io/pipeline.h"
 #include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/rotation.h"
@@ -11,6 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
 
 #include <cmath>
 #include <algorithm>
@@ -361,6 +366,36 @@ TEST(Units, ReferenceFramesMapByIndexOrProportionally)
     EXPECT_DOUBLE_EQ(scoreOf({10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0}), 9.0);
     EXPECT_DOUBLE_EQ(scoreOf({0, 0, 0, 0, 10}), 6.0); // between the 4th (0) and 5th (10) value
     EXPECT_EQ(scoreOf({}), 0.0);
+}
+
+// The scripted run of issue 12 (`init`, then `evolve --generations 3 --population 25 --select
+// 5 --filters balance,collision,skate,dispersion --seed 1`): at most 2 of 25 children per
+// generation are best effort on any clip (measured: none).
+TEST_P(Judged, ThreeScriptedGenerationsKeepAtMostTwoBestEffortChildren)
+{
+    const Clip input = test::loadInput(GetParam());
+    auto space = starterSearchSpace(input);
+    if (!space)
+        GTEST_SKIP() << "no starter space: " << qPrintable(space.error().message);
+    Project project;
+    project.input = input;
+    project.space = std::move(space.value());
+    QTemporaryDir dir;
+    ScriptedEvolution run;
+    run.generations = 3;
+    run.population = 25;
+    run.select = 5;
+    run.filters = {QStringLiteral("balance"), QStringLiteral("collision"), QStringLiteral("skate"), QStringLiteral("dispersion")};
+    run.seed = 1;
+    run.outDir = dir.path();
+    int generations = 0;
+    const Status s = runScriptedEvolution(project, QStringLiteral("p"), run, [&](const QByteArray& line) {
+        const QJsonObject o = QJsonDocument::fromJson(line).object();
+        EXPECT_LE(o[QStringLiteral("best_effort")].toInt(), 2) << "generation " << o[QStringLiteral("generation")].toInt();
+        ++generations;
+    });
+    ASSERT_TRUE(s.ok()) << qPrintable(s.error().toString());
+    EXPECT_EQ(generations, 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMotions, Judged, ::testing::ValuesIn(kClips), test::labelName<test::ClipInput>);
