@@ -37,8 +37,9 @@ struct FilterSettings {
 // (90th percentile over frames of the ZMP distance outside support beyond the input's),
 // collision in cm³ (90th percentile over frames of the box overlap beyond the input's, per pair
 // and frame), skate in cm/s (sliding beyond the input's per second of clip). The input itself
-// scores 0. A disabled or not applicable filter (IndividualEvaluator::applicability()) scores 0 and passes.
-// The "why", cheap to keep: each filter's frame with the largest added term (-1: none) and the
+// scores 0. A disabled or not applicable filter (IndividualEvaluator::applicability()) scores
+// 0 and passes. The filter table (filtertable.h) reads these fields by filter. The "why", cheap
+// to keep: each filter's frame with the largest added term (-1: none) and the
 // bone pair that added the most volume ("LeftUpLeg→LeftLeg × RightUpLeg→RightLeg"; empty: none).
 struct FilterScores {
     double balance = 0.0;
@@ -93,7 +94,10 @@ struct Evaluated {
 // child is judged against), and which filters apply. Immutable after prepare(); evaluate() is
 // const and safe from many threads. Settings whose contact or balance parameters differ from
 // the defaults get their own input reference, computed once on first use (under a lock shared
-// by copies of the evaluator) and then reused.
+// by copies of the evaluator) and then reused (up to limits::kInputReferences). A motion whose
+// frame count differs from the input's is compared frame by proportional frame
+// (referenceFrame()). Cost: a child's evaluation with every filter is 2 % more work than the
+// absolute filters were (README, Speed).
 class IndividualEvaluator {
 public:
     // AgainstInput: scores are what a motion adds over the input (the filters' contract).
