@@ -41,12 +41,15 @@ set(EVO_SOURCES
   motion/bodyroles.cpp
   motion/massmodel.cpp
   filters/convexhull.cpp
+  filters/contacts.cpp
   filters/balance.cpp
   filters/footskate.cpp
+  filters/judging.cpp
   core/random.cpp
   evolve/reproduction.cpp
   evolve/dispersion.cpp
   evolve/evaluation.cpp
+  evolve/filtertable.cpp
   evolve/breeding.cpp
   evolve/session.cpp
   io/sessionfile.cpp

@@ -81,6 +81,7 @@ struct AmplifiedVariant {
 struct AmplifyReport {
     std::vector<Parent> parents;
     FilterSettings filters;               // as used
+    FilterApplicability applicable;       // which filters could judge the input at all
     int count = 0;                        // of the whole run
     int firstVariant = 0, endVariant = 0; // this shard's variants: [firstVariant, endVariant)
     std::vector<AmplifiedVariant> variants; // this shard's, in index order
@@ -98,7 +99,7 @@ using VariantSink = std::function<Status(const AmplifiedVariant&, const Motion&)
 // of the parents (makeChild with the session's GA settings, elitism ignored, frozen joints
 // kept), evaluated with the filters and bred again while it fails, up to maxTries, keeping
 // the least bad (as breedGeneration does); with dispersion on, each block breeds
-// extraCandidates(dispersion, B) more and keeps the B most spread (maxMinSubset, measured from
+// extraCandidates(dispersion, B) more and keeps the B most spread, passing ones first (passingFirstSubset, measured from
 // the parents). `control.progress(done, total)` counts this shard's variants (from worker
 // threads); `control.cancel` is polled between tries and gives an Error "cancelled" (the
 // variants already sunk stay sunk). Errors (before any work) name a bad count, shard, timing,

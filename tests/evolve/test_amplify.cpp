@@ -117,13 +117,16 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
     EXPECT_EQ(m[QStringLiteral("parents")].toArray(), QJsonArray{QStringLiteral("default")}); // no generation yet
     EXPECT_EQ(m[QStringLiteral("filters")].toArray(),
               (QJsonArray{QStringLiteral("balance"), QStringLiteral("collision"), QStringLiteral("skate")}));
+    EXPECT_EQ(m[QStringLiteral("applicable")].toObject(), (QJsonObject{{"balance", true}, {"collision", true}, {"skate", true}}));
+    EXPECT_TRUE(m[QStringLiteral("notes")].toObject().isEmpty());
+    EXPECT_EQ(m[QStringLiteral("units")].toObject(), (QJsonObject{{"balance", "cm"}, {"collision", "cm3"}, {"skate", "cm/s"}}));
     const QJsonArray variants = m[QStringLiteral("variants")].toArray();
     ASSERT_EQ(variants.size(), 30);
 
     const IndividualEvaluator& evaluator = session.evaluator();
     const SearchSpace& space = evaluator.phenotyper().space();
     int differing = 0;
-    double skateSum = 0.0;
+    double skateSum = 0.0, balanceSum = 0.0;
     for (qsizetype k = 0; k < variants.size(); ++k) {
         const QJsonObject v = variants[k].toObject();
         const QString file = v[QStringLiteral("file")].toString();
@@ -153,7 +156,7 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
         EXPECT_EQ(s[QStringLiteral("bestEffort")].toBool(), !again.pass()) << k;
         EXPECT_GE(s[QStringLiteral("tries")].toInt(), 1);
         EXPECT_LE(s[QStringLiteral("tries")].toInt(), report.filters.maxTries);
-        EXPECT_GT(s[QStringLiteral("balance")].toDouble(), 0.0); // a real score, not a disabled filter's 0
+        balanceSum += s[QStringLiteral("balance")].toDouble(); // what a child adds: 0 for some
         skateSum += s[QStringLiteral("skate")].toDouble();
         const QJsonObject t = v[QStringLiteral("timing")].toObject();
         EXPECT_EQ(t[QStringLiteral("offset")].toInt(), 0);
@@ -162,6 +165,7 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
     }
     EXPECT_GE(differing, 28); // 14 genes mutating at 30%: a clone is unchanged with probability 0.7^14 ≈ 0.7%
     EXPECT_GT(skateSum, 0.0);
+    EXPECT_GT(balanceSum, 0.0); // real scores, not a disabled filter's 0
 }
 
 TEST(Amplify, SameSeedSameBytesWithAnyThreadCountOtherSeedOtherFiles)
@@ -288,7 +292,8 @@ TEST(Amplify, LibraryParentsAreTheOnlyParents)
 TEST(Amplify, EveryVariantPassesOrIsMarkedBestEffort)
 {
     EvolutionSession session = sampleSession();
-    // A balance threshold at the input's own error: about half the children fail at first.
+    // A balance threshold at the input's own score, 0 (judged against itself): only children
+    // that add nothing in the worst tenth of their frames pass at first.
     const FilterScores input = session.evaluator()
                                    .evaluate(session.evaluator().phenotyper().space().defaultGenome(), session.filters)
                                    .scores;
