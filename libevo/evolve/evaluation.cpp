@@ -4,6 +4,7 @@
 #include "libevo/evolve/filtertable.h"
 #include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
+#include "libevo/motion/bodyroles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,13 +53,13 @@ struct IndividualEvaluator::References {
 
 FilterSettings FilterSettings::defaults(const Clip& input)
 {
-    const Skeleton& s = input.skeleton;
+    const BodyFrame body = bodyFrame(input);
     const double frameTime = input.motion.frameTime();
     const int frames = input.motion.frameCount();
     FilterSettings f;
-    f.balance = defaultBalanceSettings(s, frameTime, frames);
-    f.collision = defaultCollisionSettings(s, frameTime, frames);
-    f.skate = defaultFootSkateSettings(s, frameTime, frames);
+    f.balance = defaultBalanceSettings(body, frameTime, frames);
+    f.collision = defaultCollisionSettings(input.skeleton, frameTime, frames);
+    f.skate = defaultFootSkateSettings(body, frameTime, frames);
     f.skate.enabled = false;
     f.dispersion.enabled = false;
     return f;
@@ -88,15 +89,18 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
     IndividualEvaluator e;
     e.mPhenotyper = phenotyper;
     const Clip& input = phenotyper.input();
-    e.mMass = massModel(input.skeleton);
-    e.mFeet = footPoints(input.skeleton);
-    e.mUpAxis = evo::upAxis(input.skeleton);
-    e.mCmPerUnit = centimetresPerUnit(input.skeleton);
+    // The body as its frames show it (findBodyRoles(clip)): feet, masses, up and size by shape.
+    const BodyRoles roles = findBodyRoles(input);
+    const BodyFrame body = bodyFrame(input);
+    e.mMass = massModel(input.skeleton, roles);
+    e.mFeet = footPoints(input.skeleton, bodyParts(input.skeleton, roles));
+    e.mUpAxis = body.upAxis;
+    e.mCmPerUnit = centimetresPerUnit(body);
     e.mReferences = std::make_shared<References>();
     e.mReferences->absolute = judged == Judged::Absolute;
     e.mReferences->inputPoses = computePoses(input, true);
     const Poses& poses = e.mReferences->inputPoses;
-    e.mCollision = SelfCollisionModel::prepare(input.skeleton, poses);
+    e.mCollision = SelfCollisionModel::prepare(input.skeleton, poses, e.mCmPerUnit);
     if (judged == Judged::Absolute)
         e.mCollision = e.mCollision.withoutReference();
 

@@ -33,11 +33,16 @@ constexpr double kGravity = 9.81; // m/s^2
 //    input's, at the 90th percentile of the frames (see balance.h for why and the figures).
 BalanceSettings defaultBalanceSettings(const Skeleton& skeleton, double frameTime, int frameCount)
 {
+    return defaultBalanceSettings(bodyFrame(skeleton), frameTime, frameCount);
+}
+
+BalanceSettings defaultBalanceSettings(const BodyFrame& body, double frameTime, int frameCount)
+{
     (void)frameTime; // per-frame allowances need no frame rate; kept for a uniform filter API
-    const double height = bodyHeight(skeleton);
+    const double height = body.height;
     BalanceSettings s;
-    s.upAxis = upAxis(skeleton);
-    s.gravity = kGravity * 100.0 / centimetresPerUnit(skeleton);
+    s.upAxis = body.upAxis;
+    s.gravity = kGravity * 100.0 / centimetresPerUnit(body);
     s.contactHeight = 0.05 * height;
     s.contactSpeed = 0.5 * height;
     s.footWidth = 0.055 * height;

@@ -55,6 +55,9 @@ constexpr double kBalanceToleranceCm = 3.0;
 // tolerance is kBalanceToleranceCm. See balance.cpp for the numbers and why. frameTime in
 // seconds.
 BalanceSettings defaultBalanceSettings(const Skeleton& skeleton, double frameTime, int frameCount);
+// The same for a body measured in its clip's frames (bodyFrame(clip)): what
+// FilterSettings::defaults() uses, since imported files' rest offsets are no standing pose.
+BalanceSettings defaultBalanceSettings(const BodyFrame& body, double frameTime, int frameCount);
 
 // The input's own distances that a child is judged against: per frame, the input's
 // BalanceResult::frameError (file units). Empty: nothing to subtract (the absolute figures).

@@ -20,9 +20,13 @@ int speedHalfWindow(double frameTime)
 
 FootPoints footPoints(const Skeleton& skeleton)
 {
+    return footPoints(skeleton, bodyParts(skeleton));
+}
+
+FootPoints footPoints(const Skeleton& skeleton, const std::vector<JointPart>& parts)
+{
     FootPoints out;
     out.jointCount = skeleton.jointCount();
-    const std::vector<JointPart> parts = bodyParts(skeleton);
     const double eps = 1e-6 * skeleton.restSize();
     for (int j = 0; j < skeleton.jointCount(); ++j) {
         const JointPart part = parts[size_t(j)];

@@ -34,6 +34,8 @@ struct FootPoints {
     std::vector<Side> sides;
 };
 FootPoints footPoints(const Skeleton& skeleton);
+// The same with given parts (bodyParts(skeleton, roles): the feet found by shape).
+FootPoints footPoints(const Skeleton& skeleton, const std::vector<JointPart>& parts);
 
 // World position of a point id (see FootPoints) at a frame; `poses` must hold End Sites.
 inline const Eigen::Vector3d& contactPointPosition(const Poses& poses, int frame, int id)

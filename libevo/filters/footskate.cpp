@@ -11,7 +11,12 @@ namespace evo {
 // itself scores 0.
 FootSkateSettings defaultFootSkateSettings(const Skeleton& skeleton, double frameTime, int frameCount)
 {
-    const BalanceSettings balance = defaultBalanceSettings(skeleton, frameTime, frameCount);
+    return defaultFootSkateSettings(bodyFrame(skeleton), frameTime, frameCount);
+}
+
+FootSkateSettings defaultFootSkateSettings(const BodyFrame& body, double frameTime, int frameCount)
+{
+    const BalanceSettings balance = defaultBalanceSettings(body, frameTime, frameCount);
     FootSkateSettings s;
     s.upAxis = balance.upAxis;
     s.contactHeight = balance.contactHeight;

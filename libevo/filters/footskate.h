@@ -34,6 +34,7 @@ constexpr double kSkateToleranceCm = 10.0;
 // Contact detection as the balance defaults (relative to the body height H); the tolerance is
 // kSkateToleranceCm (see footskate.cpp).
 FootSkateSettings defaultFootSkateSettings(const Skeleton& skeleton, double frameTime, int frameCount);
+FootSkateSettings defaultFootSkateSettings(const BodyFrame& body, double frameTime, int frameCount);
 
 // Feet are told apart by their Side; kFeet slots per frame: Left, Right and None.
 constexpr int kFeet = 3;

@@ -4,6 +4,11 @@
 
 namespace evo {
 
+double centimetresPerUnit(const BodyFrame& body)
+{
+    return kAssumedBodyHeightCm / std::max(body.height, 1e-9);
+}
+
 double centimetresPerUnit(const Skeleton& skeleton)
 {
     return kAssumedBodyHeightCm / bodyHeight(skeleton); // bodyHeight() is never below 1e-9

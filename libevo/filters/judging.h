@@ -17,6 +17,8 @@ namespace evo {
 constexpr double kAssumedBodyHeightCm = 175.0;
 // Centimetres per file unit for this skeleton: kAssumedBodyHeightCm / bodyHeight(). > 0.
 double centimetresPerUnit(const Skeleton& skeleton);
+// The same for a body's measured frame (bodyFrame(clip)): kAssumedBodyHeightCm / its height.
+double centimetresPerUnit(const BodyFrame& body);
 
 // The input frame that frame `frame` of a `frames`-frame child is compared with: the same
 // index when the lengths agree, otherwise the proportional one (rounded), so a child

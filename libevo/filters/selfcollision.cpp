@@ -99,12 +99,17 @@ CollisionSettings defaultCollisionSettings(const Skeleton& skeleton, double fram
 
 SelfCollisionModel SelfCollisionModel::prepare(const Skeleton& skeleton, const Poses& inputPoses)
 {
+    return prepare(skeleton, inputPoses, centimetresPerUnit(skeleton));
+}
+
+SelfCollisionModel SelfCollisionModel::prepare(const Skeleton& skeleton, const Poses& inputPoses, double cmPerUnit)
+{
     SelfCollisionModel model;
     const int jointCount = skeleton.jointCount();
     model.mJointCount = jointCount;
     if (jointCount == 0)
         return model;
-    const double cm = centimetresPerUnit(skeleton);
+    const double cm = cmPerUnit;
     model.mCm3PerUnit3 = cm * cm * cm;
     const double size = skeleton.restSize();
     const bool withEndSites = !inputPoses.endSites.empty();

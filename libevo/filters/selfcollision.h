@@ -97,6 +97,9 @@ public:
     // pair and frame is kept as the reference variants are judged against. Poses of another
     // joint count give a model without pairs.
     static SelfCollisionModel prepare(const Skeleton& skeleton, const Poses& inputPoses);
+    // The same with volumes converted at `cmPerUnit` (centimetresPerUnit(bodyFrame(clip)))
+    // rather than from the skeleton's rest pose.
+    static SelfCollisionModel prepare(const Skeleton& skeleton, const Poses& inputPoses, double cmPerUnit);
     // The same boxes and pairs with a reference of zero: evaluate() gives absolute volumes.
     SelfCollisionModel withoutReference() const;
 

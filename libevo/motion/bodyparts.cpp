@@ -475,6 +475,25 @@ int upAxis(const Skeleton& skeleton)
     return axis;
 }
 
+BodyFrame bodyFrame(const BodyRoles& roles)
+{
+    return {roles.up.axis, std::max(roles.height, 1e-9)};
+}
+
+BodyFrame bodyFrame(const Clip& clip)
+{
+    const BodyRoles roles = findBodyRoles(clip);
+    BodyFrame frame = bodyFrame(roles);
+    if (roles.kind == BodyKind::Other)
+        frame.upAxis = upAxis(clip.skeleton);
+    return frame;
+}
+
+BodyFrame bodyFrame(const Skeleton& skeleton)
+{
+    return {upAxis(skeleton), bodyHeight(skeleton)};
+}
+
 double bodyHeight(const Skeleton& skeleton)
 {
     if (skeleton.jointCount() == 0)

@@ -102,4 +102,19 @@ int upAxis(const Skeleton& skeleton);
 // along upAxis(). Never below 1e-9. What the filters' defaults are relative to.
 double bodyHeight(const Skeleton& skeleton);
 
+// What the filters measure a body by: its up axis (0 = X, 1 = Y, 2 = Z, pointing up) and
+// standing height in file units (> 0).
+struct BodyFrame {
+    int upAxis = 1;
+    double height = 1.0;
+    bool operator==(const BodyFrame&) const = default;
+};
+// A clip's: from its body roles (findBodyRoles(clip): the posed frames, right for files
+// whose rest offsets are no standing pose). A body of kind Other keeps the rest pose's
+// upAxis() but takes the roles' height of its frames.
+BodyFrame bodyFrame(const Clip& clip);
+BodyFrame bodyFrame(const BodyRoles& roles);
+// A skeleton's alone: {upAxis(skeleton), bodyHeight(skeleton)} from its rest pose.
+BodyFrame bodyFrame(const Skeleton& skeleton);
+
 } // namespace evo
