@@ -51,6 +51,7 @@ set(EVO_SOURCES
   io/sessionfile.cpp
   evolve/benchmark.cpp
   evolve/amplify.cpp
+  evolve/variety.cpp
   io/amplifyfolder.cpp
 )
 list(TRANSFORM EVO_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")

@@ -21,16 +21,7 @@ const QColor kChannelColours[] = {QColor(0x2b, 0x6c, 0xb0), QColor(0xc0, 0x5a, 0
 // Attributes with the preview genome's values on the bound ones: what the curve shows.
 std::vector<double> effectiveAttributes(const SearchSpace& space, int deformer, const Genome& preview)
 {
-    std::vector<double> values = attributeValues(space.deformers[size_t(deformer)]);
-    const QStringList names = attributeNames(space.deformers[size_t(deformer)]);
-    for (size_t g = 0; g < space.genes.size() && g < preview.size(); ++g) {
-        if (space.genes[g].deformer == deformer) {
-            const qsizetype a = names.indexOf(space.genes[g].attribute);
-            if (a >= 0)
-                values[size_t(a)] = preview[g];
-        }
-    }
-    return values;
+    return space.effectiveAttributes(deformer, preview);
 }
 
 // The lattice channel (index into its channels) shown for the first selected channel, or -1.

@@ -198,11 +198,19 @@ void Document::setAttribute(int deformer, int attribute, double value, int merge
     const QString name = attributeNames(after.deformers[size_t(deformer)])[attribute];
     const int gene = after.findGene(deformer, name);
     if (gene >= 0) {
-        Gene& g = after.genes[size_t(gene)];
-        value = std::clamp(value, g.minimum, g.maximum);
-        g.defaultValue = value;
+        // The gene's value that gives this attribute value, clamped to its range; the gene's
+        // default moves there with every attribute it drives.
+        const Gene& g = after.genes[size_t(gene)];
+        double factor = 1.0;
+        for (const GeneLink& b : g.bindings()) {
+            if (b.deformer == deformer && b.attribute == name)
+                factor = b.factor;
+        }
+        const double geneValue = factor == 1.0 ? value : g.defaultValue + (value - values[size_t(attribute)]) / factor;
+        after.setGeneDefault(gene, std::clamp(geneValue, g.minimum, g.maximum));
+    } else {
+        values[size_t(attribute)] = value;
     }
-    values[size_t(attribute)] = value;
     (void)pushSpace(after, tr("Move %1 of %2").arg(name, deformerName(after.deformers[size_t(deformer)])), mergeId);
 }
 
@@ -226,6 +234,10 @@ void Document::removeDeformer(int deformer)
             continue;
         if (g.deformer > deformer)
             --g.deformer;
+        g.links.erase(std::remove_if(g.links.begin(), g.links.end(), [&](const GeneLink& l) { return l.deformer == deformer; }),
+                      g.links.end());
+        for (GeneLink& l : g.links)
+            l.deformer -= l.deformer > deformer;
         genes.push_back(g);
     }
     after.genes = std::move(genes);

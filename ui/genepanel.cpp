@@ -13,14 +13,14 @@
 namespace evo {
 
 namespace {
-enum Column { Name, Target, Minimum, Maximum, Default, Value, ColumnCount };
+enum Column { Name, Target, Minimum, Maximum, Default, Value, Unit, ColumnCount };
 constexpr int kSteps = 1000;
 } // namespace
 
 GenePanel::GenePanel(Document* document, QWidget* parent) : QWidget(parent), mDocument(document)
 {
     mTable = new QTableWidget(0, ColumnCount, this);
-    mTable->setHorizontalHeaderLabels({tr("Gene"), tr("Target"), tr("Min"), tr("Max"), tr("Default"), tr("Preview")});
+    mTable->setHorizontalHeaderLabels({tr("Gene"), tr("Target"), tr("Min"), tr("Max"), tr("Default"), tr("Preview"), tr("Unit")});
     mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     mTable->horizontalHeader()->setSectionResizeMode(Value, QHeaderView::Stretch);
     mTable->verticalHeader()->hide();
@@ -78,11 +78,16 @@ void GenePanel::rebuild()
         set(Minimum, QString::number(g.minimum), true);
         set(Maximum, QString::number(g.maximum), true);
         set(Default, QString::number(g.defaultValue), false);
+        // "°", "frames", "%": what Min, Max, Default and the slider are in; empty when the gene
+        // is in its attribute's own units (box heights, scale factors).
+        set(Unit, g.unit.isEmpty() ? tr("(attribute)") : g.unit, false);
         auto* slider = new QSlider(Qt::Horizontal);
         slider->setRange(0, kSteps);
         const double value = row < int(mDocument->previewGenome().size()) ? mDocument->previewGenome()[size_t(row)] : g.defaultValue;
         slider->setValue(int(std::lround((value - g.minimum) / (g.maximum - g.minimum) * kSteps)));
-        slider->setToolTip(tr("Drag to preview %1 between %2 and %3").arg(g.name).arg(g.minimum).arg(g.maximum));
+        const QString unit = g.unit.isEmpty() || g.unit == QStringLiteral("°") || g.unit == QStringLiteral("%") ? g.unit
+                                                                                                                : QLatin1Char(' ') + g.unit;
+        slider->setToolTip(tr("Drag to preview %1 between %2%4 and %3%4").arg(g.name).arg(g.minimum).arg(g.maximum).arg(unit));
         connect(slider, &QSlider::valueChanged, this, [this, row](int v) {
             const Gene& gene = mDocument->space().genes[size_t(row)];
             mDocument->setPreviewGene(row, gene.minimum + (gene.maximum - gene.minimum) * v / kSteps);

@@ -99,8 +99,12 @@ constexpr const char* kUsage =
     "  positions FILE               world joint positions per frame as JSON (file units)\n"
     "  convert IN OUT               write IN (a motion file or a project's clip) as OUT\n"
     "                               (.bvh, .fbx, .glb, .gltf or .dae)\n"
-    "  init CLIP --out P.motionevo  a project with a starter search space for CLIP\n"
-    "  genes P.motionevo            the project's genes as JSON\n"
+    "  init CLIP --out P.motionevo [--symmetric]\n"
+    "                               a project with a starter search space for CLIP: a lattice\n"
+    "                               per joint of the arms, legs, spine and head found by shape,\n"
+    "                               step timing and tempo; --symmetric: one gene per left/right\n"
+    "                               pair, mirrored\n"
+    "  genes P.motionevo            the project's genes as JSON (ranges in each gene's unit)\n"
     "  phenotype P.motionevo [--genome v1,v2,...] --out FILE\n"
     "                               the motion for a genome (all defaults when omitted)\n"
     "  filters FILE [--json]        balance, self-collision and foot skate of a clip at the\n"
@@ -151,6 +155,7 @@ int main(int argc, char* argv[])
     const QCommandLineOption genome(QStringLiteral("genome"), QStringLiteral("Gene values, comma-separated, in gene order."),
                                     QStringLiteral("v1,v2,..."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+    const QCommandLineOption symmetric(QStringLiteral("symmetric"), QStringLiteral("init: one gene drives both sides, mirrored."));
     const QCommandLineOption balanceTolerance(QStringLiteral("balance-tolerance"), QStringLiteral("Balance threshold."), QStringLiteral("value"));
     const QCommandLineOption supportScale(QStringLiteral("support-scale"), QStringLiteral("Support polygon scale K."), QStringLiteral("K"));
     const QCommandLineOption collisionTolerance(QStringLiteral("collision-tolerance"), QStringLiteral("Self-collision threshold."), QStringLiteral("value"));
@@ -173,7 +178,7 @@ int main(int argc, char* argv[])
                                   QStringLiteral("320x220"));
     const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Most motions on a contact sheet."), QStringLiteral("N"),
                                    QStringLiteral("100"));
-    parser.addOptions({take, out, genome, json, balanceTolerance, supportScale, collisionTolerance, skateTolerance,
+    parser.addOptions({take, out, genome, json, symmetric, balanceTolerance, supportScale, collisionTolerance, skateTolerance,
                        generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
                        columns, cell, limit});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
@@ -215,7 +220,9 @@ int main(int argc, char* argv[])
         const auto clip = load(args[1], parser.value(take));
         if (!clip)
             return 1;
-        auto space = evo::starterSearchSpace(*clip);
+        evo::StarterOptions options;
+        options.symmetric = parser.isSet(symmetric);
+        auto space = evo::starterSearchSpace(*clip, options);
         if (!space) {
             printError(QStringLiteral("%1: %2").arg(args[1], space.error().message));
             return 1;

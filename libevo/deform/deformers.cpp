@@ -69,6 +69,13 @@ QStringList DisplacementDeformer::attributeNames() const
     return names;
 }
 
+TempoDeformer TempoDeformer::create(QString name)
+{
+    TempoDeformer d;
+    d.name = std::move(name);
+    return d;
+}
+
 QString deformerName(const Deformer& d)
 {
     return std::visit([](const auto& x) { return x.name; }, d);
@@ -79,7 +86,8 @@ QString deformerKind(const Deformer& d)
     switch (d.index()) {
     case 0: return QStringLiteral("lattice");
     case 1: return QStringLiteral("scaleOffset");
-    default: return QStringLiteral("displacement");
+    case 2: return QStringLiteral("displacement");
+    default: return QStringLiteral("tempo");
     }
 }
 
@@ -114,6 +122,7 @@ std::vector<ChannelRef> deformerChannels(const Deformer& d)
             return out;
         }
         std::vector<ChannelRef> operator()(const DisplacementDeformer& x) const { return x.channels; }
+        std::vector<ChannelRef> operator()(const TempoDeformer&) const { return {}; }
     };
     return std::visit(Visitor{}, d);
 }

@@ -116,14 +116,29 @@ struct DisplacementDeformer {
     bool operator==(const DisplacementDeformer&) const = default;
 };
 
-using Deformer = std::variant<LatticeDeformer, ScaleOffsetDeformer, DisplacementDeformer>;
+// The tempo of the whole clip: the phenotype plays its frames `tempo` times as fast, i.e. its
+// frame time is the input's divided by "tempo" (identity 1; 1.25 = 125 %, frames 25 % shorter).
+// Every frame keeps its pose, so the frame count stays and a looping clip keeps looping; it
+// deforms no channel but moves every joint in time (a joint mask freezes it whenever any joint
+// is frozen). Several tempo deformers multiply. Attributes: "tempo" (> 0).
+struct TempoDeformer {
+    QString name;
+    std::vector<double> attributes{1.0};
+
+    static TempoDeformer create(QString name);
+    QStringList attributeNames() const { return {QStringLiteral("tempo")}; }
+    int attributeCount() const { return 1; }
+    bool operator==(const TempoDeformer&) const = default;
+};
+
+using Deformer = std::variant<LatticeDeformer, ScaleOffsetDeformer, DisplacementDeformer, TempoDeformer>;
 
 QString deformerName(const Deformer& d);
-QString deformerKind(const Deformer& d); // "lattice", "scaleOffset", "displacement"
+QString deformerKind(const Deformer& d); // "lattice", "scaleOffset", "displacement", "tempo"
 QStringList attributeNames(const Deformer& d);
 const std::vector<double>& attributeValues(const Deformer& d);
 std::vector<double>& attributeValues(Deformer& d);
-// Every channel the deformer reads and writes.
+// Every channel the deformer reads and writes (none for a tempo deformer).
 std::vector<ChannelRef> deformerChannels(const Deformer& d);
 
 } // namespace evo

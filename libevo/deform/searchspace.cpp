@@ -17,13 +17,63 @@ Genome SearchSpace::defaultGenome() const
     return genome;
 }
 
+std::vector<GeneLink> Gene::bindings() const
+{
+    std::vector<GeneLink> out{{deformer, attribute, factor}};
+    out.insert(out.end(), links.begin(), links.end());
+    return out;
+}
+
+double Gene::attributeValue(double base, double bindingFactor, double value) const
+{
+    if (value == defaultValue)
+        return base;
+    if (bindingFactor == 1.0 && base == defaultValue)
+        return value;
+    return base + (value - defaultValue) * bindingFactor;
+}
+
 int SearchSpace::findGene(int deformer, const QString& attribute) const
 {
     for (size_t g = 0; g < genes.size(); ++g) {
         if (genes[g].deformer == deformer && genes[g].attribute == attribute)
             return int(g);
+        for (const GeneLink& link : genes[g].links) {
+            if (link.deformer == deformer && link.attribute == attribute)
+                return int(g);
+        }
     }
     return -1;
+}
+
+std::vector<double> SearchSpace::effectiveAttributes(int deformer, std::span<const double> genome) const
+{
+    const Deformer& d = deformers[size_t(deformer)];
+    const std::vector<double>& base = attributeValues(d);
+    std::vector<double> values = base;
+    const QStringList names = attributeNames(d);
+    for (size_t g = 0; g < genes.size() && g < genome.size(); ++g) {
+        for (const GeneLink& b : genes[g].bindings()) {
+            const qsizetype a = b.deformer == deformer ? names.indexOf(b.attribute) : -1;
+            if (a >= 0)
+                values[size_t(a)] = genes[g].attributeValue(base[size_t(a)], b.factor, genome[g]);
+        }
+    }
+    return values;
+}
+
+void SearchSpace::setGeneDefault(int gene, double value)
+{
+    Gene& g = genes[size_t(gene)];
+    for (const GeneLink& b : g.bindings()) {
+        if (b.deformer < 0 || b.deformer >= int(deformers.size()))
+            continue;
+        std::vector<double>& values = attributeValues(deformers[size_t(b.deformer)]);
+        const qsizetype a = attributeNames(deformers[size_t(b.deformer)]).indexOf(b.attribute);
+        if (a >= 0)
+            values[size_t(a)] = g.attributeValue(values[size_t(a)], b.factor, value);
+    }
+    g.defaultValue = value;
 }
 
 namespace {
@@ -48,6 +98,11 @@ Status validateStructure(const SearchSpace& space, int index, const Clip& input)
     for (double v : attributeValues(deformer)) {
         if (!std::isfinite(v))
             return spaceError(QStringLiteral("%1 has a non-finite attribute value").arg(what));
+    }
+    if (const auto* tempo = std::get_if<TempoDeformer>(&deformer)) {
+        if (!(tempo->attributes[0] > 0.0))
+            return spaceError(QStringLiteral("%1: the tempo %2 must be above 0").arg(what).arg(tempo->attributes[0]));
+        return Ok{};
     }
     const std::vector<ChannelRef> channels = deformerChannels(deformer);
     if (channels.empty())
@@ -91,6 +146,20 @@ Status validateStructure(const SearchSpace& space, int index, const Clip& input)
     return Ok{};
 }
 
+// Whether a binding before binding `k` of gene `g` (in gene order, then binding order) names
+// this attribute.
+bool boundBefore(const SearchSpace& space, size_t g, size_t k, const GeneLink& b)
+{
+    for (size_t e = 0; e <= g; ++e) {
+        const std::vector<GeneLink> bindings = space.genes[e].bindings();
+        for (size_t i = 0; i < (e < g ? bindings.size() : k); ++i) {
+            if (bindings[i].deformer == b.deformer && bindings[i].attribute == b.attribute)
+                return true;
+        }
+    }
+    return false;
+}
+
 } // namespace
 
 Status validateSearchSpace(const SearchSpace& space, const Clip& input)
@@ -108,23 +177,39 @@ Status validateSearchSpace(const SearchSpace& space, const Clip& input)
             if (space.genes[e].name == gene.name)
                 return spaceError(QStringLiteral("%1: another gene has the same name").arg(what));
         }
-        if (gene.deformer < 0 || gene.deformer >= int(space.deformers.size()))
-            return spaceError(QStringLiteral("%1 binds deformer %2, which does not exist").arg(what).arg(gene.deformer));
+        const std::vector<GeneLink> bindings = gene.bindings();
+        for (size_t k = 0; k < bindings.size(); ++k) {
+            const GeneLink& b = bindings[k];
+            if (b.deformer < 0 || b.deformer >= int(space.deformers.size()))
+                return spaceError(QStringLiteral("%1 binds deformer %2, which does not exist").arg(what).arg(b.deformer));
+            const Deformer& deformer = space.deformers[size_t(b.deformer)];
+            if (attributeNames(deformer).indexOf(b.attribute) < 0)
+                return spaceError(QStringLiteral("%1: %2 has no attribute \"%3\"").arg(what, describe(space, b.deformer), b.attribute));
+            if (boundBefore(space, g, k, b))
+                return spaceError(QStringLiteral("%1: attribute \"%2\" of %3 is bound twice")
+                                      .arg(what, b.attribute, describe(space, b.deformer)));
+            if (!std::isfinite(b.factor) || b.factor == 0.0)
+                return spaceError(QStringLiteral("%1: the factor %2 on \"%3\" must be finite and not 0").arg(what).arg(b.factor).arg(b.attribute));
+        }
         const Deformer& deformer = space.deformers[size_t(gene.deformer)];
         const qsizetype attribute = attributeNames(deformer).indexOf(gene.attribute);
-        if (attribute < 0)
-            return spaceError(QStringLiteral("%1: %2 has no attribute \"%3\"").arg(what, describe(space, gene.deformer), gene.attribute));
-        if (space.findGene(gene.deformer, gene.attribute) != int(g))
-            return spaceError(QStringLiteral("%1: attribute \"%2\" of %3 is bound twice")
-                                  .arg(what, gene.attribute, describe(space, gene.deformer)));
         if (!(gene.minimum < gene.maximum) || !std::isfinite(gene.maximum - gene.minimum))
             return spaceError(QStringLiteral("%1: the minimum %2 must be below the maximum %3").arg(what).arg(gene.minimum).arg(gene.maximum));
         if (!(gene.defaultValue >= gene.minimum && gene.defaultValue <= gene.maximum))
             return spaceError(QStringLiteral("%1: the default %2 is outside %3 to %4")
                                   .arg(what).arg(gene.defaultValue).arg(gene.minimum).arg(gene.maximum));
-        if (gene.defaultValue != attributeValues(deformer)[size_t(attribute)])
+        if (gene.factor == 1.0 && gene.defaultValue != attributeValues(deformer)[size_t(attribute)])
             return spaceError(QStringLiteral("%1: the default %2 differs from the attribute's value %3")
                                   .arg(what).arg(gene.defaultValue).arg(attributeValues(deformer)[size_t(attribute)]));
+        for (const GeneLink& b : gene.bindings()) {
+            const Deformer& bound = space.deformers[size_t(b.deformer)];
+            if (!std::holds_alternative<TempoDeformer>(bound))
+                continue;
+            const double base = attributeValues(bound)[0];
+            if (!(gene.attributeValue(base, b.factor, gene.minimum) > 0.0 && gene.attributeValue(base, b.factor, gene.maximum) > 0.0))
+                return spaceError(QStringLiteral("%1: the tempo of %2 must stay above 0 over the gene's range")
+                                      .arg(what, describe(space, b.deformer)));
+        }
     }
     return Ok{};
 }
@@ -161,12 +246,24 @@ Result<Phenotyper> Phenotyper::prepare(SearchSpace space, Clip input)
                 return LatticeDeformer::create({}, {}, 0, 1, x.columns, x.rows).attributes;
             else if constexpr (std::is_same_v<T, ScaleOffsetDeformer>)
                 return ScaleOffsetDeformer::create({}, x.channels).attributes;
-            else
+            else if constexpr (std::is_same_v<T, DisplacementDeformer>)
                 return DisplacementDeformer::create({}, x.channels, x.harmonics).attributes;
+            else
+                return TempoDeformer::create({}).attributes;
         }, deformer);
         const QStringList names = attributeNames(deformer);
-        for (const QString& name : names)
-            bound.geneOf.push_back(space.findGene(int(d), name));
+        for (const QString& name : names) {
+            const int gene = space.findGene(int(d), name);
+            bound.geneOf.push_back(gene);
+            double factor = 1.0;
+            if (gene >= 0) {
+                for (const GeneLink& b : space.genes[size_t(gene)].bindings()) {
+                    if (b.deformer == int(d) && b.attribute == name)
+                        factor = b.factor;
+                }
+            }
+            bound.factorOf.push_back(factor);
+        }
         if (const auto* displacement = std::get_if<DisplacementDeformer>(&deformer)) {
             for (const ChannelRef& ref : displacement->channels)
                 bound.masked.push_back(displacement->maskedJoints.contains(ref.joint));
@@ -244,8 +341,13 @@ void Phenotyper::applyInto(std::span<const double> genome, Motion& out) const
         const Bound& bound = mBound[d];
         attributes = attributeValues(deformer);
         for (size_t a = 0; a < attributes.size(); ++a) {
-            if (bound.geneOf[a] >= 0)
-                attributes[a] = genome[size_t(bound.geneOf[a])];
+            if (const int g = bound.geneOf[a]; g >= 0)
+                attributes[a] = mSpace.genes[size_t(g)].attributeValue(attributes[a], bound.factorOf[a], genome[size_t(g)]);
+        }
+        if (std::holds_alternative<TempoDeformer>(deformer)) {
+            if (attributes[0] != 1.0)
+                out.setFrameTime(out.frameTime() / attributes[0]);
+            continue;
         }
         if (attributes == bound.identity && !std::holds_alternative<DisplacementDeformer>(deformer))
             continue; // changes nothing: skip it, so untouched channels stay bit-exact

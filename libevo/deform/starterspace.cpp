@@ -1,107 +1,53 @@
 #include "libevo/deform/starterspace.h"
 
 #include "libevo/curves/channelcurve.h"
+#include "libevo/motion/bodyroles.h"
+#include "libevo/motion/forwardkinematics.h"
+#include "libevo/motion/rotation.h"
 
-#include <QRegularExpression>
+#include <Eigen/Geometry>
 
 #include <algorithm>
-#include <array>
+#include <cmath>
+#include <cstring>
+#include <numeric>
 
 namespace evo {
 
 namespace {
 
-enum class Side { None, Left, Right };
-enum class Role { None, UpperArm, ForeArm, UpperLeg, LowerLeg, Foot, Spine, Neck, Head };
+constexpr int kColumns = 5;
+constexpr int kRows = 2;
+// The middle column's Bernstein weight at its peak, B_{2,4}(1/2) = 6/16: a point offset of Δ
+// box heights on every row of that column moves the curve by 0.375 Δ box heights there.
+constexpr double kMiddlePeak = 0.375;
+constexpr double kTimingFraction = 0.15; // of the column spacing
 
-struct Named {
-    Side side = Side::None;
-    Role role = Role::None;
+struct Range {
+    double lo = 0, hi = 0;
+    bool empty() const { return !(hi > lo); }
 };
 
-// Reads a joint's body part and side from its name.
-Named classify(const QString& original)
-{
-    Named out;
-    if (original.startsWith(QLatin1String("__")) || original.contains(QLatin1String("rigmesh"), Qt::CaseInsensitive)
-        || original.endsWith(QLatin1String("_end"), Qt::CaseInsensitive))
-        return out; // helpers and end markers
-    QString name = original;
-    const qsizetype colon = name.lastIndexOf(QLatin1Char(':'));
-    if (colon >= 0)
-        name = name.mid(colon + 1); // "mixamorig:LeftArm"
-    static const QRegularExpression character(QStringLiteral("^character\\d*_"), QRegularExpression::CaseInsensitiveOption);
-    static const QRegularExpression bonePrefix(QStringLiteral("^b_"));
-    name.remove(character).remove(bonePrefix);
-    // Side: "Left…", "L_…", "…_L", ".L", or a capital L before another capital ("LHipJoint").
-    static const QRegularExpression leftMark(QStringLiteral("^l[_.]|[_.]l$"), QRegularExpression::CaseInsensitiveOption);
-    static const QRegularExpression rightMark(QStringLiteral("^r[_.]|[_.]r$"), QRegularExpression::CaseInsensitiveOption);
-    static const QRegularExpression leftCapital(QStringLiteral("^L(?=[A-Z])"));
-    static const QRegularExpression rightCapital(QStringLiteral("^R(?=[A-Z])"));
-    QString lower = name.toLower();
-    if (lower.contains(QLatin1String("left"))) {
-        out.side = Side::Left;
-        lower.remove(QLatin1String("left"));
-    } else if (lower.contains(QLatin1String("right"))) {
-        out.side = Side::Right;
-        lower.remove(QLatin1String("right"));
-    } else if (leftMark.match(name).hasMatch() || leftCapital.match(name).hasMatch()) {
-        out.side = Side::Left;
-    } else if (rightMark.match(name).hasMatch() || rightCapital.match(name).hasMatch()) {
-        out.side = Side::Right;
-    }
-    auto has = [&](std::initializer_list<const char*> words) {
-        return std::any_of(words.begin(), words.end(), [&](const char* w) { return lower.contains(QLatin1String(w)); });
-    };
-    if (has({"hand", "finger", "thumb", "index", "toe", "clavicle", "shoulder", "eye", "jaw", "tongue", "hipjoint",
-             "ctrl", "control", "ik", "roll", "pole", "target", "twist"}))
-        return out; // not a limb segment, or a rig control rather than a bone
-    if (has({"forearm", "loarm", "lowerarm", "elbow"}))
-        out.role = Role::ForeArm;
-    else if (has({"uparm", "upperarm", "arm"}))
-        out.role = Role::UpperArm;
-    else if (has({"upleg", "upperleg", "thigh", "leg01"}))
-        out.role = Role::UpperLeg;
-    else if (has({"loleg", "lowerleg", "shin", "calf", "knee", "leg"}))
-        out.role = Role::LowerLeg;
-    else if (has({"foot", "ankle"}))
-        out.role = Role::Foot;
-    else if (has({"spine", "chest", "lowerback", "torso", "abdomen"}))
-        out.role = Role::Spine;
-    else if (has({"neck"}))
-        out.role = Role::Neck;
-    else if (has({"head"}))
-        out.role = Role::Head;
-    const bool limb = out.role == Role::ForeArm || out.role == Role::UpperArm || out.role == Role::UpperLeg
-                      || out.role == Role::LowerLeg || out.role == Role::Foot;
-    if (limb != (out.side != Side::None))
-        out.role = Role::None; // limbs need a side; the spine and head have none
-    return out;
-}
-
-struct MovingChannel {
-    ChannelRef ref;
-    double minValue = 0, maxValue = 0;
+// What a joint of the starter space gets, in the genes' units.
+struct JointSpec {
+    QString role;  // "leftThigh"; symmetric genes drop the side
+    int joint = -1;
+    int next = -1; // the joint the bone runs to (-1: its End Site, or up)
+    int side = -1; // 0 left, 1 right, -1 on the midline
+    bool hinge = false;
+    Range swing;   // fraction of the input's amplitude
+    Range pitch, bend, spread; // degrees
 };
 
-// The joint's rotation channel with the largest range over the clip (unwrapped), or none.
-std::optional<MovingChannel> mainRotation(const Clip& clip, int joint)
+// The values of one channel over the clip, unwrapped when a rotation.
+std::vector<double> channelValues(const Clip& clip, int channel)
 {
-    const Joint& j = clip.skeleton.joint(joint);
-    std::optional<MovingChannel> best;
     std::vector<double> values(size_t(clip.motion.frameCount()));
-    for (size_t c = 0; c < j.channels.size(); ++c) {
-        if (!isRotation(j.channels[c]))
-            continue;
-        const int ch = clip.skeleton.firstChannel(joint) + int(c);
-        for (int f = 0; f < clip.motion.frameCount(); ++f)
-            values[size_t(f)] = clip.motion.value(f, ch);
+    for (int f = 0; f < clip.motion.frameCount(); ++f)
+        values[size_t(f)] = clip.motion.value(f, channel);
+    if (isRotation(channelRefAt(clip.skeleton, channel).channel))
         unwrapAngles(values);
-        const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-        if (!best || *hi - *lo > best->maxValue - best->minValue)
-            best = MovingChannel{{j.name, j.channels[c]}, *lo, *hi};
-    }
-    return best;
+    return values;
 }
 
 LatticeChannel boxed(const ChannelRef& ref, double lo, double hi)
@@ -111,107 +57,350 @@ LatticeChannel boxed(const ChannelRef& ref, double lo, double hi)
     return {ref, centre - 0.6 * range, centre + 0.6 * range};
 }
 
-struct GeneSpec {
-    const char* suffix;
-    const char* attribute;
-    double minimum, maximum;
+// How a joint's rotation channels and bone sit in the body's own frame (the root's: up,
+// forward and left of the rest pose turned with the root, so a walk that turns or a file
+// whose root converts Z-up still finds the sagittal plane), summed over sampled frames.
+struct JointAxes {
+    std::vector<double> left, forward; // per channel of the joint: Σ |axis · left|, Σ |axis · forward|
+    std::vector<Eigen::Vector3d> tip;  // per channel: Σ axis × bone (where a positive turn moves the bone's end)
 };
 
-struct Part {
-    const char* name;
-    Side side;
-    std::vector<Role> roles;
-    std::vector<GeneSpec> genes;
+// A channel's world axis is the parent's world rotation times the rotations listed before it.
+JointAxes jointAxes(const Clip& clip, const Poses& poses, int joint, int next, const Eigen::Vector3d& up,
+                    const Eigen::Vector3d& forward)
+{
+    const Skeleton& s = clip.skeleton;
+    const Joint& j = s.joint(joint);
+    const size_t n = j.channels.size();
+    JointAxes out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero())};
+    const Eigen::Vector3d left = up.cross(forward);
+    const int first = s.firstChannel(joint);
+    const int step = std::max(1, poses.frameCount / 120);
+    for (int f = 0; f < poses.frameCount; f += step) {
+        const Eigen::Matrix3d body = poses.rotation(f, 0).transpose();
+        Eigen::Matrix3d m = j.parent >= 0 ? poses.rotation(f, j.parent) : Eigen::Matrix3d::Identity();
+        Eigen::Vector3d bone = next >= 0 ? Eigen::Vector3d(poses.position(f, next) - poses.position(f, joint))
+                                         : Eigen::Vector3d(poses.rotation(f, joint) * j.endSite.value_or(Eigen::Vector3d::Zero()));
+        if (bone.norm() < 1e-9)
+            bone = poses.rotation(f, 0) * up;
+        bone = body * bone.normalized();
+        for (size_t c = 0; c < n; ++c) {
+            if (!isRotation(j.channels[c]))
+                continue;
+            const int axis = channelAxis(j.channels[c]);
+            const Eigen::Vector3d a = body * m.col(axis);
+            out.left[c] += std::abs(a.dot(left));
+            out.forward[c] += std::abs(a.dot(forward));
+            out.tip[c] += a.cross(bone);
+            m = m * axisRotation(axis, clip.motion.value(f, first + int(c)));
+        }
+    }
+    return out;
+}
+
+// The rotation channel (index within the joint) with the largest alignment, skipping
+// `except`; -1 when the joint has none.
+int mostAligned(const Joint& joint, const std::vector<double>& alignment, int except = -1)
+{
+    int best = -1;
+    for (size_t c = 0; c < alignment.size(); ++c) {
+        if (int(c) != except && isRotation(joint.channels[c]) && (best < 0 || alignment[c] > alignment[size_t(best)]))
+            best = int(c);
+    }
+    return best;
+}
+
+double signOf(double x) { return x < 0 ? -1.0 : 1.0; }
+
+class Builder {
+public:
+    Builder(const Clip& clip, const BodyRoles& roles, const StarterOptions& options)
+        : mClip(clip), mOptions(options), mLastFrame(clip.motion.frameCount() - 1)
+    {
+        mUp = roles.up.vector();
+        mForward = roles.forward.vector();
+        mLeft = mUp.cross(mForward);
+        mPoses = computePoses(clip);
+    }
+
+    // Adds the lattice (and side swing) of one joint; pairs share genes when symmetric.
+    void addJoint(const JointSpec& spec, const JointSpec* mirrorOf = nullptr)
+    {
+        Placed placed = place(spec);
+        if (placed.lattice < 0)
+            return;
+        if (mirrorOf) {
+            auto it = std::find_if(mPlaced.begin(), mPlaced.end(), [&](const Placed& p) { return p.joint == mirrorOf->joint; });
+            if (it != mPlaced.end() && mOptions.symmetric) {
+                link(*it, placed);
+                return;
+            }
+        }
+        addGenes(spec, placed);
+        mPlaced.push_back(placed);
+    }
+
+    void addTiming()
+    {
+        // Every channel that moves, so the whole body (the root's travel included) keeps in step.
+        std::vector<LatticeChannel> boxes;
+        for (int ch = 0; ch < mClip.skeleton.channelCount(); ++ch) {
+            const std::vector<double> v = channelValues(mClip, ch);
+            const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+            if (*hi - *lo > 1e-9)
+                boxes.push_back(boxed(channelRefAt(mClip.skeleton, ch), *lo, *hi));
+        }
+        if (boxes.empty())
+            return;
+        const int d = int(mSpace.deformers.size());
+        mSpace.deformers.emplace_back(LatticeDeformer::create(QStringLiteral("timing"), std::move(boxes), 0.0, mLastFrame, kColumns, kRows));
+        const double shift = kTimingFraction * mLastFrame / (kColumns - 1);
+        for (int i = 1; i + 1 < kColumns; ++i)
+            gene(QStringLiteral("timing.t%1").arg(i), d, QStringLiteral("t%1").arg(i), {-shift, shift}, 0.0, QStringLiteral("frames"), 1.0);
+        const int t = int(mSpace.deformers.size());
+        mSpace.deformers.emplace_back(TempoDeformer::create(QStringLiteral("tempo")));
+        gene(QStringLiteral("tempo"), t, QStringLiteral("tempo"), {80.0, 125.0}, 100.0, QStringLiteral("%"), 0.01);
+    }
+
+    SearchSpace take() { return std::move(mSpace); }
+    int latticeCount() const { return int(mPlaced.size()); }
+
+private:
+    struct Placed {
+        int joint = -1;
+        int lattice = -1, spread = -1; // deformer indices (-1: none)
+        double height = 1.0;           // the lattice box height, degrees
+        double pitchSign = 1.0, spreadSign = 1.0;
+        int firstGene = -1;
+    };
+
+    Placed place(const JointSpec& spec)
+    {
+        Placed p;
+        p.joint = spec.joint;
+        const Skeleton& s = mClip.skeleton;
+        if (spec.joint < 0)
+            return p;
+        const Joint& j = s.joint(spec.joint);
+        const JointAxes axes = jointAxes(mClip, mPoses, spec.joint, spec.next, mUp, mForward);
+        const int sagittal = mostAligned(j, axes.left);
+        if (sagittal < 0)
+            return p;
+        const int ch = s.firstChannel(spec.joint) + sagittal;
+        const std::vector<double> values = channelValues(mClip, ch);
+        const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+        const ChannelRef ref{j.name, j.channels[size_t(sagittal)]};
+        LatticeChannel box = boxed(ref, *lo, *hi);
+        if (spec.hinge) {
+            // Scale about the straight end (the one nearer the rest pose, 0), so it stays straight.
+            const double pivot = std::abs(unwrapDegrees(*lo, 0.0)) <= std::abs(unwrapDegrees(*hi, 0.0)) ? *lo : *hi;
+            const double reach = 1.2 * std::max({*hi - pivot, pivot - *lo, 1.0});
+            box = {ref, pivot - reach, pivot + reach};
+            p.pitchSign = signOf(0.5 * (*lo + *hi) - pivot); // + bends further
+        } else {
+            p.pitchSign = signOf(axes.tip[size_t(sagittal)].dot(mForward + mUp)); // + moves the far end forward (or up)
+        }
+        p.height = box.maxValue - box.minValue;
+        p.lattice = int(mSpace.deformers.size());
+        mSpace.deformers.emplace_back(LatticeDeformer::create(spec.role, {box}, 0.0, mLastFrame, kColumns, kRows));
+        if (!spec.spread.empty()) {
+            const int lateral = mostAligned(j, axes.forward, sagittal);
+            if (lateral >= 0) {
+                const Eigen::Vector3d outward = (spec.side == 1 ? -mLeft : mLeft) + mUp;
+                p.spreadSign = signOf(axes.tip[size_t(lateral)].dot(outward)); // + moves the far end outward (or up)
+                const int lch = s.firstChannel(spec.joint) + lateral;
+                const std::vector<double> lv = channelValues(mClip, lch);
+                const double mean = std::accumulate(lv.begin(), lv.end(), 0.0) / double(lv.size());
+                p.spread = int(mSpace.deformers.size());
+                mSpace.deformers.emplace_back(ScaleOffsetDeformer::create(
+                    spec.role + QStringLiteral("Spread"), {{ChannelRef{j.name, j.channels[size_t(lateral)]}, mean}}));
+            }
+        }
+        return p;
+    }
+
+    void gene(const QString& name, int deformer, const QString& attribute, Range range, double value, const QString& unit,
+              double factor)
+    {
+        Gene g;
+        g.name = name;
+        g.deformer = deformer;
+        g.attribute = attribute;
+        g.minimum = range.lo;
+        g.maximum = range.hi;
+        g.defaultValue = value;
+        g.unit = unit;
+        g.factor = factor;
+        mSpace.genes.push_back(std::move(g));
+    }
+
+    static QString spreadAttribute(const SearchSpace& space, int deformer)
+    {
+        return std::get<ScaleOffsetDeformer>(space.deformers[size_t(deformer)]).attributeNames()[1]; // "<label>.o"
+    }
+
+    void addGenes(const JointSpec& spec, Placed& p)
+    {
+        const QString role = mOptions.symmetric && spec.side >= 0 ? symmetricName(spec.role) : spec.role;
+        const QString degrees = QStringLiteral("°");
+        p.firstGene = int(mSpace.genes.size());
+        gene(role + QStringLiteral(".swing"), p.lattice, QStringLiteral("scale"), {100 * spec.swing.lo, 100 * spec.swing.hi}, 100.0,
+             QStringLiteral("%"), 0.01);
+        gene(role + QStringLiteral(".pitch"), p.lattice, QStringLiteral("offset"), spec.pitch, 0.0, degrees, p.pitchSign / p.height);
+        const double bendFactor = p.pitchSign / (p.height * kMiddlePeak);
+        gene(role + QStringLiteral(".bend"), p.lattice, QStringLiteral("p2_0"), spec.bend, 0.0, degrees, bendFactor);
+        mSpace.genes.back().links.push_back({p.lattice, QStringLiteral("p2_1"), bendFactor}); // every row: the same degrees
+        if (p.spread >= 0)
+            gene(role + QStringLiteral(".spread"), p.spread, spreadAttribute(mSpace, p.spread), spec.spread, 0.0, degrees, p.spreadSign);
+    }
+
+    // The right side's attributes join the left side's genes, each with its own factor.
+    void link(const Placed& left, const Placed& right)
+    {
+        int g = left.firstGene;
+        mSpace.genes[size_t(g++)].links.push_back({right.lattice, QStringLiteral("scale"), 0.01});
+        mSpace.genes[size_t(g++)].links.push_back({right.lattice, QStringLiteral("offset"), right.pitchSign / right.height});
+        const double bend = right.pitchSign / (right.height * kMiddlePeak);
+        mSpace.genes[size_t(g)].links.push_back({right.lattice, QStringLiteral("p2_0"), bend});
+        mSpace.genes[size_t(g++)].links.push_back({right.lattice, QStringLiteral("p2_1"), bend});
+        if (left.spread >= 0 && right.spread >= 0)
+            mSpace.genes[size_t(g)].links.push_back({right.spread, spreadAttribute(mSpace, right.spread), right.spreadSign});
+    }
+
+    static QString symmetricName(const QString& role)
+    {
+        for (const char* side : {"left", "right"}) {
+            if (role.startsWith(QLatin1String(side))) {
+                QString rest = role.mid(qsizetype(std::strlen(side)));
+                rest[0] = rest[0].toLower();
+                return rest;
+            }
+        }
+        return role;
+    }
+
+    const Clip& mClip;
+    StarterOptions mOptions;
+    double mLastFrame;
+    Eigen::Vector3d mUp, mForward, mLeft;
+    Poses mPoses;
+    SearchSpace mSpace;
+    std::vector<Placed> mPlaced;
 };
+
+// The joints a body's starter space varies, left before right.
+std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
+{
+    std::vector<JointSpec> out;
+    const char* sides[2] = {"left", "right"};
+    auto name = [&](int side, const char* part) { return QLatin1String(sides[side]) + QLatin1String(part); };
+    const Range swing{0.5, 1.8}, legSwing{0.7, 1.5};
+    auto legs = [&](const BodyRoles::Leg (&pair)[2], const char* prefix) {
+        for (int side = 0; side < 2; ++side) {
+            const BodyRoles::Leg& l = pair[side];
+            const QString p = QLatin1String(prefix);
+            out.push_back({name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-15, 15}, {-15, 15}, {-4, 10}});
+            out.push_back({name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-4, 20}, {-15, 15}, {}});
+            out.push_back({name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-15, 15}, {-10, 10}, {}});
+        }
+    };
+    if (roles.kind == BodyKind::Quadruped) {
+        legs(roles.foreLegs, "Fore");
+        legs(roles.legs, "");
+    } else if (roles.kind == BodyKind::Biped) {
+        for (int side = 0; side < 2; ++side) {
+            const BodyRoles::Arm& a = roles.arms[side];
+            out.push_back({name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 25}});
+            out.push_back({name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 30}, {-20, 20}, {}});
+        }
+        legs(roles.legs, "");
+    }
+    // The trunk: the lean shared out over the spine joints so that all of them together stay
+    // within about ±25°.
+    const int n = int(roles.spine.size());
+    for (int i = 0; i < n; ++i) {
+        const double lean = std::round(2.0 * std::min(12.0, 25.0 / n)) / 2.0;
+        const int next = i + 1 < n ? roles.spine[size_t(i + 1)] : roles.neck;
+        out.push_back({QStringLiteral("spine%1").arg(i + 1), roles.spine[size_t(i)], next, -1, false, {0.5, 2.0}, {-lean, lean},
+                       {-lean, lean}, {}});
+    }
+    out.push_back({QStringLiteral("neck"), roles.neck, roles.head, -1, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {}});
+    out.push_back({QStringLiteral("head"), roles.head, -1, -1, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {}});
+    if (roles.kind == BodyKind::Other) {
+        // Not a body we know: the first three joints of the (at most six) longest chains.
+        int chains = 0;
+        for (const std::vector<int>& chain : roles.chains) {
+            if (chains++ == 6)
+                break;
+            for (size_t k = 0; k < chain.size() && k < 3; ++k) {
+                const int next = k + 1 < chain.size() ? chain[k + 1] : -1;
+                out.push_back({clip.skeleton.joint(chain[k]).name, chain[k], next, -1, false, {0.6, 1.5}, {-15, 15}, {-15, 15}, {}});
+            }
+        }
+    }
+    // A joint serves one role only (a neck that is also the last spine joint, say).
+    std::vector<JointSpec> unique;
+    for (const JointSpec& s : out) {
+        if (s.joint >= 0 && std::none_of(unique.begin(), unique.end(), [&](const JointSpec& u) { return u.joint == s.joint; }))
+            unique.push_back(s);
+    }
+    return unique;
+}
 
 } // namespace
 
 LatticeChannel latticeChannelFor(const Clip& clip, int channel)
 {
-    const ChannelRef ref = channelRefAt(clip.skeleton, channel);
-    std::vector<double> values(static_cast<size_t>(clip.motion.frameCount()));
-    for (int f = 0; f < clip.motion.frameCount(); ++f)
-        values[size_t(f)] = clip.motion.value(f, channel);
-    if (isRotation(ref.channel))
-        unwrapAngles(values);
+    const std::vector<double> values = channelValues(clip, channel);
     const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-    return boxed(ref, *lo, *hi);
+    return boxed(channelRefAt(clip.skeleton, channel), *lo, *hi);
 }
 
-Result<SearchSpace> starterSearchSpace(const Clip& clip)
+Result<SearchSpace> starterSearchSpace(const Clip& clip, const StarterOptions& options)
 {
-    const double lastFrame = clip.motion.frameCount() - 1;
-    if (lastFrame < 1)
+    if (clip.motion.frameCount() < 2)
         return Error{QString(), 0, QStringLiteral("the clip has a single frame; there is no motion to vary")};
-
-    // In box heights (1.2 × the channel's range). The centre point's pull is damped by its
-    // Bernstein weight (at most 3/8 · 1/2), so "bend" needs a wider range than "raise".
-    const std::vector<GeneSpec> armGenes{{"swing", "scale", 0.5, 1.6}, {"bend", "p2_1", -1.2, 1.2}, {"raise", "offset", -0.3, 0.3}};
-    const std::vector<GeneSpec> legGenes{{"swing", "scale", 0.75, 1.3}, {"bend", "p2_1", -0.6, 0.6}};
-    const std::vector<GeneSpec> trunkGenes{{"sway", "scale", 0.5, 2.0}, {"lean", "offset", -0.5, 0.5}};
-    const std::vector<Part> parts{
-        {"leftArm", Side::Left, {Role::UpperArm, Role::ForeArm}, armGenes},
-        {"rightArm", Side::Right, {Role::UpperArm, Role::ForeArm}, armGenes},
-        {"leftLeg", Side::Left, {Role::UpperLeg, Role::LowerLeg, Role::Foot}, legGenes},
-        {"rightLeg", Side::Right, {Role::UpperLeg, Role::LowerLeg, Role::Foot}, legGenes},
-        {"spine", Side::None, {Role::Spine, Role::Spine}, trunkGenes},
-        {"head", Side::None, {Role::Neck, Role::Head}, trunkGenes},
-    };
-
-    std::vector<Named> named;
-    for (const Joint& j : clip.skeleton.joints())
-        named.push_back(classify(j.name));
-
-    SearchSpace space;
-    auto addLattice = [&](const QString& name, const std::vector<MovingChannel>& channels, const std::vector<GeneSpec>& genes) {
-        std::vector<LatticeChannel> boxes;
-        for (const MovingChannel& c : channels)
-            boxes.push_back(boxed(c.ref, c.minValue, c.maxValue));
-        const int index = int(space.deformers.size());
-        LatticeDeformer lattice = LatticeDeformer::create(name, std::move(boxes), 0.0, lastFrame, 5, 3);
-        for (const GeneSpec& g : genes) {
-            const qsizetype a = lattice.attributeNames().indexOf(QLatin1String(g.attribute));
-            space.genes.push_back({name + QLatin1Char('.') + QLatin1String(g.suffix), index, QLatin1String(g.attribute),
-                                   g.minimum, g.maximum, lattice.attributes[size_t(a)]});
-        }
-        space.deformers.emplace_back(std::move(lattice));
-    };
-
-    for (const Part& part : parts) {
-        std::vector<MovingChannel> channels;
-        std::vector<bool> used(named.size(), false);
-        for (Role role : part.roles) {
-            for (size_t j = 0; j < named.size(); ++j) {
-                if (used[j] || named[j].role != role || named[j].side != part.side)
+    const BodyRoles roles = findBodyRoles(clip.skeleton);
+    std::vector<JointSpec> specs = jointSpecs(clip, roles);
+    if (specs.empty()) {
+        // No roles at all: vary the six joints whose rotations move most.
+        std::vector<std::pair<double, int>> moving;
+        for (int j = 0; j < clip.skeleton.jointCount(); ++j) {
+            double range = 0;
+            for (size_t c = 0; c < clip.skeleton.joint(j).channels.size(); ++c) {
+                if (!isRotation(clip.skeleton.joint(j).channels[c]))
                     continue;
-                used[j] = true;
-                if (auto c = mainRotation(clip, int(j)); c && c->maxValue > c->minValue)
-                    channels.push_back(*c);
-                break;
+                const std::vector<double> v = channelValues(clip, clip.skeleton.firstChannel(j) + int(c));
+                const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+                range = std::max(range, *hi - *lo);
+            }
+            if (range > 0)
+                moving.push_back({range, j});
+        }
+        std::sort(moving.begin(), moving.end(), std::greater<>());
+        for (size_t k = 0; k < moving.size() && k < 6; ++k) {
+            const int j = moving[k].second;
+            specs.push_back({clip.skeleton.joint(j).name, j, -1, -1, false, {0.6, 1.5}, {-15, 15}, {-15, 15}, {}});
+        }
+    }
+    Builder builder(clip, roles, options);
+    for (size_t k = 0; k < specs.size(); ++k) {
+        // The right side follows the left one of the same role (jointSpecs lists left first).
+        const JointSpec* left = nullptr;
+        if (specs[k].side == 1) {
+            const QString leftRole = QStringLiteral("left") + specs[k].role.mid(5);
+            for (const JointSpec& s : specs) {
+                if (s.side == 0 && s.role == leftRole)
+                    left = &s;
             }
         }
-        if (!channels.empty())
-            addLattice(QLatin1String(part.name), channels, part.genes);
+        builder.addJoint(specs[k], left);
     }
-
-    if (space.deformers.size() < 2) {
-        // Not a skeleton we can read by names: vary what moves most.
-        space = {};
-        std::vector<MovingChannel> moving;
-        for (int j = 0; j < clip.skeleton.jointCount(); ++j) {
-            if (auto c = mainRotation(clip, j); c && c->maxValue > c->minValue)
-                moving.push_back(*c);
-        }
-        std::sort(moving.begin(), moving.end(), [](const MovingChannel& a, const MovingChannel& b) {
-            return a.maxValue - a.minValue > b.maxValue - b.minValue;
-        });
-        moving.resize(std::min<size_t>(moving.size(), 6));
-        for (const MovingChannel& c : moving)
-            addLattice(c.ref.joint, {c}, {{"swing", "scale", 0.6, 1.5}, {"bend", "p2_1", -1.0, 1.0}});
-    }
-    if (space.deformers.empty())
+    if (builder.latticeCount() == 0)
         return Error{QString(), 0, QStringLiteral("no rotation channel of the clip moves; there is nothing to vary")};
-    return space;
+    if (options.timing)
+        builder.addTiming();
+    return builder.take();
 }
 
 } // namespace evo

@@ -48,14 +48,16 @@ std::vector<bool> frozenGenes(const SearchSpace& space, const QStringList& froze
     std::vector<QStringList> names(space.deformers.size()); // attribute names, per deformer
     for (size_t d = 0; d < space.deformers.size(); ++d)
         names[d] = attributeNames(space.deformers[d]);
-    for (size_t g = 0; g < space.genes.size(); ++g) {
-        const Gene& gene = space.genes[g];
-        if (gene.deformer < 0 || gene.deformer >= int(space.deformers.size()))
-            continue;
-        const Deformer& deformer = space.deformers[size_t(gene.deformer)];
-        const int attribute = int(names[size_t(gene.deformer)].indexOf(gene.attribute));
+    // Whether one binding deforms a frozen joint.
+    auto bindingFrozen = [&](const GeneLink& b) {
+        if (b.deformer < 0 || b.deformer >= int(space.deformers.size()))
+            return false;
+        const Deformer& deformer = space.deformers[size_t(b.deformer)];
+        const int attribute = int(names[size_t(b.deformer)].indexOf(b.attribute));
         if (attribute < 0)
-            continue;
+            return false;
+        if (std::holds_alternative<TempoDeformer>(deformer))
+            return true; // moves every joint in time
         const std::vector<ChannelRef> channels = deformerChannels(deformer);
         int own = -1; // the one channel a per-channel attribute deforms
         if (std::holds_alternative<ScaleOffsetDeformer>(deformer))
@@ -63,9 +65,12 @@ std::vector<bool> frozenGenes(const SearchSpace& space, const QStringList& froze
         else if (const auto* x = std::get_if<DisplacementDeformer>(&deformer))
             own = attribute / x->coefficientsPerChannel();
         if (own >= 0)
-            frozen[g] = own < int(channels.size()) && isFrozen(channels[size_t(own)]);
-        else
-            frozen[g] = !channels.empty() && std::all_of(channels.begin(), channels.end(), isFrozen);
+            return own < int(channels.size()) && isFrozen(channels[size_t(own)]);
+        return std::any_of(channels.begin(), channels.end(), isFrozen);
+    };
+    for (size_t g = 0; g < space.genes.size(); ++g) {
+        const std::vector<GeneLink> bindings = space.genes[g].bindings();
+        frozen[g] = std::any_of(bindings.begin(), bindings.end(), bindingFrozen);
     }
     return frozen;
 }

@@ -34,16 +34,19 @@ std::vector<std::vector<int>> crossoverUnits(const SearchSpace& space);
 // Reflects a value back into [lo, hi] (as a mirror at each end, repeatedly).
 double reflectIntoRange(double value, double lo, double hi);
 
-// Which genes `frozenJoints` switches off, one flag per gene in gene order. A gene is frozen
-// when it deforms at least one channel and the joint of every channel it deforms is in
-// `frozenJoints`. The channels a gene deforms (deformers.h layouts):
+// Which genes `frozenJoints` switches off, one flag per gene in gene order: a frozen joint
+// never changes (seed 2), so a gene is frozen when any attribute it drives (its primary
+// binding or a link) deforms a channel of a frozen joint. The channels an attribute deforms
+// (deformers.h layouts):
 //   lattice        every attribute (scale, offset, shift, t<i>, p<i>_<j>): all its channels;
 //   scale–offset   "<label>.s" / "<label>.o" (attribute index i): channel i / 2;
 //   displacement   "<label>.a0" … "<label>.bH" (attribute index i): channel
 //                  i / coefficientsPerChannel();
-// a gene whose deformer or attribute does not exist deforms nothing and is never frozen.
-// Names in `frozenJoints` that match no channel freeze nothing (EvolutionSession::makeJob
-// refuses names the skeleton does not have).
+//   tempo          every joint: frozen whenever `frozenJoints` is not empty;
+// a binding whose deformer or attribute does not exist deforms nothing. So on a space of
+// per-joint lattices (the starter space) freezing every joint but one mutates only that
+// joint's genes. Names in `frozenJoints` that match no channel freeze nothing but a tempo
+// (EvolutionSession::makeJob refuses names the skeleton does not have).
 std::vector<bool> frozenGenes(const SearchSpace& space, const QStringList& frozenJoints);
 
 // One child (seed 1 §3): with two or more parents, two distinct ones are drawn; genes are

@@ -69,7 +69,14 @@ QByteArray genesJson(const SearchSpace& space)
         o[QStringLiteral("min")] = g.minimum;
         o[QStringLiteral("max")] = g.maximum;
         o[QStringLiteral("default")] = g.defaultValue;
+        o[QStringLiteral("unit")] = g.unit;
         o[QStringLiteral("target")] = deformerName(space.deformers[size_t(g.deformer)]) + QLatin1Char('.') + g.attribute;
+        if (!g.links.empty()) {
+            QJsonArray also;
+            for (const GeneLink& l : g.links)
+                also.append(deformerName(space.deformers[size_t(l.deformer)]) + QLatin1Char('.') + l.attribute);
+            o[QStringLiteral("also")] = also;
+        }
         genes.append(o);
     }
     return QJsonDocument(genes).toJson(QJsonDocument::Compact);

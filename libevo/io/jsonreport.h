@@ -17,8 +17,9 @@ QByteArray clipInfoJson(const Clip& clip);
 // units, joints in file order, End Sites excluded. Numbers in shortest round-trip form.
 QByteArray positionsJson(const Clip& clip);
 
-// [{"name":…, "min":…, "max":…, "default":…, "target":"<deformer>.<attribute>"}, …]
-// in gene order.
+// [{"name":…, "min":…, "max":…, "default":…, "unit":"°"|"frames"|"%"|"",
+//   "target":"<deformer>.<attribute>", "also":["<deformer>.<attribute>", …] (links only)}, …]
+// in gene order; min, max and default in the gene's unit.
 QByteArray genesJson(const SearchSpace& space);
 
 } // namespace evo

@@ -1,5 +1,7 @@
 #include "libevo/io/pipeline.h"
 
+#include "libevo/evolve/variety.h"
+
 #include "libevo/io/motionformat.h"
 #include "libevo/io/sessionfile.h"
 
@@ -62,10 +64,12 @@ Status runScriptedEvolution(const Project& project, const QString& projectName, 
         const QString folder = QStringLiteral("gen_%1").arg(gen.id, 2, 10, QLatin1Char('0'));
         out.mkpath(folder);
         int bestEffort = 0;
+        std::vector<Motion> motions;
         for (int i = 0; i < int(gen.individuals.size()); ++i) {
             bestEffort += gen.individuals[size_t(i)].bestEffort;
             Clip clip = project.input;
             clip.motion = session.motionOf(i);
+            motions.push_back(clip.motion);
             const QString path = out.filePath(QStringLiteral("%1/ind_%2.bvh").arg(folder).arg(i, 2, 10, QLatin1Char('0')));
             if (Status s = writeMotionFile(path, clip); !s)
                 return s;
@@ -73,8 +77,12 @@ Status runScriptedEvolution(const Project& project, const QString& projectName, 
         QJsonArray parents;
         for (int p : selected)
             parents.append(p);
+        const VarietyFigures variety = measureVariety(project.input, motions);
+        const QJsonObject varietyJson{{"median", variety.median}, {"most", variety.most},
+                                      {"spread16", variety.groupSpread}, {"distinct3", variety.distinct}};
         report(QJsonDocument(QJsonObject{{"generation", gen.id}, {"ms", ms}, {"rejected", gen.rejected},
-                                         {"best_effort", bestEffort}, {"dispersed", gen.dispersed}, {"parents", parents}})
+                                         {"best_effort", bestEffort}, {"dispersed", gen.dispersed}, {"parents", parents},
+                                         {"variety", varietyJson}})
                    .toJson(QJsonDocument::Compact));
     }
     Project result = project;

@@ -80,14 +80,32 @@ QJsonObject deformerJson(const DisplacementDeformer& d)
             {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
 }
 
+QJsonObject deformerJson(const TempoDeformer& d)
+{
+    return {{"kind", "tempo"}, {"name", d.name}, {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
+}
+
+// "unit", "factor" and "links" are optional keys (absent: no unit, factor 1, no links), so
+// files without them keep their meaning and files with them need no new version.
 QJsonObject geneJson(const Gene& g)
 {
-    return {{"name", g.name},
-            {"deformer", g.deformer},
-            {"attribute", g.attribute},
-            {"min", g.minimum},
-            {"max", g.maximum},
-            {"default", g.defaultValue}};
+    QJsonObject o{{"name", g.name},
+                  {"deformer", g.deformer},
+                  {"attribute", g.attribute},
+                  {"min", g.minimum},
+                  {"max", g.maximum},
+                  {"default", g.defaultValue}};
+    if (!g.unit.isEmpty())
+        o["unit"] = g.unit;
+    if (g.factor != 1.0)
+        o["factor"] = g.factor;
+    if (!g.links.empty()) {
+        QJsonArray links;
+        for (const GeneLink& l : g.links)
+            links.append(QJsonObject{{"deformer", l.deformer}, {"attribute", l.attribute}, {"factor", l.factor}});
+        o["links"] = links;
+    }
+    return o;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -222,8 +240,13 @@ std::optional<Deformer> readDeformer(ProjectReader& in, const QJsonValue& v, con
         return readScaleOffset(in, o, path, name);
     if (kind == QLatin1StringView("displacement"))
         return readDisplacement(in, o, path, name);
+    if (kind == QLatin1StringView("tempo")) {
+        TempoDeformer d = TempoDeformer::create(name);
+        in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
+        return d;
+    }
     in.fail(member(path, "kind"),
-            QStringLiteral("unknown deformer kind \"%1\"; expected lattice, scaleOffset or displacement").arg(kind));
+            QStringLiteral("unknown deformer kind \"%1\"; expected lattice, scaleOffset, displacement or tempo").arg(kind));
     return std::nullopt;
 }
 
@@ -236,18 +259,36 @@ Gene readGene(ProjectReader& in, const QJsonValue& v, const QString& path, const
         in.fail(member(path, "deformer"), QStringLiteral("the search space has no deformers"));
         return g;
     }
-    g.deformer = in.integer(o["deformer"], member(path, "deformer"), 0, int(deformers.size()) - 1);
-    g.attribute = in.string(o["attribute"], member(path, "attribute"));
-    if (!in.failed()) {
-        const Deformer& d = deformers[size_t(g.deformer)];
-        if (!attributeNames(d).contains(g.attribute)) {
-            in.fail(member(path, "attribute"), QStringLiteral("deformer %1 (\"%2\") has no attribute \"%3\"")
-                                                   .arg(g.deformer).arg(deformerName(d), g.attribute));
+    auto binding = [&](const QJsonObject& b, const QString& at, int& deformer, QString& attribute) {
+        deformer = in.integer(b["deformer"], member(at, "deformer"), 0, int(deformers.size()) - 1);
+        attribute = in.string(b["attribute"], member(at, "attribute"));
+        if (!in.failed()) {
+            const Deformer& d = deformers[size_t(deformer)];
+            if (!attributeNames(d).contains(attribute)) {
+                in.fail(member(at, "attribute"), QStringLiteral("deformer %1 (\"%2\") has no attribute \"%3\"")
+                                                     .arg(deformer).arg(deformerName(d), attribute));
+            }
         }
-    }
+    };
+    binding(o, path, g.deformer, g.attribute);
     g.minimum = in.number(o["min"], member(path, "min"));
     g.maximum = in.number(o["max"], member(path, "max"));
     g.defaultValue = in.number(o["default"], member(path, "default"));
+    if (o.contains(QLatin1String("unit")))
+        g.unit = in.string(o["unit"], member(path, "unit"));
+    if (o.contains(QLatin1String("factor")))
+        g.factor = in.number(o["factor"], member(path, "factor"));
+    if (o.contains(QLatin1String("links"))) {
+        const QJsonArray links = in.array(o["links"], member(path, "links"));
+        for (qsizetype i = 0; i < links.size() && !in.failed(); ++i) {
+            const QString at = element(member(path, "links"), i);
+            const QJsonObject l = in.object(links[i], at);
+            GeneLink link;
+            binding(l, at, link.deformer, link.attribute);
+            link.factor = in.number(l["factor"], member(at, "factor"));
+            g.links.push_back(link);
+        }
+    }
     return g;
 }
 
