@@ -44,7 +44,8 @@ evo_add_test(test_deform SOURCES
   curves/test_channelcurve.cpp
   deform/test_lattice.cpp
   deform/test_deformers.cpp
-  deform/test_searchspace.cpp)
+  deform/test_searchspace.cpp
+  deform/test_starterspace.cpp)
 evo_add_test(test_resources SOURCES resources/test_sample.cpp)
 evo_add_test(test_bvh_interop SOURCES io/test_bvh_interop.cpp LABELS interop)
 evo_add_test(test_gltf SOURCES io/test_gltfwriter.cpp)
@@ -76,7 +77,7 @@ add_dependencies(test_importhelper motionevo-import)
 evo_add_test(test_collision SOURCES filters/test_selfcollision.cpp filters/test_obb.cpp)
 evo_add_test(test_balance SOURCES filters/test_balance.cpp filters/test_convexhull.cpp motion/test_massmodel.cpp)
 evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_dispersion.cpp evolve/test_session.cpp
-  evolve/test_frozenjoints.cpp)
+  evolve/test_frozenjoints.cpp evolve/test_variety.cpp)
 evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp)
 
 find_package(Qt6 REQUIRED COMPONENTS Test)

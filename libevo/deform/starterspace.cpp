@@ -21,7 +21,7 @@ constexpr int kRows = 2;
 // The middle column's Bernstein weight at its peak, B_{2,4}(1/2) = 6/16: a point offset of Δ
 // box heights on every row of that column moves the curve by 0.375 Δ box heights there.
 constexpr double kMiddlePeak = 0.375;
-constexpr double kTimingFraction = 0.15; // of the column spacing
+constexpr double kTimingFraction = 0.3; // of the column spacing
 
 struct Range {
     double lo = 0, hi = 0;
@@ -57,40 +57,64 @@ LatticeChannel boxed(const ChannelRef& ref, double lo, double hi)
     return {ref, centre - 0.6 * range, centre + 0.6 * range};
 }
 
-// How a joint's rotation channels and bone sit in the body's own frame (the root's: up,
-// forward and left of the rest pose turned with the root, so a walk that turns or a file
-// whose root converts Z-up still finds the sagittal plane), summed over sampled frames.
+// The body's own frame at each frame of the clip: columns forward, left and up (world).
+// For a biped or quadruped it is read off the posed joints — left from the right hip to the
+// left one (and shoulder to shoulder), up from the pelvis to the chest, forward = left × up —
+// so it holds whatever the rig's rest pose and bone orientations, and turns as the body turns.
+// Otherwise the roles' rest-pose axes turned with the root.
+std::vector<Eigen::Matrix3d> bodyFrames(const Poses& poses, const BodyRoles& roles)
+{
+    std::vector<Eigen::Matrix3d> out(size_t(poses.frameCount));
+    const int hips[2] = {roles.legs[0].thigh, roles.legs[1].thigh};
+    const int shoulders[2] = {roles.arms[0].upperArm, roles.arms[1].upperArm};
+    const int chest = !roles.spine.empty() ? roles.spine.back() : roles.neck >= 0 ? roles.neck : roles.head;
+    const bool posed = hips[0] >= 0 && hips[1] >= 0 && roles.pelvis >= 0 && chest >= 0 && chest != roles.pelvis;
+    for (int f = 0; f < poses.frameCount; ++f) {
+        Eigen::Vector3d up = poses.rotation(f, 0) * roles.up.vector(), left = poses.rotation(f, 0) * roles.up.vector().cross(roles.forward.vector());
+        if (posed) {
+            left = poses.position(f, hips[0]) - poses.position(f, hips[1]);
+            if (shoulders[0] >= 0 && shoulders[1] >= 0)
+                left = left.normalized() + Eigen::Vector3d(poses.position(f, shoulders[0]) - poses.position(f, shoulders[1])).normalized();
+            up = poses.position(f, chest) - poses.position(f, roles.pelvis);
+        }
+        left.normalize();
+        up = (up - up.dot(left) * left).normalized();
+        out[size_t(f)].col(0) = left.cross(up);
+        out[size_t(f)].col(1) = left;
+        out[size_t(f)].col(2) = up;
+    }
+    return out;
+}
+
+// How a joint's rotation channels and bone sit in the body's frame, summed over sampled frames,
+// in body coordinates (forward, left, up).
 struct JointAxes {
     std::vector<double> left, forward; // per channel of the joint: Σ |axis · left|, Σ |axis · forward|
     std::vector<Eigen::Vector3d> tip;  // per channel: Σ axis × bone (where a positive turn moves the bone's end)
 };
 
 // A channel's world axis is the parent's world rotation times the rotations listed before it.
-JointAxes jointAxes(const Clip& clip, const Poses& poses, int joint, int next, const Eigen::Vector3d& up,
-                    const Eigen::Vector3d& forward)
+JointAxes jointAxes(const Clip& clip, const Poses& poses, const std::vector<Eigen::Matrix3d>& body, int joint, int next)
 {
     const Skeleton& s = clip.skeleton;
     const Joint& j = s.joint(joint);
     const size_t n = j.channels.size();
     JointAxes out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero())};
-    const Eigen::Vector3d left = up.cross(forward);
     const int first = s.firstChannel(joint);
     const int step = std::max(1, poses.frameCount / 120);
     for (int f = 0; f < poses.frameCount; f += step) {
-        const Eigen::Matrix3d body = poses.rotation(f, 0).transpose();
+        const Eigen::Matrix3d toBody = body[size_t(f)].transpose();
         Eigen::Matrix3d m = j.parent >= 0 ? poses.rotation(f, j.parent) : Eigen::Matrix3d::Identity();
         Eigen::Vector3d bone = next >= 0 ? Eigen::Vector3d(poses.position(f, next) - poses.position(f, joint))
                                          : Eigen::Vector3d(poses.rotation(f, joint) * j.endSite.value_or(Eigen::Vector3d::Zero()));
-        if (bone.norm() < 1e-9)
-            bone = poses.rotation(f, 0) * up;
-        bone = body * bone.normalized();
+        bone = bone.norm() < 1e-9 ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(toBody * bone.normalized());
         for (size_t c = 0; c < n; ++c) {
             if (!isRotation(j.channels[c]))
                 continue;
             const int axis = channelAxis(j.channels[c]);
-            const Eigen::Vector3d a = body * m.col(axis);
-            out.left[c] += std::abs(a.dot(left));
-            out.forward[c] += std::abs(a.dot(forward));
+            const Eigen::Vector3d a = toBody * m.col(axis);
+            out.forward[c] += std::abs(a.x());
+            out.left[c] += std::abs(a.y());
             out.tip[c] += a.cross(bone);
             m = m * axisRotation(axis, clip.motion.value(f, first + int(c)));
         }
@@ -117,10 +141,8 @@ public:
     Builder(const Clip& clip, const BodyRoles& roles, const StarterOptions& options)
         : mClip(clip), mOptions(options), mLastFrame(clip.motion.frameCount() - 1)
     {
-        mUp = roles.up.vector();
-        mForward = roles.forward.vector();
-        mLeft = mUp.cross(mForward);
         mPoses = computePoses(clip);
+        mBody = bodyFrames(mPoses, roles);
     }
 
     // Adds the lattice (and side swing) of one joint; pairs share genes when symmetric.
@@ -182,7 +204,7 @@ private:
         if (spec.joint < 0)
             return p;
         const Joint& j = s.joint(spec.joint);
-        const JointAxes axes = jointAxes(mClip, mPoses, spec.joint, spec.next, mUp, mForward);
+        const JointAxes axes = jointAxes(mClip, mPoses, mBody, spec.joint, spec.next);
         const int sagittal = mostAligned(j, axes.left);
         if (sagittal < 0)
             return p;
@@ -198,7 +220,8 @@ private:
             box = {ref, pivot - reach, pivot + reach};
             p.pitchSign = signOf(0.5 * (*lo + *hi) - pivot); // + bends further
         } else {
-            p.pitchSign = signOf(axes.tip[size_t(sagittal)].dot(mForward + mUp)); // + moves the far end forward (or up)
+            const Eigen::Vector3d tip = axes.tip[size_t(sagittal)]; // (forward, left, up)
+            p.pitchSign = signOf(tip.x() + tip.z()); // + moves the far end forward (or up)
         }
         p.height = box.maxValue - box.minValue;
         p.lattice = int(mSpace.deformers.size());
@@ -206,8 +229,8 @@ private:
         if (!spec.spread.empty()) {
             const int lateral = mostAligned(j, axes.forward, sagittal);
             if (lateral >= 0) {
-                const Eigen::Vector3d outward = (spec.side == 1 ? -mLeft : mLeft) + mUp;
-                p.spreadSign = signOf(axes.tip[size_t(lateral)].dot(outward)); // + moves the far end outward (or up)
+                const Eigen::Vector3d tip = axes.tip[size_t(lateral)];
+                p.spreadSign = signOf((spec.side == 1 ? -tip.y() : tip.y()) + tip.z()); // + moves the far end outward (or up)
                 const int lch = s.firstChannel(spec.joint) + lateral;
                 const std::vector<double> lv = channelValues(mClip, lch);
                 const double mean = std::accumulate(lv.begin(), lv.end(), 0.0) / double(lv.size());
@@ -251,7 +274,7 @@ private:
         gene(role + QStringLiteral(".bend"), p.lattice, QStringLiteral("p2_0"), spec.bend, 0.0, degrees, bendFactor);
         mSpace.genes.back().links.push_back({p.lattice, QStringLiteral("p2_1"), bendFactor}); // every row: the same degrees
         if (p.spread >= 0)
-            gene(role + QStringLiteral(".spread"), p.spread, spreadAttribute(mSpace, p.spread), spec.spread, 0.0, degrees, p.spreadSign);
+            gene(role + (spec.side < 0 ? QStringLiteral(".tilt") : QStringLiteral(".spread")), p.spread, spreadAttribute(mSpace, p.spread), spec.spread, 0.0, degrees, p.spreadSign);
     }
 
     // The right side's attributes join the left side's genes, each with its own factor.
@@ -282,8 +305,8 @@ private:
     const Clip& mClip;
     StarterOptions mOptions;
     double mLastFrame;
-    Eigen::Vector3d mUp, mForward, mLeft;
     Poses mPoses;
+    std::vector<Eigen::Matrix3d> mBody; // per frame: forward, left, up
     SearchSpace mSpace;
     std::vector<Placed> mPlaced;
 };
@@ -294,14 +317,14 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     std::vector<JointSpec> out;
     const char* sides[2] = {"left", "right"};
     auto name = [&](int side, const char* part) { return QLatin1String(sides[side]) + QLatin1String(part); };
-    const Range swing{0.5, 1.8}, legSwing{0.7, 1.5};
+    const Range swing{0.4, 2.0}, legSwing{0.7, 1.5};
     auto legs = [&](const BodyRoles::Leg (&pair)[2], const char* prefix) {
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Leg& l = pair[side];
             const QString p = QLatin1String(prefix);
-            out.push_back({name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-15, 15}, {-15, 15}, {-4, 10}});
+            out.push_back({name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-20, 20}, {-15, 15}, {-4, 10}});
             out.push_back({name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-4, 20}, {-15, 15}, {}});
-            out.push_back({name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-15, 15}, {-10, 10}, {}});
+            out.push_back({name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-20, 20}, {-10, 10}, {}});
         }
     };
     if (roles.kind == BodyKind::Quadruped) {
@@ -310,8 +333,9 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     } else if (roles.kind == BodyKind::Biped) {
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Arm& a = roles.arms[side];
-            out.push_back({name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 25}});
-            out.push_back({name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 30}, {-20, 20}, {}});
+            out.push_back({name(side, "Clavicle"), a.clavicle, a.upperArm, side, false, {0.5, 2.0}, {-10, 10}, {-8, 8}, {-5, 12}});
+            out.push_back({name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 30}});
+            out.push_back({name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 40}, {-20, 20}, {}});
         }
         legs(roles.legs, "");
     }
@@ -319,12 +343,13 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     // within about ±25°.
     const int n = int(roles.spine.size());
     for (int i = 0; i < n; ++i) {
-        const double lean = std::round(2.0 * std::min(12.0, 25.0 / n)) / 2.0;
+        const double lean = std::round(2.0 * std::min(15.0, 30.0 / n)) / 2.0;
         const int next = i + 1 < n ? roles.spine[size_t(i + 1)] : roles.neck;
+        const double tilt = std::round(2.0 * std::min(8.0, 16.0 / n)) / 2.0;
         out.push_back({QStringLiteral("spine%1").arg(i + 1), roles.spine[size_t(i)], next, -1, false, {0.5, 2.0}, {-lean, lean},
-                       {-lean, lean}, {}});
+                       {-lean, lean}, {-tilt, tilt}});
     }
-    out.push_back({QStringLiteral("neck"), roles.neck, roles.head, -1, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {}});
+    out.push_back({QStringLiteral("neck"), roles.neck, roles.head, -1, false, {0.5, 2.0}, {-20, 20}, {-10, 10}, {-10, 10}});
     out.push_back({QStringLiteral("head"), roles.head, -1, -1, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {}});
     if (roles.kind == BodyKind::Other) {
         // Not a body we know: the first three joints of the (at most six) longest chains.

@@ -3,6 +3,7 @@
 
 #include "libevo/deform/searchspace.h"
 #include "libevo/deform/starterspace.h"
+#include "libevo/io/projectfile.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
 
@@ -22,6 +23,16 @@ Clip sampleWalk()
     return test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
 }
 
+// Seed 1's setup as the bundled sample project keeps it: 6 lattices over 2–3 joints each,
+// 14 genes in box heights (no units): leftArm (genes 0–2), rightArm (3–5), leftLeg (6–7),
+// rightLeg (8–9), spine (10–11), head (12–13). The Phenotyper's promises are tested on it.
+SearchSpace seedSpace()
+{
+    auto project = loadProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"));
+    EXPECT_TRUE(project.ok());
+    return project.ok() ? project->space : SearchSpace{};
+}
+
 Genome randomGenome(const SearchSpace& space, std::mt19937_64& rng)
 {
     Genome g;
@@ -34,7 +45,7 @@ Genome randomGenome(const SearchSpace& space, std::mt19937_64& rng)
 // deformer with a mask and pins, so the properties cover every kind of attribute.
 SearchSpace richSpace(const Clip& clip)
 {
-    SearchSpace space = starterSearchSpace(clip).value();
+    SearchSpace space = seedSpace();
     const int frames = clip.motion.frameCount();
     const ChannelRef spine{QStringLiteral("Spine"), Channel::Xrotation};
     LatticeDeformer partial = LatticeDeformer::create(QStringLiteral("spinePart"), {{spine, -30, 30}}, 8, 20, 5, 3);
@@ -83,17 +94,24 @@ TEST(SearchSpace, DefaultGenomeReproducesEverySharedClipBitForBit)
     }
 }
 
-TEST(SearchSpace, SampleStarterSpaceIsTheSeedsSetup)
+TEST(SearchSpace, TheSampleProjectKeepsTheSeedsSetup)
 {
-    // Seed 1's experiment: lattices on 14 channels (arms, legs, spine, head), 14 genes.
-    const SearchSpace space = starterSearchSpace(sampleWalk()).value();
+    // Seed 1's experiment: lattices on 14 channels (arms, legs, spine, head), 14 genes, in the
+    // attributes' own units (a project saved before genes had units: factor 1, no unit).
+    const SearchSpace space = seedSpace();
     int channels = 0;
     for (const Deformer& d : space.deformers)
         channels += int(deformerChannels(d).size());
     EXPECT_EQ(space.deformers.size(), 6u);
     EXPECT_EQ(channels, 14);
-    EXPECT_EQ(space.genes.size(), 14u);
+    ASSERT_EQ(space.genes.size(), 14u);
     EXPECT_EQ(space.genes.front().name, QStringLiteral("leftArm.swing"));
+    for (const Gene& g : space.genes) {
+        EXPECT_EQ(g.unit, QString());
+        EXPECT_EQ(g.factor, 1.0);
+        EXPECT_TRUE(g.links.empty());
+    }
+    EXPECT_TRUE(validateSearchSpace(space, sampleWalk()).ok());
 }
 
 TEST(SearchSpace, RandomGenomesKeepEveryPromise)
@@ -170,7 +188,7 @@ TEST(SearchSpace, RandomGenomesKeepEveryPromise)
 TEST(SearchSpace, GenomesAreCheckedGeneByGene)
 {
     const Clip clip = sampleWalk();
-    const SearchSpace space = starterSearchSpace(clip).value();
+    const SearchSpace space = seedSpace();
     const Phenotyper phenotyper = Phenotyper::prepare(space, clip).value();
     Genome genome = space.defaultGenome();
     genome.pop_back();
@@ -186,7 +204,7 @@ TEST(SearchSpace, GenomesAreCheckedGeneByGene)
 TEST(SearchSpace, ValidationNamesTheBrokenPart)
 {
     const Clip clip = sampleWalk();
-    const SearchSpace good = starterSearchSpace(clip).value();
+    const SearchSpace good = seedSpace();
     ASSERT_TRUE(validateSearchSpace(good, clip).ok());
 
     SearchSpace badRange = good;
@@ -211,6 +229,53 @@ TEST(SearchSpace, ValidationNamesTheBrokenPart)
               QStringLiteral("gene 2 (\"leftArm.raise\"): attribute \"scale\" of deformer 0 (\"leftArm\") is bound twice"));
 }
 
+TEST(SearchSpace, GeneFactorsAndLinksMapTheGenesUnitsToAttributes)
+{
+    // A gene in degrees driving a lattice offset (box heights) and, mirrored, a second one.
+    const Clip clip = sampleWalk();
+    const ChannelRef a{QStringLiteral("LeftUpLeg"), Channel::Xrotation}, b{QStringLiteral("RightUpLeg"), Channel::Xrotation};
+    SearchSpace space;
+    space.deformers.emplace_back(LatticeDeformer::create(QStringLiteral("l"), {{a, -40, 40}}, 0, clip.motion.frameCount() - 1));
+    space.deformers.emplace_back(LatticeDeformer::create(QStringLiteral("r"), {{b, -20, 20}}, 0, clip.motion.frameCount() - 1));
+    space.deformers.emplace_back(TempoDeformer::create(QStringLiteral("tempo")));
+    Gene pitch{QStringLiteral("pitch"), 0, QStringLiteral("offset"), -20, 20, 0, QStringLiteral("°"), 1.0 / 80};
+    pitch.links = {{1, QStringLiteral("offset"), -1.0 / 40}};
+    space.genes = {pitch, {QStringLiteral("tempo"), 2, QStringLiteral("tempo"), 80, 125, 100, QStringLiteral("%"), 0.01}};
+    ASSERT_TRUE(validateSearchSpace(space, clip).ok());
+    EXPECT_EQ(space.effectiveAttributes(0, Genome{10, 100})[LatticeDeformer::kOffset], 0.125);
+    EXPECT_EQ(space.effectiveAttributes(1, Genome{10, 100})[LatticeDeformer::kOffset], -0.25);
+    EXPECT_EQ(space.effectiveAttributes(2, Genome{10, 125}), std::vector<double>{1.25});
+    EXPECT_EQ(space.effectiveAttributes(2, Genome{10, 100}), std::vector<double>{1.0}); // the default: exactly the attribute
+    const int chA = resolveChannel(clip.skeleton, a).value(), chB = resolveChannel(clip.skeleton, b).value();
+    const Motion m = applySearchSpace(space, Genome{10, 80}, clip).value();
+    for (int f = 0; f < clip.motion.frameCount(); ++f) {
+        ASSERT_NEAR(m.value(f, chA) - clip.motion.value(f, chA), 10.0, 1e-9);
+        ASSERT_NEAR(m.value(f, chB) - clip.motion.value(f, chB), -10.0, 1e-9);
+    }
+    EXPECT_NEAR(m.frameTime(), clip.motion.frameTime() / 0.8, 1e-15);
+    // Moving the default moves every attribute the gene drives, so the motion at the new default
+    // is the old one at that value.
+    SearchSpace moved = space;
+    moved.setGeneDefault(0, 10);
+    EXPECT_EQ(moved.genes[0].defaultValue, 10);
+    EXPECT_EQ(applySearchSpace(moved, moved.defaultGenome(), clip).value().values(),
+              applySearchSpace(space, Genome{10, 100}, clip).value().values());
+    EXPECT_EQ(moved.findGene(1, QStringLiteral("offset")), 0); // found by its link
+
+    SearchSpace zero = space;
+    zero.genes[0].links[0].factor = 0;
+    EXPECT_EQ(validateSearchSpace(zero, clip).error().message,
+              QStringLiteral("gene 0 (\"pitch\"): the factor 0 on \"offset\" must be finite and not 0"));
+    SearchSpace twice = space;
+    twice.genes[0].links.push_back({0, QStringLiteral("offset"), 1.0});
+    EXPECT_EQ(validateSearchSpace(twice, clip).error().message,
+              QStringLiteral("gene 0 (\"pitch\"): attribute \"offset\" of deformer 0 (\"l\") is bound twice"));
+    SearchSpace stopped = space;
+    stopped.genes[1].minimum = 0;
+    EXPECT_EQ(validateSearchSpace(stopped, clip).error().message,
+              QStringLiteral("gene 1 (\"tempo\"): the tempo of deformer 2 (\"tempo\") must stay above 0 over the gene's range"));
+}
+
 TEST(SearchSpace, ScaleOffsetIsSeedThreesFormula)
 {
     const Clip clip = sampleWalk();
@@ -230,7 +295,7 @@ TEST(SearchSpace, PhenotypeChangesTheWorldPoseNotJustNumbers)
     // A sanity check through FK: bending the left arm's lattice moves the left hand and
     // leaves the right hand where it was.
     const Clip clip = sampleWalk();
-    const SearchSpace space = starterSearchSpace(clip).value();
+    const SearchSpace space = seedSpace();
     Genome genome = space.defaultGenome();
     genome[1] = 1.2; // leftArm.bend, at its maximum
     Clip varied = clip;

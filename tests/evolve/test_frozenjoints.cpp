@@ -2,10 +2,12 @@
 // frozen joint stops, that frozen genes keep their parent's values while everything else
 // stays as it would have been, breeding whole generations, and the project file.
 
+#include "libevo/deform/starterspace.h"
 #include "libevo/evolve/breeding.h"
 #include "libevo/evolve/reproduction.h"
 #include "libevo/evolve/session.h"
 #include "libevo/io/sessionfile.h"
+#include "libevo/motion/bodyroles.h"
 #include "tests/support/testdata.h"
 
 #include <QJsonArray>
@@ -65,8 +67,9 @@ TEST(Reproduction, FrozenGenesOfTheSampleAreExactlyTheFrozenLattices)
     ASSERT_EQ(space.genes.size(), 14u);
     EXPECT_EQ(frozenGenes(space, {}), std::vector<bool>(14, false));
     EXPECT_EQ(frozenGenes(space, kLeftArm), flags(14, {0, 1, 2}));
-    // The leftArm lattice also deforms LeftArm: the elbow alone freezes nothing.
-    EXPECT_EQ(frozenGenes(space, {QStringLiteral("LeftForeArm")}), std::vector<bool>(14, false));
+    // A frozen joint never changes: the leftArm lattice also deforms LeftForeArm, so the elbow
+    // alone freezes all of it (it used to freeze nothing and let the lattice move the elbow).
+    EXPECT_EQ(frozenGenes(space, {QStringLiteral("LeftForeArm")}), flags(14, {0, 1, 2}));
     EXPECT_EQ(frozenGenes(space, kLeftArm + QStringList{"LeftUpLeg", "LeftLeg", "LeftFoot"}), flags(14, {0, 1, 2, 6, 7}));
     // Names that match no channel (Hips is deformed by no lattice here) freeze nothing more.
     EXPECT_EQ(frozenGenes(space, {QStringLiteral("Hips"), QStringLiteral("Spine"), QStringLiteral("Chest")}),
@@ -277,3 +280,53 @@ TEST(Session, ABadFrozenJointNamesItsJsonPath)
     bad.history[QStringLiteral("generations")] = gens;
     EXPECT_EQ(errorFor(bad), QStringLiteral("history.generations[0].ga.frozenJoints[0]: expected a string, found null"));
 }
+
+namespace {
+
+class MutateOnlyOneJoint : public ::testing::TestWithParam<test::ClipInput> {};
+
+} // namespace
+
+// Seed 2's figure 2 on the starter space: "Mutate Only LeftForeArm" (every other joint frozen)
+// changes that joint's channels and nothing else — no shoulder, no timing, no tempo.
+TEST_P(MutateOnlyOneJoint, OnlyTheLeftForearmMoves)
+{
+    const Clip clip = test::loadInput(GetParam());
+    const int forearm = findBodyRoles(clip.skeleton).arms[0].forearm;
+    ASSERT_GE(forearm, 0);
+    const SearchSpace space = starterSearchSpace(clip).value();
+    EvolutionSession s = EvolutionSession::create(space, clip, 11).value();
+    s.filters = s.filters.none();
+    for (const Joint& j : clip.skeleton.joints()) {
+        if (j.name != clip.skeleton.joint(forearm).name)
+            s.ga.frozenJoints << j.name;
+    }
+    const std::vector<bool> frozen = frozenGenes(space, s.ga.frozenJoints);
+    EXPECT_EQ(std::count(frozen.begin(), frozen.end(), false), 3); // leftForearm.swing, .pitch, .bend
+    ASSERT_TRUE(s.breed({}).ok());
+    ASSERT_TRUE(s.breed({0, 1, 2}).ok());
+    const int first = clip.skeleton.firstChannel(forearm);
+    const int last = first + int(clip.skeleton.joint(forearm).channels.size());
+    int moved = 0;
+    for (int i = 0; i < 25; ++i) {
+        const Motion m = s.motionOf(i);
+        EXPECT_EQ(m.frameTime(), clip.motion.frameTime()) << "child " << i;
+        bool changed = false;
+        for (int f = 0; f < m.frameCount(); ++f) {
+            for (int c = 0; c < m.channelCount(); ++c) {
+                if (c >= first && c < last)
+                    changed = changed || m.value(f, c) != clip.motion.value(f, c);
+                else
+                    ASSERT_EQ(m.value(f, c), clip.motion.value(f, c)) << "child " << i << ", frame " << f << ", channel " << c;
+            }
+        }
+        moved += changed;
+    }
+    EXPECT_GE(moved, 12); // 3 genes at 30 % over two generations: most children
+}
+
+INSTANTIATE_TEST_SUITE_P(Walks, MutateOnlyOneJoint,
+                         ::testing::Values(test::ClipInput{"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
+                                           test::ClipInput{"makehuman_walk1", "makehuman_walk1.bvh", ""},
+                                           test::ClipInput{"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""}),
+                         test::labelName<test::ClipInput>);

@@ -235,6 +235,35 @@ TEST(ProjectFile, LayoutIsReadable)
                            {"min", -10.0}, {"max", 10.0}, {"default", 2.5}}));
 }
 
+// Units, factors, links and the tempo deformer are optional keys: written only when they
+// differ from the old meaning, read back exactly, and absent keys read as no unit, factor 1.
+TEST(ProjectFile, GeneUnitsLinksAndTempoRoundTrip)
+{
+    Project project = walkProject();
+    const int tempo = int(project.space.deformers.size());
+    project.space.deformers.emplace_back(TempoDeformer::create(QStringLiteral("tempo")));
+    Gene degrees{QStringLiteral("arm pitch"), 0, QStringLiteral("p2_0"), -20, 20, 0, QStringLiteral("°"), 0.0123};
+    degrees.links = {{0, QStringLiteral("p2_1"), 0.0123}, {0, QStringLiteral("p2_2"), -0.0456}};
+    project.space.genes.push_back(degrees);
+    project.space.genes.push_back({QStringLiteral("tempo"), tempo, QStringLiteral("tempo"), 80, 125, 100, QStringLiteral("%"), 0.01});
+    ASSERT_TRUE(validateSearchSpace(project.space, project.input).ok());
+    const QByteArray text = writeProject(project);
+    const QJsonObject root = QJsonDocument::fromJson(text).object();
+    EXPECT_EQ(root["version"].toInt(), 1); // optional keys: no new version
+    EXPECT_EQ(root["searchSpace"]["deformers"][tempo].toObject(),
+              (QJsonObject{{"kind", "tempo"}, {"name", "tempo"}, {"attributes", QJsonObject{{"tempo", 1.0}}}}));
+    const QJsonArray genes = root["searchSpace"]["genes"].toArray();
+    EXPECT_FALSE(genes[0].toObject().contains(QStringLiteral("unit"))); // old genes are written as before
+    EXPECT_FALSE(genes[0].toObject().contains(QStringLiteral("factor")));
+    EXPECT_EQ(genes[4]["unit"].toString(), QStringLiteral("°"));
+    EXPECT_EQ(genes[4]["factor"].toDouble(), 0.0123);
+    EXPECT_EQ(genes[4]["links"][1].toObject(), (QJsonObject{{"deformer", 0}, {"attribute", "p2_2"}, {"factor", -0.0456}}));
+    auto back = readProject(text, QStringLiteral("walk.motionevo"));
+    ASSERT_TRUE(back) << qPrintable(back.error().toString());
+    EXPECT_TRUE(back->space == project.space);
+    EXPECT_EQ(writeProject(back.value()), text);
+}
+
 // Qt 6 writes JSON doubles in shortest round-trip form; the project relies on it.
 TEST(ProjectFile, JsonNumbersRoundTripBitForBit)
 {
@@ -320,6 +349,11 @@ TEST(ProjectFile, V1FixtureLoads)
     ASSERT_EQ(displacement.pins.size(), 1u);
     EXPECT_EQ(displacement.pins[0].frame, 16);
     EXPECT_EQ(displacement.pins[0].value, 1.5);
+    for (const Gene& g : p.space.genes) { // saved before units: the old meaning
+        EXPECT_EQ(g.unit, QString());
+        EXPECT_EQ(g.factor, 1.0);
+        EXPECT_TRUE(g.links.empty());
+    }
     EXPECT_EQ(p.space.genes[1].name, QStringLiteral("arm scale"));
     EXPECT_EQ(p.space.genes[1].defaultValue, 1.0 / 3.0 + 1.0);
     EXPECT_EQ(p.space.genes[3].deformer, 2);
@@ -394,8 +428,8 @@ std::vector<BadCase> badCases()
         {"no endFrame", without(in(lattice, {QStringLiteral("endFrame")})),
          p + "searchSpace.deformers[0].endFrame: missing; expected a number"},
         {"unknown kind", with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 1, QStringLiteral("kind")}, "twist"),
-         p + "searchSpace.deformers[1].kind: unknown deformer kind \"twist\"; expected lattice, scaleOffset or "
-             "displacement"},
+         p + "searchSpace.deformers[1].kind: unknown deformer kind \"twist\"; expected lattice, scaleOffset, displacement or "
+             "tempo"},
         {"bad channel label",
          with(in(lattice, {QStringLiteral("channels"), 1, QStringLiteral("channel")}), "LeftForeArm.Xrot"),
          p + "searchSpace.deformers[0].channels[1].channel: \"LeftForeArm.Xrot\" is not a channel label; "

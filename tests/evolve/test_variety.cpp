@@ -1,0 +1,122 @@
+// Variety: the distance measure itself, and what the starter space gives after three scripted
+// generations (issue 12's target) on the humanoid walks.
+
+#include "libevo/deform/starterspace.h"
+#include "libevo/evolve/session.h"
+#include "libevo/evolve/variety.h"
+#include "libevo/motion/bodyparts.h"
+#include "tests/support/testdata.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace evo;
+
+namespace {
+
+// A root and a 1-unit bone along +Y (rotating about Z), and a 1-unit End Site above: height 2.
+Clip twoJoints(int frames)
+{
+    Skeleton s;
+    s.addJoint({QStringLiteral("root"), -1, Eigen::Vector3d::Zero(),
+                {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation}, std::nullopt});
+    s.addJoint({QStringLiteral("tip"), 0, Eigen::Vector3d(0, 1, 0), {Channel::Zrotation}, Eigen::Vector3d(0, 1, 0)});
+    return Clip{QStringLiteral("two"), s, Motion(5, frames, 1.0 / 30)};
+}
+
+} // namespace
+
+TEST(Variety, RootRelativeRmsInBodyHeights)
+{
+    const Clip a = twoJoints(10);
+    ASSERT_NEAR(bodyHeight(a.skeleton), 2.0, 1e-12);
+    Clip moved = a;
+    for (int f = 0; f < 10; ++f)
+        moved.motion.setValue(f, 0, 3.0 * f); // travel only: root-relative, so nothing
+    const auto pa = rootRelativePositions(a.skeleton, a.motion);
+    EXPECT_EQ(rmsDistance(pa, rootRelativePositions(moved.skeleton, moved.motion), 2.0), 0.0);
+    // The root turned 90°: the tip joint (1 unit up) moves by √2; RMS over the 2 joints is 1, / height 2.
+    Clip turned = a;
+    for (int f = 0; f < 10; ++f)
+        turned.motion.setValue(f, 3, 90.0);
+    EXPECT_NEAR(rmsDistance(pa, rootRelativePositions(turned.skeleton, turned.motion), 2.0), 0.5, 1e-12);
+    // A different frame time (tempo) is the same motion frame by frame.
+    Clip fast = a;
+    fast.motion.setFrameTime(1.0 / 60);
+    const VarietyFigures v = measureVariety(a, {a.motion, fast.motion, turned.motion}, 2, 0.03);
+    ASSERT_EQ(v.fromInput.size(), 3u);
+    EXPECT_EQ(v.fromInput[0], 0.0);
+    EXPECT_EQ(v.fromInput[1], 0.0);
+    EXPECT_NEAR(v.fromInput[2], 0.5, 1e-12);
+    EXPECT_EQ(v.median, 0.0);
+    EXPECT_NEAR(v.most, 0.5, 1e-12);
+    EXPECT_NEAR(v.groupSpread, 0.5, 1e-12); // the two farthest: turned and the input itself
+    EXPECT_EQ(v.distinct, 2);               // the first copy of the input, and the turned one
+}
+
+namespace {
+
+struct WalkCase {
+    test::ClipInput input;
+    const char* filters; // "all": balance, collision, skate and dispersion; else dispersion only
+};
+void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.input.label; }
+
+class StarterVariety : public ::testing::TestWithParam<WalkCase> {};
+
+// `motionevo-cli evolve --generations 3 --population 25 --select 5 --seed 1` as runScriptedEvolution
+// drives the session: the same picker, so these are the figures the CLI reports for gen_02.
+VarietyFigures threeGenerations(const Clip& clip, bool allFilters)
+{
+    const SearchSpace space = starterSearchSpace(clip).value();
+    EvolutionSession session = EvolutionSession::create(space, clip, 1).value();
+    session.ga.populationSize = 25;
+    session.filters = session.filters.none();
+    session.filters.balance.enabled = session.filters.collision.enabled = session.filters.skate.enabled = allFilters;
+    session.filters.dispersion.enabled = true;
+    Rng picker(1 ^ 0x5e1ec7ed5e1ec7edULL);
+    for (int g = 0; g < 3; ++g) {
+        std::vector<int> selected;
+        if (session.current() >= 0) {
+            std::vector<int> pool(25);
+            for (int i = 0; i < 25; ++i)
+                pool[size_t(i)] = i;
+            for (int k = 0; k < 5; ++k) {
+                const int pick = k + int(picker.below(std::uint64_t(25 - k)));
+                std::swap(pool[size_t(k)], pool[size_t(pick)]);
+                selected.push_back(pool[size_t(k)]);
+            }
+            std::sort(selected.begin(), selected.end());
+        }
+        EXPECT_TRUE(session.breed(selected).ok());
+    }
+    std::vector<Motion> motions;
+    for (int i = 0; i < 25; ++i)
+        motions.push_back(session.motionOf(i));
+    return measureVariety(clip, motions);
+}
+
+} // namespace
+
+TEST_P(StarterVariety, ThreeGenerationsGiveDistinctStyles)
+{
+    const Clip clip = test::loadInput(GetParam().input);
+    const VarietyFigures v = threeGenerations(clip, QByteArray(GetParam().filters) == "all");
+    RecordProperty("median", std::to_string(v.median));
+    RecordProperty("most", std::to_string(v.most));
+    RecordProperty("spread16", std::to_string(v.groupSpread));
+    EXPECT_GE(v.median, 0.04);      // the median child 4 % of body height from the input
+    EXPECT_GE(v.most, 0.08);        // the most different 8 %
+    EXPECT_GE(v.groupSpread, 0.03); // the 16 most different at least 3 % from each other
+    EXPECT_GE(v.distinct, 16);
+}
+
+INSTANTIATE_TEST_SUITE_P(Walks, StarterVariety,
+                         ::testing::Values(WalkCase{{"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""}, "all"},
+                                           WalkCase{{"mass_walk", "mass_walk.bvh", ""}, "all"},
+                                           WalkCase{{"makehuman_walk1", "makehuman_walk1.bvh", ""}, "all"},
+                                           WalkCase{{"cmu_07_01_walk_blender", "cmu_07_01_walk_blender.fbx", ""}, "all"},
+                                           WalkCase{{"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""}, "all"}),
+                         [](const ::testing::TestParamInfo<WalkCase>& info) { return std::string(info.param.input.label); });
