@@ -21,7 +21,7 @@ constexpr int kRows = 2;
 // The middle column's Bernstein weight at its peak, B_{2,4}(1/2) = 6/16: a point offset of Δ
 // box heights on every row of that column moves the curve by 0.375 Δ box heights there.
 constexpr double kMiddlePeak = 0.375;
-constexpr double kTimingFraction = 0.3; // of the column spacing
+constexpr double kTimingFraction = 0.5; // of the column spacing: 12.5 % of the window
 
 struct Range {
     double lo = 0, hi = 0;
@@ -37,6 +37,10 @@ struct JointSpec {
     bool hinge = false;
     Range swing;   // fraction of the input's amplitude
     Range pitch, bend, spread; // degrees
+    // Joints of one group (the spine) share their genes: the first joint's genes drive the
+    // others too, `share` of the degrees each, so the group leans as a whole.
+    QString group;
+    double share = 1.0;
 };
 
 // The values of one channel over the clip, unwrapped when a rotation.
@@ -154,7 +158,15 @@ public:
         if (mirrorOf) {
             auto it = std::find_if(mPlaced.begin(), mPlaced.end(), [&](const Placed& p) { return p.joint == mirrorOf->joint; });
             if (it != mPlaced.end() && mOptions.symmetric) {
-                link(*it, placed);
+                link(*it, placed, 1.0);
+                return;
+            }
+        }
+        placed.group = spec.group;
+        if (!spec.group.isEmpty()) {
+            auto it = std::find_if(mPlaced.begin(), mPlaced.end(), [&](const Placed& p) { return p.group == spec.group; });
+            if (it != mPlaced.end()) {
+                link(*it, placed, spec.share);
                 return;
             }
         }
@@ -194,6 +206,7 @@ private:
         double height = 1.0;           // the lattice box height, degrees
         double pitchSign = 1.0, spreadSign = 1.0;
         int firstGene = -1;
+        QString group;
     };
 
     Placed place(const JointSpec& spec)
@@ -264,30 +277,34 @@ private:
 
     void addGenes(const JointSpec& spec, Placed& p)
     {
-        const QString role = mOptions.symmetric && spec.side >= 0 ? symmetricName(spec.role) : spec.role;
+        const QString role = !spec.group.isEmpty()                 ? spec.group
+                             : mOptions.symmetric && spec.side >= 0 ? symmetricName(spec.role)
+                                                                    : spec.role;
+        const double share = spec.share;
         const QString degrees = QStringLiteral("°");
         p.firstGene = int(mSpace.genes.size());
         gene(role + QStringLiteral(".swing"), p.lattice, QStringLiteral("scale"), {100 * spec.swing.lo, 100 * spec.swing.hi}, 100.0,
              QStringLiteral("%"), 0.01);
-        gene(role + QStringLiteral(".pitch"), p.lattice, QStringLiteral("offset"), spec.pitch, 0.0, degrees, p.pitchSign / p.height);
-        const double bendFactor = p.pitchSign / (p.height * kMiddlePeak);
+        gene(role + QStringLiteral(".pitch"), p.lattice, QStringLiteral("offset"), spec.pitch, 0.0, degrees, share * p.pitchSign / p.height);
+        const double bendFactor = share * p.pitchSign / (p.height * kMiddlePeak);
         gene(role + QStringLiteral(".bend"), p.lattice, QStringLiteral("p2_0"), spec.bend, 0.0, degrees, bendFactor);
         mSpace.genes.back().links.push_back({p.lattice, QStringLiteral("p2_1"), bendFactor}); // every row: the same degrees
         if (p.spread >= 0)
-            gene(role + (spec.side < 0 ? QStringLiteral(".tilt") : QStringLiteral(".spread")), p.spread, spreadAttribute(mSpace, p.spread), spec.spread, 0.0, degrees, p.spreadSign);
+            gene(role + (spec.side < 0 ? QStringLiteral(".tilt") : QStringLiteral(".spread")), p.spread, spreadAttribute(mSpace, p.spread), spec.spread, 0.0, degrees, share * p.spreadSign);
     }
 
-    // The right side's attributes join the left side's genes, each with its own factor.
-    void link(const Placed& left, const Placed& right)
+    // Another joint's attributes join the genes of `left` (its mirror, or the first joint of its
+    // group), each with its own factor, `share` of the degrees.
+    void link(const Placed& left, const Placed& right, double share)
     {
         int g = left.firstGene;
         mSpace.genes[size_t(g++)].links.push_back({right.lattice, QStringLiteral("scale"), 0.01});
-        mSpace.genes[size_t(g++)].links.push_back({right.lattice, QStringLiteral("offset"), right.pitchSign / right.height});
-        const double bend = right.pitchSign / (right.height * kMiddlePeak);
+        mSpace.genes[size_t(g++)].links.push_back({right.lattice, QStringLiteral("offset"), share * right.pitchSign / right.height});
+        const double bend = share * right.pitchSign / (right.height * kMiddlePeak);
         mSpace.genes[size_t(g)].links.push_back({right.lattice, QStringLiteral("p2_0"), bend});
         mSpace.genes[size_t(g++)].links.push_back({right.lattice, QStringLiteral("p2_1"), bend});
         if (left.spread >= 0 && right.spread >= 0)
-            mSpace.genes[size_t(g)].links.push_back({right.spread, spreadAttribute(mSpace, right.spread), right.spreadSign});
+            mSpace.genes[size_t(g)].links.push_back({right.spread, spreadAttribute(mSpace, right.spread), share * right.spreadSign});
     }
 
     static QString symmetricName(const QString& role)
@@ -317,14 +334,14 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     std::vector<JointSpec> out;
     const char* sides[2] = {"left", "right"};
     auto name = [&](int side, const char* part) { return QLatin1String(sides[side]) + QLatin1String(part); };
-    const Range swing{0.4, 2.0}, legSwing{0.7, 1.5};
+    const Range swing{0.4, 2.0}, legSwing{0.6, 1.6};
     auto legs = [&](const BodyRoles::Leg (&pair)[2], const char* prefix) {
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Leg& l = pair[side];
             const QString p = QLatin1String(prefix);
-            out.push_back({name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-20, 20}, {-15, 15}, {-4, 10}});
-            out.push_back({name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-4, 20}, {-15, 15}, {}});
-            out.push_back({name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-20, 20}, {-10, 10}, {}});
+            out.push_back({name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-20, 20}, {-20, 20}, {-4, 10}});
+            out.push_back({name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-4, 20}, {-20, 20}, {}});
+            out.push_back({name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-20, 20}, {-15, 15}, {}});
         }
     };
     if (roles.kind == BodyKind::Quadruped) {
@@ -339,15 +356,16 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
         }
         legs(roles.legs, "");
     }
-    // The trunk: the lean shared out over the spine joints so that all of them together stay
-    // within about ±25°.
+    // The trunk: the spine leans, bends and tilts as a whole (genes "spine.*" in total degrees,
+    // shared out evenly over its joints).
     const int n = int(roles.spine.size());
     for (int i = 0; i < n; ++i) {
-        const double lean = std::round(2.0 * std::min(15.0, 30.0 / n)) / 2.0;
         const int next = i + 1 < n ? roles.spine[size_t(i + 1)] : roles.neck;
-        const double tilt = std::round(2.0 * std::min(8.0, 16.0 / n)) / 2.0;
-        out.push_back({QStringLiteral("spine%1").arg(i + 1), roles.spine[size_t(i)], next, -1, false, {0.5, 2.0}, {-lean, lean},
-                       {-lean, lean}, {-tilt, tilt}});
+        JointSpec spine{QStringLiteral("spine%1").arg(i + 1), roles.spine[size_t(i)], next, -1, false, {0.5, 2.0}, {-25, 25},
+                        {-20, 20}, {-12, 12}};
+        spine.group = QStringLiteral("spine");
+        spine.share = 1.0 / n;
+        out.push_back(spine);
     }
     out.push_back({QStringLiteral("neck"), roles.neck, roles.head, -1, false, {0.5, 2.0}, {-20, 20}, {-10, 10}, {-10, 10}});
     out.push_back({QStringLiteral("head"), roles.head, -1, -1, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {}});

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 using namespace evo;
 
@@ -158,8 +159,8 @@ TEST_P(StarterSpace, GenesAreInDegreesPercentAndFramesWithinPlausibleRanges)
             EXPECT_LE(g.maximum, 200.0);
         } else if (g.name.startsWith(QLatin1String("timing."))) {
             EXPECT_EQ(g.unit, QStringLiteral("frames"));
-            EXPECT_NEAR(g.maximum, 0.3 * spacing, 1e-9);
-            EXPECT_NEAR(g.minimum, -0.3 * spacing, 1e-9);
+            EXPECT_NEAR(g.maximum, 0.5 * spacing, 1e-9);
+            EXPECT_NEAR(g.minimum, -0.5 * spacing, 1e-9);
         } else if (g.name == QStringLiteral("tempo")) {
             EXPECT_EQ(g.unit, QStringLiteral("%"));
             EXPECT_EQ(g.minimum, 80.0);
@@ -178,18 +179,24 @@ TEST_P(StarterSpace, TenDegreesMoveTheChannelTenDegrees)
     const Clip clip = test::loadInput(GetParam());
     const SearchSpace space = starterSearchSpace(clip).value();
     const int last = clip.motion.frameCount() - 1;
-    for (const char* role : {"leftThigh", "rightUpperArm", "spine1", "leftShin"}) {
+    const double spineJoints = double(findBodyRoles(clip.skeleton).spine.size());
+    // Lattice, genes, and the degrees a 10° gene gives that joint: the spine's genes lean it as
+    // a whole, each of its joints taking an even share.
+    const std::tuple<const char*, const char*, double> cases[] = {
+        {"leftThigh", "leftThigh", 10.0}, {"rightUpperArm", "rightUpperArm", 10.0}, {"spine1", "spine", 10.0 / spineJoints},
+        {"leftShin", "leftShin", 10.0}};
+    for (const auto& [role, genes, degrees] : cases) {
         SCOPED_TRACE(role);
         const LatticeChannel& box = latticeOf(space, QLatin1String(role));
         const int ch = resolveChannel(clip.skeleton, box.ref).value();
         // Pitch: the whole channel by ±10°, the same at every frame.
-        const Motion pitched = withGene(space, clip, QLatin1String(role) + QStringLiteral(".pitch"), 10.0);
+        const Motion pitched = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".pitch"), 10.0);
         const double shift = pitched.value(0, ch) - clip.motion.value(0, ch);
-        EXPECT_NEAR(std::abs(shift), 10.0, 1e-9);
+        EXPECT_NEAR(std::abs(shift), degrees, 1e-9);
         for (int f = 0; f <= last; ++f)
             ASSERT_NEAR(pitched.value(f, ch) - clip.motion.value(f, ch), shift, 1e-9) << "frame " << f;
         // Bend: 10° in the same direction at the clip's middle, nothing at its ends.
-        const Motion bent = withGene(space, clip, QLatin1String(role) + QStringLiteral(".bend"), 10.0);
+        const Motion bent = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".bend"), 10.0);
         EXPECT_NEAR(bent.value(0, ch), clip.motion.value(0, ch), 1e-9);
         EXPECT_NEAR(bent.value(last, ch), clip.motion.value(last, ch), 1e-9);
         for (int f = 0; f <= last; f += 3) {
@@ -198,7 +205,7 @@ TEST_P(StarterSpace, TenDegreesMoveTheChannelTenDegrees)
             ASSERT_NEAR(bent.value(f, ch) - clip.motion.value(f, ch), shift * weight / 0.375, 1e-9) << "frame " << f;
         }
         // Swing 150 %: the values spread 1.5 times as far about the box centre (the straight end for a knee).
-        const Motion swung = withGene(space, clip, QLatin1String(role) + QStringLiteral(".swing"), 150.0);
+        const Motion swung = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".swing"), 150.0);
         const double pivot = 0.5 * (box.minValue + box.maxValue);
         for (int f = 0; f <= last; f += 7) {
             const double in = clip.motion.value(f, ch), out = swung.value(f, ch);
