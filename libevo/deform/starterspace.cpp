@@ -63,23 +63,27 @@ LatticeChannel boxed(const ChannelRef& ref, double lo, double hi)
 
 // The body's own frame at each frame of the clip: columns forward, left and up (world).
 // For a biped or quadruped it is read off the posed joints — left from the right hip to the
-// left one (and shoulder to shoulder), up from the pelvis to the chest, forward = left × up —
-// so it holds whatever the rig's rest pose and bone orientations, and turns as the body turns.
-// Otherwise the roles' rest-pose axes turned with the root.
+// left one (and shoulder to shoulder), up from the pelvis to the chest (a quadruped: forward
+// from the pelvis to the chest), the third axis from left = up × forward — so it holds
+// whatever the rig's bone orientations, and turns as the body turns. Otherwise the roles' axes
+// (world axes of the clip's poses).
 std::vector<Eigen::Matrix3d> bodyFrames(const Poses& poses, const BodyRoles& roles)
 {
     std::vector<Eigen::Matrix3d> out(size_t(poses.frameCount));
     const int hips[2] = {roles.legs[0].thigh, roles.legs[1].thigh};
     const int shoulders[2] = {roles.arms[0].upperArm, roles.arms[1].upperArm};
     const int chest = !roles.spine.empty() ? roles.spine.back() : roles.neck >= 0 ? roles.neck : roles.head;
-    const bool posed = hips[0] >= 0 && hips[1] >= 0 && roles.pelvis >= 0 && chest >= 0 && chest != roles.pelvis;
+    const bool posed = roles.kind != BodyKind::Other && hips[0] >= 0 && hips[1] >= 0 && roles.pelvis >= 0 && chest >= 0
+                       && chest != roles.pelvis;
+    const bool quadruped = roles.kind == BodyKind::Quadruped;
     for (int f = 0; f < poses.frameCount; ++f) {
-        Eigen::Vector3d up = poses.rotation(f, 0) * roles.up.vector(), left = poses.rotation(f, 0) * roles.up.vector().cross(roles.forward.vector());
+        Eigen::Vector3d up = roles.up.vector(), left = up.cross(roles.forward.vector());
         if (posed) {
             left = poses.position(f, hips[0]) - poses.position(f, hips[1]);
             if (shoulders[0] >= 0 && shoulders[1] >= 0)
                 left = left.normalized() + Eigen::Vector3d(poses.position(f, shoulders[0]) - poses.position(f, shoulders[1])).normalized();
-            up = poses.position(f, chest) - poses.position(f, roles.pelvis);
+            const Eigen::Vector3d spine = poses.position(f, chest) - poses.position(f, roles.pelvis);
+            up = quadruped ? Eigen::Vector3d(spine.cross(left)) : spine; // forward × left is up
         }
         left.normalize();
         up = (up - up.dot(left) * left).normalized();
@@ -403,7 +407,7 @@ Result<SearchSpace> starterSearchSpace(const Clip& clip, const StarterOptions& o
 {
     if (clip.motion.frameCount() < 2)
         return Error{QString(), 0, QStringLiteral("the clip has a single frame; there is no motion to vary")};
-    const BodyRoles roles = findBodyRoles(clip.skeleton);
+    const BodyRoles roles = findBodyRoles(clip);
     std::vector<JointSpec> specs = jointSpecs(clip, roles);
     if (specs.empty()) {
         // No roles at all: vary the six joints whose rotations move most.

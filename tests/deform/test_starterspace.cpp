@@ -113,7 +113,7 @@ double meanShift(const Clip& clip, const Motion& varied, int joint, const std::v
 TEST_P(StarterSpace, OneLatticePerJointOnTheSameSagittalChannelBothSides)
 {
     const Clip clip = test::loadInput(GetParam());
-    const BodyRoles roles = findBodyRoles(clip.skeleton);
+    const BodyRoles roles = findBodyRoles(clip);
     ASSERT_EQ(roles.kind, BodyKind::Biped);
     const SearchSpace space = starterSearchSpace(clip).value();
     ASSERT_TRUE(validateSearchSpace(space, clip).ok());
@@ -179,7 +179,7 @@ TEST_P(StarterSpace, TenDegreesMoveTheChannelTenDegrees)
     const Clip clip = test::loadInput(GetParam());
     const SearchSpace space = starterSearchSpace(clip).value();
     const int last = clip.motion.frameCount() - 1;
-    const double spineJoints = double(findBodyRoles(clip.skeleton).spine.size());
+    const double spineJoints = double(findBodyRoles(clip).spine.size());
     // Lattice, genes, and the degrees a 10° gene gives that joint: the spine's genes lean it as
     // a whole, each of its joints taking an even share.
     const std::tuple<const char*, const char*, double> cases[] = {
@@ -218,7 +218,7 @@ TEST_P(StarterSpace, TenDegreesMoveTheChannelTenDegrees)
 TEST_P(StarterSpace, PositivePitchMovesTheBoneForwardAndSpreadOutward)
 {
     const Clip clip = test::loadInput(GetParam());
-    const BodyRoles roles = findBodyRoles(clip.skeleton);
+    const BodyRoles roles = findBodyRoles(clip);
     const SearchSpace space = starterSearchSpace(clip).value();
     const BodyDirections body = bodyDirections(clip, roles);
     const std::vector<Eigen::Vector3d>&forward = body.forward, &left = body.left;
@@ -241,7 +241,7 @@ TEST_P(StarterSpace, PositivePitchMovesTheBoneForwardAndSpreadOutward)
 TEST_P(StarterSpace, SymmetricGenesDriveBothSidesMirrored)
 {
     const Clip clip = test::loadInput(GetParam());
-    const BodyRoles roles = findBodyRoles(clip.skeleton);
+    const BodyRoles roles = findBodyRoles(clip);
     const SearchSpace separate = starterSearchSpace(clip).value();
     const SearchSpace symmetric = starterSearchSpace(clip, {.symmetric = true}).value();
     ASSERT_TRUE(validateSearchSpace(symmetric, clip).ok());

@@ -292,7 +292,7 @@ class MutateOnlyOneJoint : public ::testing::TestWithParam<test::ClipInput> {};
 TEST_P(MutateOnlyOneJoint, OnlyTheLeftForearmMoves)
 {
     const Clip clip = test::loadInput(GetParam());
-    const int forearm = findBodyRoles(clip.skeleton).arms[0].forearm;
+    const int forearm = findBodyRoles(clip).arms[0].forearm;
     ASSERT_GE(forearm, 0);
     const SearchSpace space = starterSearchSpace(clip).value();
     EvolutionSession s = EvolutionSession::create(space, clip, 11).value();
