@@ -181,9 +181,14 @@ void storeSession(const EvolutionSession& session, Project& project)
     project.history = QJsonObject{{"current", session.current()}, {"generations", gens}};
 
     QJsonArray entries;
-    for (const LibraryEntry& e : session.library())
-        entries.append(QJsonObject{{"name", e.name}, {"tags", QJsonArray::fromStringList(e.tags)},
-                                   {"genome", numbersJson(e.genome)}, {"values", numbersJson(e.motion.values())}});
+    for (const LibraryEntry& e : session.library()) {
+        QJsonObject o{{"name", e.name}, {"tags", QJsonArray::fromStringList(e.tags)},
+                      {"genome", numbersJson(e.genome)}, {"values", numbersJson(e.motion.values())}};
+        // Optional: only a motion whose tempo differs from the clip's (a tempo gene) has its own.
+        if (e.motion.frameTime() != project.input.motion.frameTime())
+            o["frameTime"] = e.motion.frameTime();
+        entries.append(o);
+    }
     project.library = QJsonObject{{"entries", entries}};
 }
 
@@ -261,7 +266,13 @@ Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed)
             if (!in.failed() && values.size() != clip.values().size())
                 in.fail(member(path, "values"), QStringLiteral("expected %1 values (the clip's frames × channels), found %2")
                                                     .arg(clip.values().size()).arg(values.size()));
-            e.motion = Motion(clip.channelCount(), clip.frameTime(), std::move(values));
+            double frameTime = clip.frameTime();
+            if (o.contains(QLatin1String("frameTime"))) {
+                frameTime = in.number(o, path, "frameTime");
+                if (!in.failed() && !(frameTime > 0.0 && std::isfinite(frameTime)))
+                    in.fail(member(path, "frameTime"), QStringLiteral("expected a frame time above 0 seconds, found %1").arg(frameTime));
+            }
+            e.motion = Motion(clip.channelCount(), frameTime, std::move(values));
             library.push_back(std::move(e));
         }
     }

@@ -11,8 +11,9 @@ namespace evo {
 //              "filters", "parents": [{"source", "genome"}], "individuals": [{"genome",
 //              "parents", "tries", "bestEffort", "elite", "scores": {...}}], "rejected",
 //              "dispersed"}]}
-//   library:  {"entries": [{"name", "tags", "genome", "values"}]} (values: the baked motion,
-//              frame-major, in the project clip's layout)
+//   library:  {"entries": [{"name", "tags", "genome", "values", "frameTime"}]} (values: the
+//              baked motion, frame-major, in the project clip's layout; "frameTime" in seconds
+//              only when it differs from the clip's — a tempo gene — else the clip's)
 // A "ga" object has "populationSize", "crossoverProbability", "mutationProbability",
 // "mutationAmount", "elitism" and, only when some joints are frozen, "frozenJoints": [names]
 // (missing: none frozen).

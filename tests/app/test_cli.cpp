@@ -199,13 +199,23 @@ TEST(Cli, InitGenesPhenotypeAndConvertAProject)
     const CliRun genes = cli({QStringLiteral("genes"), project});
     ASSERT_EQ(genes.exitCode, 0) << genes.err.constData();
     const QJsonArray list = QJsonDocument::fromJson(genes.out).array();
-    ASSERT_EQ(list.size(), 14);
-    const QJsonObject first = list[0].toObject();
-    EXPECT_EQ(first[QStringLiteral("name")].toString(), QStringLiteral("leftArm.swing"));
-    EXPECT_EQ(first[QStringLiteral("target")].toString(), QStringLiteral("leftArm.scale"));
-    EXPECT_EQ(first[QStringLiteral("min")].toDouble(), 0.5);
-    EXPECT_EQ(first[QStringLiteral("max")].toDouble(), 1.6);
-    EXPECT_EQ(first[QStringLiteral("default")].toDouble(), 1.0);
+    ASSERT_EQ(list.size(), 57); // the starter space on the sample walk (tests/deform/test_starterspace.cpp)
+    auto indexOf = [&](const char* name) {
+        for (qsizetype i = 0; i < list.size(); ++i)
+            if (list[i].toObject()[QStringLiteral("name")].toString() == QLatin1String(name))
+                return int(i);
+        ADD_FAILURE() << "no gene " << name;
+        return 0;
+    };
+    const int swing = indexOf("leftUpperArm.swing"), pitch = indexOf("rightUpperArm.pitch");
+    EXPECT_EQ(list[swing].toObject(), (QJsonObject{{"name", "leftUpperArm.swing"}, {"target", "leftUpperArm.scale"},
+                                                   {"min", 40}, {"max", 200}, {"default", 100}, {"unit", "%"}}));
+    EXPECT_EQ(list[pitch].toObject()[QStringLiteral("unit")].toString(), QStringLiteral("°"));
+    const QJsonObject bend = list[indexOf("leftThigh.bend")].toObject();
+    EXPECT_EQ(bend[QStringLiteral("target")].toString(), QStringLiteral("leftThigh.p2_0"));
+    EXPECT_EQ(bend[QStringLiteral("also")].toArray(), (QJsonArray{"leftThigh.p2_1"}));
+    EXPECT_EQ(list[indexOf("tempo")].toObject()[QStringLiteral("unit")].toString(), QStringLiteral("%"));
+    EXPECT_EQ(list[indexOf("timing.t2")].toObject()[QStringLiteral("unit")].toString(), QStringLiteral("frames"));
 
     // All defaults: the input itself, value for value.
     const QString same = dir.filePath(QStringLiteral("same.bvh"));
@@ -217,7 +227,7 @@ TEST(Cli, InitGenesPhenotypeAndConvertAProject)
     QStringList values;
     for (const QJsonValue& g : list)
         values << QString::number(g.toObject()[QStringLiteral("default")].toDouble());
-    values[0] = QStringLiteral("1.5");
+    values[swing] = QStringLiteral("150");
     const QString varied = dir.filePath(QStringLiteral("varied.bvh"));
     const CliRun run = cli({QStringLiteral("phenotype"), project, QStringLiteral("--genome"), values.join(QLatin1Char(',')),
                             QStringLiteral("--out"), varied});
@@ -229,12 +239,13 @@ TEST(Cli, InitGenesPhenotypeAndConvertAProject)
     const CliRun shortGenome = cli({QStringLiteral("phenotype"), project, QStringLiteral("--genome"), QStringLiteral("1,0,0"),
                                     QStringLiteral("--out"), varied});
     EXPECT_EQ(shortGenome.exitCode, 1);
-    EXPECT_EQ(shortGenome.err, "motionevo-cli: " + project.toUtf8() + ": the genome has 3 values but the search space 14 genes\n");
-    values[4] = QStringLiteral("9");
+    EXPECT_EQ(shortGenome.err, "motionevo-cli: " + project.toUtf8() + ": the genome has 3 values but the search space 57 genes\n");
+    values[pitch] = QStringLiteral("90");
     const CliRun outOfRange = cli({QStringLiteral("phenotype"), project, QStringLiteral("--genome"), values.join(QLatin1Char(',')),
                                    QStringLiteral("--out"), varied});
     EXPECT_EQ(outOfRange.exitCode, 1);
-    EXPECT_TRUE(outOfRange.err.contains("gene 4 (\"rightArm.bend\"): 9 is outside its range -1.2 to 1.2")) << outOfRange.err.constData();
+    EXPECT_TRUE(outOfRange.err.contains(QStringLiteral("gene %1 (\"rightUpperArm.pitch\"): 90 is outside its range -25 to 25").arg(pitch).toUtf8()))
+        << outOfRange.err.constData();
     const CliRun notNumber = cli({QStringLiteral("phenotype"), project, QStringLiteral("--genome"), QStringLiteral("1,x"),
                                   QStringLiteral("--out"), varied});
     EXPECT_EQ(notNumber.err, "motionevo-cli: --genome: value 2 (\"x\") is not a number\n");
@@ -346,7 +357,7 @@ TEST(Cli, BenchTimesEveryFilterOnTheSample)
     ASSERT_EQ(r.exitCode, 0) << r.err.constData();
     const QJsonObject o = json(r.out);
     EXPECT_EQ(o[QStringLiteral("population")].toInt(), 25);
-    EXPECT_EQ(o[QStringLiteral("genes")].toInt(), 14);
+    EXPECT_EQ(o[QStringLiteral("genes")].toInt(), 57); // the bundled sample's starter space
     for (const char* key : {"phenotype_ms", "none_ms", "balance_ms", "collision_ms", "skate_ms", "dispersion_ms", "all_ms"})
         EXPECT_GT(o[QLatin1String(key)].toDouble(), 0.0) << key; // figures, not limits: they go in the README
 }

@@ -28,7 +28,7 @@ Clip sampleWalk()
 // rightLeg (8–9), spine (10–11), head (12–13). The Phenotyper's promises are tested on it.
 SearchSpace seedSpace()
 {
-    auto project = loadProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"));
+    auto project = loadProject(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"));
     EXPECT_TRUE(project.ok());
     return project.ok() ? project->space : SearchSpace{};
 }

@@ -29,7 +29,7 @@ Project loadOrFailProject(const QString& path)
 // and head (12–13).
 Project sampleProject()
 {
-    return loadOrFailProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"));
+    return loadOrFailProject(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"));
 }
 
 EvolutionSession sessionFor(const Project& project, std::uint64_t seed = 7)
