@@ -56,10 +56,12 @@ int pointIndex(const Document& doc, int column, int row)
 
 } // namespace
 
+// The editor's mechanics on seed 1's setup (the bundled sample as it was before the starter
+// space was built per joint: tests/data/projects/seed1_walk.motionevo).
 TEST(Editor, DragALatticePointUndoRedoSaveReopen)
 {
     MainWindow window;
-    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    ASSERT_TRUE(window.openFile(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"), true));
     window.show();
     Document* doc = window.document();
     CurveView* view = window.curveView();
@@ -116,7 +118,7 @@ TEST(Editor, DragALatticePointUndoRedoSaveReopen)
 TEST(Editor, GeneSlidersPreviewAndBadRangesAreRefused)
 {
     MainWindow window;
-    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    ASSERT_TRUE(window.openFile(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"), true));
     Document* doc = window.document();
     QTableWidget* table = window.genePanel()->table();
     ASSERT_EQ(table->rowCount(), 14);
@@ -143,10 +145,50 @@ TEST(Editor, GeneSlidersPreviewAndBadRangesAreRefused)
     EXPECT_EQ(doc->undoStack()->count(), 1);
 }
 
-TEST(Editor, AddingAndBindingALattice)
+// The starter space's genes are in degrees, % and frames: the table says so, and editing an
+// attribute a gene drives (a lattice drag) moves the gene's default in its own unit.
+TEST(Editor, GeneTableShowsUnitsAndEditsKeepThem)
 {
     MainWindow window;
     ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    Document* doc = window.document();
+    QTableWidget* table = window.genePanel()->table();
+    ASSERT_EQ(table->rowCount(), int(doc->space().genes.size()));
+    EXPECT_EQ(table->horizontalHeaderItem(6)->text(), QStringLiteral("Unit"));
+    auto row = [&](const char* name) {
+        for (int r = 0; r < table->rowCount(); ++r)
+            if (table->item(r, 0)->text() == QLatin1String(name))
+                return r;
+        ADD_FAILURE() << name;
+        return 0;
+    };
+    EXPECT_EQ(table->item(row("leftThigh.pitch"), 6)->text(), QStringLiteral("°"));
+    EXPECT_EQ(table->item(row("leftThigh.swing"), 6)->text(), QStringLiteral("%"));
+    EXPECT_EQ(table->item(row("timing.t2"), 6)->text(), QStringLiteral("frames"));
+    EXPECT_EQ(table->item(row("tempo"), 6)->text(), QStringLiteral("%"));
+
+    // The lattice's offset is in box heights; the gene in degrees: +0.05 box heights is
+    // 0.05 × height degrees (the pitch's sign aside).
+    const int g = row("leftThigh.pitch");
+    const Gene gene = doc->space().genes[size_t(g)];
+    const auto& lattice = std::get<LatticeDeformer>(doc->space().deformers[size_t(gene.deformer)]);
+    const double height = lattice.channels[0].maxValue - lattice.channels[0].minValue;
+    doc->setAttribute(gene.deformer, LatticeDeformer::kOffset, 0.05);
+    EXPECT_NEAR(doc->space().genes[size_t(g)].defaultValue, 0.05 / gene.factor, 1e-9);
+    EXPECT_NEAR(std::abs(doc->space().genes[size_t(g)].defaultValue), 0.05 * height, 1e-9);
+    EXPECT_EQ(std::get<LatticeDeformer>(doc->space().deformers[size_t(gene.deformer)]).attributes[LatticeDeformer::kOffset], 0.05);
+    EXPECT_TRUE(validateSearchSpace(doc->space(), doc->input()).ok());
+
+    // A project saved before units shows none.
+    MainWindow old;
+    ASSERT_TRUE(old.openFile(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"), true));
+    EXPECT_EQ(old.genePanel()->table()->item(0, 6)->text(), QStringLiteral("(attribute)"));
+}
+
+TEST(Editor, AddingAndBindingALattice)
+{
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"), true));
     Document* doc = window.document();
     const size_t deformers = doc->space().deformers.size();
     LatticeDeformer lattice = LatticeDeformer::create(QStringLiteral("neck"), {{{QStringLiteral("Neck"), Channel::Xrotation}, -10, 10}},
@@ -231,7 +273,7 @@ TEST(Editor, OpeningInTheBackgroundAndCancelling)
     window.openFileInBackground(cmu);
     QThreadPool::globalInstance()->waitForDone();
     QTRY_COMPARE_WITH_TIMEOUT(window.document()->input().skeleton.jointCount(), 31, 10000);
-    EXPECT_EQ(window.document()->space().genes.size(), 14u);
+    EXPECT_EQ(window.document()->space().genes.size(), 57u); // tests/deform/test_starterspace.cpp
     EXPECT_TRUE(window.document()->isModified()); // a new project from a motion, not saved yet
 }
 

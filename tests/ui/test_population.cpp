@@ -302,6 +302,7 @@ TEST(Population, AFrozenJointDoesNotMutate)
 TEST(Population, APinnedPoseIsMetByTheNextGeneration)
 {
     Fixture f;
+    const size_t deformers = f.doc->space().deformers.size();
     ASSERT_TRUE(f.breed());
     f.window.playback()->setFrame(12);
     const Motion pinnedFrom = f.view->session()->motionOf(3);
@@ -326,7 +327,7 @@ TEST(Population, APinnedPoseIsMetByTheNextGeneration)
     }
     f.doc->undoStack()->undo(); // the breed
     f.doc->undoStack()->undo(); // the pin
-    EXPECT_EQ(f.doc->space().deformers.size(), 6u);
+    EXPECT_EQ(f.doc->space().deformers.size(), deformers);
 }
 
 TEST(Population, SelectionShortcutsEnlargeAndSketchbook)
