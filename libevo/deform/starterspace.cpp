@@ -355,7 +355,7 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Arm& a = roles.arms[side];
             out.push_back({name(side, "Clavicle"), a.clavicle, a.upperArm, side, false, {0.5, 2.0}, {-10, 10}, {-8, 8}, {-5, 12}});
-            out.push_back({name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 30}});
+            out.push_back({name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 35}});
             out.push_back({name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 40}, {-20, 20}, {}});
         }
         legs(roles.legs, "");
