@@ -105,11 +105,12 @@ VarietyFigures threeGenerations(const Clip& clip, bool allFilters)
 } // namespace
 
 // Issue 12's target after three scripted generations: the median child ≥ 4 % of body height
-// from the input, the most different ≥ 8 %, the 16 most different ≥ 3 % from each other. It is
-// asserted with dispersion only: today's filters judge children absolutely (not against the
-// input), reject many tries and keep the closer ones, so with them on the figures are lower —
-// those rows guard what they give now (a filters-against-the-input branch will lift them).
-// mass_walk's most different reaches 7.8 %, short of 8 %.
+// from the input, the most different ≥ 8 %, the 16 most different ≥ 3 % from each other —
+// with balance, collision, skate and dispersion on, and with dispersion only. Two rows fall
+// short and guard what they give now: mass_walk with dispersion only (its most different is
+// 7.8 %), and the bundled sample walk with today's filters, which judge children absolutely
+// (not against the input): they reject about 65 tries per generation there and keep the closer
+// children (median 3.6 %, most 4.9 %, 17 distinct; with dispersion only it meets the target).
 TEST_P(StarterVariety, ThreeGenerationsGiveDistinctStyles)
 {
     const WalkCase& c = GetParam();
@@ -135,7 +136,7 @@ INSTANTIATE_TEST_SUITE_P(Walks, StarterVariety,
                                            WalkCase{kMakeHuman, false, 0.04, 0.08, 0.03, 16},
                                            WalkCase{kBlender, false, 0.04, 0.08, 0.03, 16},
                                            WalkCase{kSample, false, 0.04, 0.08, 0.03, 16},
-                                           WalkCase{kCmu, true, 0.04, 0.07, 0.03, 16}, WalkCase{kMass, true, 0.04, 0.08, 0.025, 16},
+                                           WalkCase{kCmu, true, 0.04, 0.08, 0.03, 16}, WalkCase{kMass, true, 0.04, 0.08, 0.03, 16},
                                            WalkCase{kMakeHuman, true, 0.04, 0.08, 0.03, 16},
                                            WalkCase{kBlender, true, 0.04, 0.08, 0.03, 16},
                                            WalkCase{kSample, true, 0.03, 0.045, 0.02, 12}),
