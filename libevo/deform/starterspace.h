@@ -14,30 +14,36 @@ struct StarterOptions {
 };
 
 // A search space to start from, for any clip (motionevo-cli init), built on the body found by
-// its shape (findBodyRoles):
-// - one lattice per joint (so a joint mask freezes exactly that joint) for the arms from the
-//   shoulder (upper arm, forearm), the legs from the hip (thigh, shin, foot), every spine
-//   joint, the neck and the head — quadrupeds get their four legs, other bodies the first
-//   joints of their longest chains;
+// its shape (findBodyRoles(clip)), never on joint names:
+// - one lattice per joint (so a joint mask freezes exactly that joint) for the clavicles, the
+//   arms from the shoulder (upper arm, forearm), the legs from the hip (thigh, shin, foot),
+//   every spine joint, the neck and the head — quadrupeds get their four legs, other bodies the
+//   first three joints of their (at most six) longest chains, a body without roles the six
+//   joints that move most; each lattice spans the whole clip, 5 columns × 2 rows;
 // - on the same channel on both sides: the joint's rotation channel whose axis is most aligned
-//   with the body's left (up × forward) at the clip's first frame, i.e. the one that carries the
-//   swing in the sagittal plane; upper arms and thighs also get their channel most aligned with
-//   forward (the side-to-side swing) through a scale–offset deformer;
+//   with the body's left over the clip's frames — the one that carries the swing in the
+//   sagittal plane — with the body's frame (forward, left, up) read off the posed joints (hip
+//   to hip and shoulder to shoulder, pelvis to chest), so it holds for rigs whose rest pose is
+//   not a standing pose and for walks that turn; upper arms, thighs, spine joints and the neck
+//   also get the channel most aligned with forward (the side swing) through a scale–offset
+//   deformer;
 // - genes in units a designer reads: "<role>.swing" the swing's amplitude in % of the input's
-//   (the lattice's scale, about the channel's middle — about its straight end for the knees
-//   and elbows, so a straight leg stays straight); "<role>.pitch" an offset in degrees,
-//   positive where the bone's far end moves forward (or up), for knees and elbows positive
-//   bending further; "<role>.bend" an offset in degrees at the middle of the clip, fading to 0
-//   at its ends (a lattice's middle column, so a loop still loops); "<role>.spread" the side
-//   swing in degrees, positive outward (or raising the arm);
+//   (the lattice's scale about the channel's middle — about its straight end for knees and
+//   elbows, so a straight leg stays straight); "<role>.pitch" an offset in degrees, positive
+//   where the bone's far end moves forward (or up), for knees and elbows positive bending
+//   further; "<role>.bend" degrees at the middle of the clip fading to 0 at its ends (the
+//   middle column's points, so a loop still loops); "<role>.spread" / ".tilt" the side swing
+//   in degrees, positive outward (or raising the arm; for the midline, to the left). The spine's
+//   joints share "spine.*" genes in total degrees, each joint taking an even share.
 // - timing: "timing.t1" … "timing.t3" move the inner column times, in frames, of one lattice
-//   over every moving channel (±15 % of the column spacing: steps come early or late, the
-//   feet stay planted because the root travels with them), and "tempo" the speed of the whole
-//   clip in % (a TempoDeformer: 80–125 %, same frames, shorter or longer frame time).
-// Ranges stay plausible: swing 50–180 % (legs 70–150 %), offsets within ±25°, bends ±20°.
-// Role names are "leftUpperArm", "rightShin", "spine1", "neck", "head", … (symmetric:
-// "upperArm", "shin"). Fails only for a clip with a single frame or without any moving
-// rotation channel.
+//   over every moving channel (±50 % of the column spacing, 12.5 % of the clip: parts of the
+//   clip come early or late; the root travels with the limbs, so the feet stay planted), and
+//   "tempo" the speed of the whole clip in % (a TempoDeformer, 80–125 %: same frames, the frame
+//   time divided by the tempo).
+// Ranges stay plausible: swing 40–200 % (legs 60–160 %), offsets within −25…+40° (the larger
+// ones only in the direction a joint bends), bends ±20°. Role names are "leftUpperArm",
+// "rightShin", "spine1", "neck", … (symmetric: "upperArm", "shin"). Deterministic. Fails only
+// for a clip with a single frame or without any rotation channel on a varied joint.
 Result<SearchSpace> starterSearchSpace(const Clip& clip, const StarterOptions& options = {});
 
 // A lattice box for one channel of the clip (by frame channel index): the range of its values
