@@ -21,8 +21,14 @@ double bezierDerivative(double p0, double p1, double p2, double p3, double u)
     return 3.0 * (v * v * (p1 - p0) + 2.0 * v * u * (p2 - p1) + u * u * (p3 - p2));
 }
 
-// The parameter u in [0, 1] where the segment's time equals t (time is monotonic in u).
-double solveTime(double x0, double x1, double x2, double x3, double t)
+} // namespace
+
+double bezierSegmentValue(double p0, double p1, double p2, double p3, double u)
+{
+    return bezier(p0, p1, p2, p3, u);
+}
+
+double bezierSegmentParameter(double x0, double x1, double x2, double x3, double t)
 {
     const double span = x3 - x0;
     // Handles at thirds make time linear in u: the common case of sampled curves.
@@ -43,6 +49,8 @@ double solveTime(double x0, double x1, double x2, double x3, double t)
     return u;
 }
 
+namespace {
+double solveTime(double x0, double x1, double x2, double x3, double t) { return bezierSegmentParameter(x0, x1, x2, x3, t); }
 } // namespace
 
 ChannelCurve ChannelCurve::fromKeys(std::vector<BezierKey> keys)

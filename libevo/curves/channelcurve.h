@@ -58,6 +58,13 @@ private:
     std::vector<BezierKey> mKeys;
 };
 
+// One cubic Bezier segment (key a, a's right handle, b's left handle, key b): the parameter u
+// in [0, 1] where its time is t (time monotonic in u, as in a ChannelCurve), and its value at u.
+// What ChannelCurve::evaluate() does inside a segment, for code that shares one time layout
+// between many curves.
+double bezierSegmentParameter(double x0, double x1, double x2, double x3, double t);
+double bezierSegmentValue(double p0, double p1, double p2, double p3, double u);
+
 // Makes a sequence of angles continuous: each value is moved by a multiple of 360 to be
 // within 180 of the one before (so a curve never jumps by a full turn).
 void unwrapAngles(std::span<double> degrees);

@@ -43,6 +43,21 @@ struct JointSpec {
     double share = 1.0;
 };
 
+JointSpec jointSpec(QString role, int joint, int next, int side, bool hinge, Range swing, Range pitch, Range bend, Range spread)
+{
+    JointSpec s;
+    s.role = std::move(role);
+    s.joint = joint;
+    s.next = next;
+    s.side = side;
+    s.hinge = hinge;
+    s.swing = swing;
+    s.pitch = pitch;
+    s.bend = bend;
+    s.spread = spread;
+    return s;
+}
+
 // The values of one channel over the clip, unwrapped when a rotation.
 std::vector<double> channelValues(const Clip& clip, int channel)
 {
@@ -343,9 +358,9 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Leg& l = pair[side];
             const QString p = QLatin1String(prefix);
-            out.push_back({name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-20, 20}, {-20, 20}, {-4, 10}});
-            out.push_back({name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-4, 20}, {-20, 20}, {}});
-            out.push_back({name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-20, 20}, {-15, 15}, {}});
+            out.push_back(jointSpec(name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-20, 20}, {-20, 20}, {-4, 10}));
+            out.push_back(jointSpec(name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-4, 20}, {-20, 20}, {}));
+            out.push_back(jointSpec(name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-20, 20}, {-15, 15}, {}));
         }
     };
     if (roles.kind == BodyKind::Quadruped) {
@@ -354,9 +369,9 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     } else if (roles.kind == BodyKind::Biped) {
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Arm& a = roles.arms[side];
-            out.push_back({name(side, "Clavicle"), a.clavicle, a.upperArm, side, false, {0.5, 2.0}, {-10, 10}, {-8, 8}, {-5, 12}});
-            out.push_back({name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 35}});
-            out.push_back({name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 40}, {-20, 20}, {}});
+            out.push_back(jointSpec(name(side, "Clavicle"), a.clavicle, a.upperArm, side, false, {0.5, 2.0}, {-10, 10}, {-8, 8}, {-5, 12}));
+            out.push_back(jointSpec(name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 35}));
+            out.push_back(jointSpec(name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 40}, {-20, 20}, {}));
         }
         legs(roles.legs, "");
     }
@@ -365,14 +380,14 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     const int n = int(roles.spine.size());
     for (int i = 0; i < n; ++i) {
         const int next = i + 1 < n ? roles.spine[size_t(i + 1)] : roles.neck;
-        JointSpec spine{QStringLiteral("spine%1").arg(i + 1), roles.spine[size_t(i)], next, -1, false, {0.5, 2.0}, {-25, 25},
-                        {-20, 20}, {-12, 12}};
+        JointSpec spine = jointSpec(QStringLiteral("spine%1").arg(i + 1), roles.spine[size_t(i)], next, -1, false, {0.5, 2.0},
+                                    {-25, 25}, {-20, 20}, {-12, 12});
         spine.group = QStringLiteral("spine");
         spine.share = 1.0 / n;
         out.push_back(spine);
     }
-    out.push_back({QStringLiteral("neck"), roles.neck, roles.head, -1, false, {0.5, 2.0}, {-20, 20}, {-10, 10}, {-10, 10}});
-    out.push_back({QStringLiteral("head"), roles.head, -1, -1, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {}});
+    out.push_back(jointSpec(QStringLiteral("neck"), roles.neck, roles.head, -1, false, {0.5, 2.0}, {-20, 20}, {-10, 10}, {-10, 10}));
+    out.push_back(jointSpec(QStringLiteral("head"), roles.head, -1, -1, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {}));
     if (roles.kind == BodyKind::Other) {
         // Not a body we know: the first three joints of the (at most six) longest chains.
         int chains = 0;
@@ -381,7 +396,7 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
                 break;
             for (size_t k = 0; k < chain.size() && k < 3; ++k) {
                 const int next = k + 1 < chain.size() ? chain[k + 1] : -1;
-                out.push_back({clip.skeleton.joint(chain[k]).name, chain[k], next, -1, false, {0.6, 1.5}, {-15, 15}, {-15, 15}, {}});
+                out.push_back(jointSpec(clip.skeleton.joint(chain[k]).name, chain[k], next, -1, false, {0.6, 1.5}, {-15, 15}, {-15, 15}, {}));
             }
         }
     }
@@ -427,7 +442,7 @@ Result<SearchSpace> starterSearchSpace(const Clip& clip, const StarterOptions& o
         std::sort(moving.begin(), moving.end(), std::greater<>());
         for (size_t k = 0; k < moving.size() && k < 6; ++k) {
             const int j = moving[k].second;
-            specs.push_back({clip.skeleton.joint(j).name, j, -1, -1, false, {0.6, 1.5}, {-15, 15}, {-15, 15}, {}});
+            specs.push_back(jointSpec(clip.skeleton.joint(j).name, j, -1, -1, false, {0.6, 1.5}, {-15, 15}, {-15, 15}, {}));
         }
     }
     Builder builder(clip, roles, options);

@@ -1,8 +1,12 @@
 // The lattice deformer against values worked out by hand from the Bernstein basis.
 
+#include "libevo/curves/channelcurve.h"
 #include "libevo/deform/apply.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 using namespace evo;
 
@@ -92,4 +96,80 @@ TEST(Lattice, FramesOutsideTheWindowAreUntouched)
     for (int f : {0, 1, 2, 7, 8, 9})
         EXPECT_EQ(m.value(f, 0), before.value(f, 0)) << f;
     EXPECT_NE(m.value(4, 0), before.value(4, 0));
+}
+
+namespace {
+
+double bernsteinWeight(int n, int i, double x)
+{
+    double c = 1;
+    for (int k = 1; k <= i; ++k)
+        c = c * (n - i + k) / k;
+    return c * std::pow(x, i) * std::pow(1 - x, n - i);
+}
+
+// Seed 1's lattice as a ChannelCurve does it: the samples' keys and handles mapped through the
+// FFD (time by the column times, value by the points), a new curve through them, sampled back.
+std::vector<double> referenceWarp(const LatticeDeformer& d, const std::vector<double>& values, double lo, double hi)
+{
+    const std::vector<double> times = d.columnTimes(d.attributes);
+    auto map = [&](Eigen::Vector2d p) {
+        const double s = std::clamp((p.x() - d.startFrame) / (d.endFrame - d.startFrame), 0.0, 1.0), w = (p.y() - lo) / (hi - lo);
+        double box = w, time = 0;
+        for (int i = 0; i < d.columns; ++i) {
+            time += bernsteinWeight(d.columns - 1, i, s) * times[size_t(i)];
+            if (i == 0 || i + 1 == d.columns)
+                continue;
+            for (int j = 0; j < d.rows; ++j)
+                box += bernsteinWeight(d.columns - 1, i, s) * bernsteinWeight(d.rows - 1, j, w) * d.attributes[size_t(d.pointIndex(i, j))];
+        }
+        const double centre = 0.5 * (lo + hi);
+        const double value = centre + d.attributes[LatticeDeformer::kScale] * (lo + box * (hi - lo) - centre)
+                             + d.attributes[LatticeDeformer::kOffset] * (hi - lo);
+        return Eigen::Vector2d(time, value);
+    };
+    std::vector<BezierKey> keys = ChannelCurve::fromSamples(values).keys();
+    for (BezierKey& k : keys) {
+        k.point = map(k.point);
+        k.left = map(k.left);
+        k.right = map(k.right);
+    }
+    return ChannelCurve::fromKeys(std::move(keys)).sample(int(values.size()));
+}
+
+} // namespace
+
+// Moving time works out the curve layout once for all channels of the lattice; it must give
+// what deforming each channel's own curve gives (to rounding: the reference sums the basis
+// another way).
+TEST(Lattice, MovingTimeOnManyChannelsIsEachChannelsCurveDeformed)
+{
+    const int frames = 61;
+    Motion m(3, frames, 1.0 / 30.0);
+    for (int f = 0; f < frames; ++f) {
+        m.setValue(f, 0, 30 * std::sin(f * 0.21));
+        m.setValue(f, 1, 0.02 * f * f - 10);
+        m.setValue(f, 2, 5 * std::cos(f * 0.4) + f);
+    }
+    const std::pair<double, double> boxes[] = {{-40, 40}, {-20, 70}, {-10, 75}};
+    LatticeDeformer d = LatticeDeformer::create(QStringLiteral("t"),
+                                                {{{QStringLiteral("A"), Channel::Xrotation}, boxes[0].first, boxes[0].second},
+                                                 {{QStringLiteral("A"), Channel::Yrotation}, boxes[1].first, boxes[1].second},
+                                                 {{QStringLiteral("A"), Channel::Zrotation}, boxes[2].first, boxes[2].second}},
+                                                0, frames - 1, 5, 2);
+    for (const auto& [name, value] : std::initializer_list<std::pair<const char*, double>>{
+             {"t1", 7.5}, {"t2", -6.0}, {"t3", 14.0}, {"p2_0", 0.1}, {"p2_1", 0.1}, {"p1_0", -0.05}, {"scale", 1.3}, {"offset", 0.02}})
+        d.attributes[size_t(d.attributeNames().indexOf(QLatin1String(name)))] = value;
+    Motion warped = m;
+    const std::vector<int> channels{0, 1, 2};
+    detail::applyLattice(d, d.attributes, channels, warped);
+    for (int c = 0; c < 3; ++c) {
+        std::vector<double> values(static_cast<size_t>(frames));
+        for (int f = 0; f < frames; ++f)
+            values[size_t(f)] = m.value(f, c);
+        const std::vector<double> reference = referenceWarp(d, values, boxes[c].first, boxes[c].second);
+        for (int f = 0; f < frames; ++f)
+            ASSERT_NEAR(warped.value(f, c), reference[size_t(f)], 1e-9) << "channel " << c << ", frame " << f;
+    }
+    EXPECT_NE(warped.value(30, 0), m.value(30, 0));
 }
