@@ -474,10 +474,14 @@ void PopulationView::refresh(bool force)
         }
         mPoses.clear();
         mGridPoses.clear();
+        mSpeeds.clear();
         if (current >= 0) {
             const Clip& input = mSession->evaluator().phenotyper().input();
-            for (int i = 0; i < int(genomes.size()); ++i)
-                mPoses.push_back(std::make_shared<const Poses>(computePoses(clipWith(input, mSession->motionOf(i)), true)));
+            for (int i = 0; i < int(genomes.size()); ++i) {
+                const Motion motion = mSession->motionOf(i);
+                mPoses.push_back(std::make_shared<const Poses>(computePoses(clipWith(input, motion), true)));
+                mSpeeds.push_back(input.motion.frameTime() / motion.frameTime()); // a tempo gene plays faster or slower
+            }
             const int up = upAxis(input.skeleton);
             const double h = bodyHeight(input.skeleton);
             mGridPoses.clear();
@@ -614,6 +618,7 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
         c.colour = c.highlighted ? kSelectedColour : ind.bestEffort ? kBestEffortColour : kBodyColour;
         c.jointColours = jointColours;
         c.mark = ind.bestEffort ? CharacterMark::BestEffort : ind.tries > 1 ? CharacterMark::Replaced : CharacterMark::None;
+        c.speed = size_t(i) < mSpeeds.size() ? mSpeeds[size_t(i)] : 1.0;
         const Eigen::Vector3d corner((i % columns - 0.5 * columns) * cell.x(), 0, (i / columns - 0.5 * rows) * cell.z());
         const Eigen::AlignedBox3d& box = boxes[size_t(i)];
         // Centred in its cell horizontally; the feet stay where the clip puts them vertically.
@@ -1048,7 +1053,9 @@ Status PopulationView::pinJoint(int individual, const QString& joint)
         return Error{QString(), 0, tr("there is no individual %1 on screen").arg(individual)};
     const Motion motion = mSession->motionOf(individual);
     const int frames = motion.frameCount();
-    const int frame = ((int(std::lround(mPlayback->frame())) % frames) + frames) % frames;
+    // The frame this character shows: its own tempo runs its frames faster or slower.
+    const double speed = size_t(individual) < mSpeeds.size() ? mSpeeds[size_t(individual)] : 1.0;
+    const int frame = ((int(std::lround(mPlayback->frame() * speed)) % frames) + frames) % frames;
     return mDocument->pinJointPose(joint, frame, motion);
 }
 

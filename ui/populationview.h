@@ -182,6 +182,7 @@ private:
     int mShownGeneration = -1;
     std::vector<std::shared_ptr<const Poses>> mPoses;     // every frame as the clip moves
     std::vector<std::shared_ptr<const Poses>> mGridPoses; // walking in place, unless sketching
+    std::vector<double> mSpeeds; // per individual: the input's frame time / its own (its tempo)
     std::shared_ptr<const Poses> mLibraryPoses;
     QHash<QByteArray, QIcon> mThumbnails;
     bool mApplying = false;      // our own setEvolution(): the session already has it

@@ -305,13 +305,22 @@ TEST(Population, APinnedPoseIsMetByTheNextGeneration)
     const size_t deformers = f.doc->space().deformers.size();
     ASSERT_TRUE(f.breed());
     f.window.playback()->setFrame(12);
-    const Motion pinnedFrom = f.view->session()->motionOf(3);
-    ASSERT_TRUE(f.view->pinJoint(3, QStringLiteral("LeftForeArm")).ok());
+    // A character whose tempo gene moved plays its frames faster or slower: the frame it shows,
+    // and pins, is the clock's × its speed.
+    int pinned = 3;
+    for (int i = 0; i < 25; ++i)
+        if (f.view->session()->motionOf(i).frameTime() != f.doc->input().motion.frameTime())
+            pinned = i;
+    const Motion pinnedFrom = f.view->session()->motionOf(pinned);
+    const double speed = f.doc->input().motion.frameTime() / pinnedFrom.frameTime();
+    EXPECT_NE(speed, 1.0) << "no tempo gene moved in generation 0";
+    const int frame = int(std::lround(12 * speed)) % pinnedFrom.frameCount();
+    ASSERT_TRUE(f.view->pinJoint(pinned, QStringLiteral("LeftForeArm")).ok());
     const auto* pins = std::get_if<DisplacementDeformer>(&f.doc->space().deformers.back());
     ASSERT_NE(pins, nullptr);
     EXPECT_EQ(pins->name, QStringLiteral("Pins"));
     ASSERT_EQ(pins->pins.size(), 3u); // LeftForeArm's three rotation channels
-    EXPECT_EQ(pins->pins[0].frame, 12);
+    EXPECT_EQ(pins->pins[0].frame, frame);
     QTest::qWait(400); // the view rebuilds its session after the space settles
     ASSERT_NE(f.view->session(), nullptr);
     ASSERT_EQ(f.view->session()->generations().size(), 1u); // the history still fits
@@ -323,7 +332,7 @@ TEST(Population, APinnedPoseIsMetByTheNextGeneration)
     for (int i = 0; i < 25; ++i) {
         const Motion m = f.view->session()->motionOf(i);
         for (int c = 0; c < 3; ++c)
-            EXPECT_NEAR(m.value(12, first + c), pinnedFrom.value(12, first + c), 1e-6) << "individual " << i;
+            EXPECT_NEAR(m.value(frame, first + c), pinnedFrom.value(frame, first + c), 1e-6) << "individual " << i;
     }
     f.doc->undoStack()->undo(); // the breed
     f.doc->undoStack()->undo(); // the pin

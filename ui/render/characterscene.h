@@ -41,6 +41,9 @@ struct CharacterInstance {
     // is rather than shaded by body side, so that a joint mask can be shown. Empty: `colour`.
     std::vector<QColor> jointColours;
     CharacterMark mark = CharacterMark::None;
+    // Frames of `poses` per frame of the scene's time: a character whose motion has a shorter
+    // frame time (a faster tempo) than the clock's plays faster. Shown at time × speed, looped.
+    double speed = 1.0;
 };
 
 // What is under a point of the view: `character` is the index into the vector given to

@@ -182,6 +182,7 @@ struct Qt3DCharacterScene::Character {
     CharacterMesh mesh;
     std::shared_ptr<const Poses> poses;
     Eigen::Vector3d offset;
+    double speed = 1.0; // frames of `poses` per frame of the scene's time
     Eigen::AlignedBox3d bounds;
     Qt3DCore::QEntity* entity = nullptr;
     Qt3DCore::QBuffer* vertices = nullptr;
@@ -399,6 +400,7 @@ void Qt3DCharacterScene::setCharacters(const std::vector<CharacterInstance>& cha
         c->sketchFrames = sketchFrames(in.poses->frameCount);
         c->poses = in.poses;
         c->offset = in.offset;
+        c->speed = std::isfinite(in.speed) && in.speed > 0 ? in.speed : 1.0;
         buildMesh(*c);
         mCharacters.push_back(std::move(c));
     }
@@ -493,8 +495,9 @@ SceneHit Qt3DCharacterScene::pick(QPoint widgetPos) const
         box.max().array() += grow;
         if (!rayHitsBox(ray, box))
             continue;
+        const double time = mTime * c->speed;
         const std::span<const double> frames = mSketchbook ? std::span<const double>(c->sketchFrames)
-                                                           : std::span<const double>(&mTime, 1);
+                                                           : std::span<const double>(&time, 1);
         const MeshHit hit = c->mesh.hit(*c->poses, frames, c->offset, ray, tolerance);
         if (hit.hit() && hit.along < nearest) {
             nearest = hit.along;
@@ -518,7 +521,7 @@ void Qt3DCharacterScene::updateMeshes()
         return; // drawn once, in buildMesh()
     for (auto& c : mCharacters) {
         // data() detaches if Qt3D still shares the previous frame's array; otherwise it is reused.
-        c->mesh.writeVertices(*c->poses, mTime, c->offset, reinterpret_cast<float*>(c->vertexBytes.data()));
+        c->mesh.writeVertices(*c->poses, mTime * c->speed, c->offset, reinterpret_cast<float*>(c->vertexBytes.data()));
         c->vertices->setData(c->vertexBytes);
     }
 }
