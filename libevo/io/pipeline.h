@@ -18,7 +18,8 @@ namespace evo {
 // at their default thresholds). Every generation's motions are written as
 // DIR/gen_<g>/ind_<i>.bvh, and the project with its history as DIR/<project name>.motionevo.
 // `report` gets one JSON line per generation: {"generation", "ms", "rejected", "best_effort",
-// "dispersed", "parents":[...]}.
+// "dispersed", "parents":[...], "variety": {"median", "most", "spread16", "distinct3"}} (the
+// generation's measureVariety() against the input, in body heights; evolve/variety.h).
 struct ScriptedEvolution {
     int generations = 3;
     int population = 25;
