@@ -55,11 +55,12 @@ void BM_ApplyStarterSpaceCmuWalk(benchmark::State& state)
 }
 BENCHMARK(BM_ApplyStarterSpaceCmuWalk)->Unit(benchmark::kMicrosecond);
 
-// The same sample with every lattice's inner columns bound to time genes, so each phenotype
-// takes the curve path (deform the Bezier geometry, solve time, resample).
+// Seed 1's setup of the sample (six lattices, tests/data/projects/seed1_walk.motionevo) with
+// every lattice's inner columns bound to time genes, so each phenotype takes the curve path
+// (deform the Bezier geometry, solve time, resample).
 void BM_ApplySampleWithTimeGenes(benchmark::State& state)
 {
-    auto project = loadProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"));
+    auto project = loadProject(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"));
     if (!project) {
         state.SkipWithError(qPrintable(project.error().toString()));
         return;

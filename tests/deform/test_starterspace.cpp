@@ -295,3 +295,35 @@ TEST_P(StarterSpace, TempoChangesTheFrameTimeOnlyAndTimingKeepsTheEnds)
 }
 
 INSTANTIATE_TEST_SUITE_P(Walks, StarterSpace, ::testing::ValuesIn(kWalks), test::labelName<test::ClipInput>);
+
+// Names are hints, never the rule: the same clip with every joint renamed gets the same space
+// (lattices on the same joints and channels, the same genes and ranges).
+TEST(StarterSpaceNames, RenamedJointsGetTheSameSpace)
+{
+    const Clip clip = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"))).clip;
+    Clip renamed = clip;
+    Skeleton s;
+    for (int j = 0; j < clip.skeleton.jointCount(); ++j) {
+        Joint joint = clip.skeleton.joint(j);
+        joint.name = QStringLiteral("j%1").arg(j, 2, 10, QLatin1Char('0'));
+        s.addJoint(joint);
+    }
+    renamed.skeleton = s;
+    const SearchSpace a = starterSearchSpace(clip).value(), b = starterSearchSpace(renamed).value();
+    ASSERT_EQ(a.deformers.size(), b.deformers.size());
+    ASSERT_EQ(a.genes.size(), b.genes.size());
+    for (size_t d = 0; d < a.deformers.size(); ++d) {
+        const std::vector<ChannelRef> ca = deformerChannels(a.deformers[d]), cb = deformerChannels(b.deformers[d]);
+        ASSERT_EQ(ca.size(), cb.size()) << d;
+        for (size_t c = 0; c < ca.size(); ++c) {
+            EXPECT_EQ(clip.skeleton.findJoint(ca[c].joint), renamed.skeleton.findJoint(cb[c].joint)) << d;
+            EXPECT_EQ(ca[c].channel, cb[c].channel) << d;
+        }
+    }
+    for (size_t g = 0; g < a.genes.size(); ++g) {
+        EXPECT_EQ(a.genes[g].name, b.genes[g].name);
+        EXPECT_EQ(a.genes[g].minimum, b.genes[g].minimum);
+        EXPECT_EQ(a.genes[g].maximum, b.genes[g].maximum);
+        EXPECT_EQ(a.genes[g].factor, b.genes[g].factor);
+    }
+}
