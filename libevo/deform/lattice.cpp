@@ -57,9 +57,15 @@ struct LatticeMap {
     bool timeMoves = false;
     mutable std::vector<double> bs, bw;
 
+    bool valueMoves = true; // false: scale 1, offset 0 and every point offset 0 (a time-only lattice)
+
     LatticeMap(const LatticeDeformer& deformer, std::span<const double> a)
         : d(deformer), attrs(a), columnTime(deformer.columnTimes(a))
     {
+        valueMoves = attrs[LatticeDeformer::kScale] != 1.0 || attrs[LatticeDeformer::kOffset] != 0.0;
+        for (int i = 1; i + 1 < d.columns && !valueMoves; ++i)
+            for (int j = 0; j < d.rows; ++j)
+                valueMoves = valueMoves || attrs[size_t(d.pointIndex(i, j))] != 0.0;
         const double nominal = (d.endFrame - d.startFrame) / (d.columns - 1);
         for (int i = 1; i + 1 < d.columns; ++i)
             timeMoves |= columnTime[size_t(i)] != d.startFrame + nominal * i;
@@ -227,8 +233,9 @@ void applyLattice(const LatticeDeformer& d, std::span<const double> attrs, std::
             const double slope = n > 1 ? (values[b] - values[a]) / (double(b - a) * 1.0) : 0.0;
             const double h = 1.0 / 3.0, v = values[size_t(k)];
             const double in[3] = {v - slope * h, v, v + slope * h};
-            for (int part = 0; part < 3; ++part)
-                y[part][size_t(k)] = lattice.value(warp.bs[part].data() + std::ptrdiff_t(k) * d.columns, in[part], lo, hi);
+            for (int part = 0; part < 3; ++part) // a time-only lattice keeps values (the map is the identity, to rounding)
+                y[part][size_t(k)] = lattice.valueMoves ? lattice.value(warp.bs[part].data() + std::ptrdiff_t(k) * d.columns, in[part], lo, hi)
+                                                        : in[part];
         }
         for (int k = 0; k < n; ++k) {
             const double p = y[TimeWarp::kPoint][size_t(k)];
