@@ -10,6 +10,7 @@
 #include "ui/render/sheet.h"
 
 #include "libevo/core/limits.h"
+#include "libevo/evolve/filtertable.h"
 #include "libevo/io/sessionfile.h"
 #include "libevo/motion/bodyparts.h"
 
@@ -411,6 +412,7 @@ void PopulationView::reloadSession()
     mWatcher.waitForFinished();
     const Project& project = mDocument->project();
     mSessionProblem.clear();
+    mSessionNote.clear();
     // Too long a clip for 25 characters' poses is refused before anything is computed.
     if (!tooLongToEvolve(project.input).isEmpty()) {
         mSession = nullptr;
@@ -418,7 +420,9 @@ void PopulationView::reloadSession()
         refresh(false);
         return;
     }
-    auto opened = openSession(project, 1);
+    QStringList warnings;
+    auto opened = openSession(project, 1, &warnings);
+    mSessionNote = warnings.join(QLatin1Char(' ')); // e.g. a version 1 project's tolerances upgraded
     if (!opened) {
         // A history that no longer fits the search space (genes were added or removed): a new
         // evolution starts; the old history stays in the undo stack and in the file until the
@@ -558,6 +562,8 @@ void PopulationView::updateInfo()
     }
     if (!mSessionProblem.isEmpty())
         text += tr("\nThe saved history does not fit the search space any more (%1): a new evolution starts.").arg(mSessionProblem);
+    if (!mSessionNote.isEmpty())
+        text += QLatin1Char('\n') + mSessionNote;
     mInfo->setText(text);
     mBack->setEnabled(mSession && mSession->current() >= 0 && mSession->currentGeneration().parentGeneration >= 0);
 }
@@ -1093,16 +1099,33 @@ QString PopulationView::describe(int individual) const
     const Generation& g = mSession->currentGeneration();
     const Individual& ind = g.individuals[size_t(individual)];
     const FilterSettings& f = g.filters;
-    auto line = [this](const QString& name, bool enabled, double score, bool pass, double tolerance) {
+    const FilterApplicability& a = mSession->evaluator().applicability();
+    const FilterScores& s = ind.scores;
+    // Scores are what the child adds over the input, with units, against the tolerance, and
+    // where it is worst.
+    auto line = [this](const QString& name, bool enabled, bool applicable, const QString& note, double score,
+                       const QString& unit, double tolerance, bool pass, int frame, const QString& pair = {}) {
+        if (!applicable)
+            return tr("%1: not applicable — %2").arg(name, note);
         if (!enabled)
             return tr("%1: off").arg(name);
-        return tr("%1: %2 of %3 — %4").arg(name).arg(score, 0, 'g', 3).arg(tolerance, 0, 'g', 3).arg(pass ? tr("pass") : tr("fail"));
+        QString text = tr("%1: %2 %3 over the input, tolerance %4 %3 — %5")
+                           .arg(name)
+                           .arg(score, 0, 'g', 3)
+                           .arg(unit)
+                           .arg(tolerance, 0, 'g', 3)
+                           .arg(pass ? tr("pass") : tr("fail"));
+        if (frame >= 0)
+            text += tr("; worst at frame %1").arg(frame);
+        if (!pair.isEmpty())
+            text += tr(", %1").arg(pair);
+        return text;
     };
     QStringList lines;
     lines << tr("#%1").arg(individual);
-    lines << line(tr("Balance"), f.balance.enabled, ind.scores.balance, ind.scores.balancePass, f.balance.tolerance);
-    lines << line(tr("Self-collision"), f.collision.enabled, ind.scores.collision, ind.scores.collisionPass, f.collision.tolerance);
-    lines << line(tr("Foot skate"), f.skate.enabled, ind.scores.skate, ind.scores.skatePass, f.skate.tolerance);
+    for (const FilterDescriptor& d : filterTable())
+        lines << line(tr(d.label), d.enabled(f), d.applicable(a), d.note(a), d.score(s), QString::fromUtf8(d.unit), d.tolerance(f),
+                      d.pass(s), d.worstFrame(s), d.id == FilterId::Collision ? s.collisionPair : QString());
     if (ind.elite)
         lines << tr("Kept unchanged from the parents");
     else if (ind.bestEffort)

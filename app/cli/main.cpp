@@ -3,6 +3,7 @@
 
 #include "libevo/deform/starterspace.h"
 #include "libevo/evolve/benchmark.h"
+#include "libevo/evolve/filtertable.h"
 #include "libevo/io/amplifyfolder.h"
 #include "libevo/io/bodyreport.h"
 #include "libevo/io/filterreport.h"
@@ -10,6 +11,7 @@
 #include "libevo/io/pipeline.h"
 #include "libevo/io/motionformat.h"
 #include "libevo/io/projectfile.h"
+#include "libevo/io/sessionfile.h"
 #include "ui/render/sheet.h"
 
 #include <QCommandLineParser>
@@ -110,9 +112,12 @@ constexpr const char* kUsage =
     "  genes P.motionevo            the project's genes as JSON (ranges in each gene's unit)\n"
     "  phenotype P.motionevo [--genome v1,v2,...] --out FILE\n"
     "                               the motion for a genome (all defaults when omitted)\n"
-    "  filters FILE [--json]        balance, self-collision and foot skate of a clip at the\n"
-    "                               default thresholds (or --balance-tolerance, --support-scale,\n"
-    "                               --collision-tolerance, --skate-tolerance)\n"
+    "  filters FILE [--reference INPUT] [--json]\n"
+    "                               balance (cm), self-collision (cm3) and foot skate (cm/s) of a\n"
+    "                               clip at the default thresholds (or --balance-tolerance,\n"
+    "                               --support-scale, --collision-tolerance, --skate-tolerance);\n"
+    "                               with --reference, only what FILE adds over INPUT (same\n"
+    "                               skeleton and frame count, frames compared by index)\n"
     "  evolve P.motionevo --generations N --population P --select K --filters a,b --seed S --out DIR\n"
     "                               breed N generations with a scripted selection\n"
     "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
@@ -159,10 +164,16 @@ int main(int argc, char* argv[])
                                     QStringLiteral("v1,v2,..."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
     const QCommandLineOption symmetric(QStringLiteral("symmetric"), QStringLiteral("init: one gene drives both sides, mirrored."));
-    const QCommandLineOption balanceTolerance(QStringLiteral("balance-tolerance"), QStringLiteral("Balance threshold."), QStringLiteral("value"));
+    const QCommandLineOption reference(QStringLiteral("reference"),
+                                       QStringLiteral("filters: judge FILE against this input (same skeleton and frame count)."),
+                                       QStringLiteral("INPUT"));
+    std::vector<QCommandLineOption> tolerances; // --balance-tolerance, … one per row of the filter table
+    for (const evo::FilterDescriptor& d : evo::filterTable())
+        tolerances.emplace_back(QStringLiteral("%1-tolerance").arg(QLatin1String(d.key)),
+                                QStringLiteral("%1 tolerance, %2 a child may add over its input.")
+                                    .arg(QString::fromUtf8(d.label), QString::fromUtf8(d.unit)),
+                                QStringLiteral("value"));
     const QCommandLineOption supportScale(QStringLiteral("support-scale"), QStringLiteral("Support polygon scale K."), QStringLiteral("K"));
-    const QCommandLineOption collisionTolerance(QStringLiteral("collision-tolerance"), QStringLiteral("Self-collision threshold."), QStringLiteral("value"));
-    const QCommandLineOption skateTolerance(QStringLiteral("skate-tolerance"), QStringLiteral("Foot skate threshold."), QStringLiteral("value"));
     const QCommandLineOption generations(QStringLiteral("generations"), QStringLiteral("Generations to breed."), QStringLiteral("N"), QStringLiteral("3"));
     const QCommandLineOption population(QStringLiteral("population"), QStringLiteral("Population size."), QStringLiteral("P"), QStringLiteral("25"));
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Parents picked per generation."), QStringLiteral("K"), QStringLiteral("3"));
@@ -181,7 +192,9 @@ int main(int argc, char* argv[])
                                   QStringLiteral("320x220"));
     const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Most motions on a contact sheet."), QStringLiteral("N"),
                                    QStringLiteral("100"));
-    parser.addOptions({take, out, genome, json, symmetric, balanceTolerance, supportScale, collisionTolerance, skateTolerance,
+    for (const QCommandLineOption& o : tolerances)
+        parser.addOption(o);
+    parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
                        columns, cell, limit});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
@@ -305,15 +318,31 @@ int main(int argc, char* argv[])
         const auto clip = load(args[1], parser.value(take));
         if (!clip)
             return 1;
-        evo::FilterSettings settings = evo::FilterSettings::defaults(*clip);
-        if (!number(balanceTolerance, settings.balance.tolerance) || !number(supportScale, settings.balance.supportScale)
-            || !number(collisionTolerance, settings.collision.tolerance) || !number(skateTolerance, settings.skate.tolerance))
+        std::optional<evo::Clip> input;
+        if (parser.isSet(reference)) {
+            input = load(parser.value(reference), parser.value(take));
+            if (!input)
+                return 1;
+        }
+        // Defaults are the input's: the tolerances of the clip a variant is judged against.
+        evo::FilterSettings settings = evo::FilterSettings::defaults(input ? *input : *clip);
+        if (!number(supportScale, settings.balance.supportScale))
             return 2;
-        const evo::FilterReport report = evo::filterReport(*clip, settings);
+        for (size_t i = 0; i < tolerances.size(); ++i) {
+            double tolerance = evo::filterTable()[i].tolerance(settings);
+            if (!number(tolerances[i], tolerance))
+                return 2;
+            evo::filterTable()[i].setTolerance(settings, tolerance);
+        }
+        const auto report = evo::filterReport(*clip, settings, input ? &*input : nullptr);
+        if (!report) {
+            printError(QStringLiteral("%1 against %2: %3").arg(args[1], parser.value(reference), report.error().message));
+            return 1;
+        }
         if (parser.isSet(json))
-            printLine(evo::filterReportJson(report));
+            printLine(evo::filterReportJson(report.value()));
         else
-            std::fputs(evo::filterReportText(report).constData(), stdout);
+            std::fputs(evo::filterReportText(report.value()).constData(), stdout);
         return 0;
     }
     if (command == QLatin1String("evolve")) {
@@ -411,7 +440,15 @@ int main(int argc, char* argv[])
             sinceLine.restart();
             std::fprintf(stderr, "amplify: %d/%d variants\n", done, total);
         };
-        const auto report = evo::amplifyToFolder(*project, options, output, control);
+        QStringList warnings; // e.g. a version 1 project's tolerances replaced by the defaults
+        auto session = evo::openSession(*project, 1, &warnings);
+        if (!session) {
+            printError(session.error().toString());
+            return 1;
+        }
+        for (const QString& w : warnings)
+            printError(QStringLiteral("%1: %2").arg(args[1], w));
+        const auto report = evo::amplifyToFolder(session.value(), options, output, control);
         if (!report) {
             printError(report.error().toString());
             return 1;
@@ -481,12 +518,13 @@ int main(int argc, char* argv[])
         const QJsonObject o{{"population", t->population}, {"genes", t->genes}, {"frames", t->frames},
                             {"phenotype_ms", t->phenotypeMs}, {"none_ms", t->noneMs}, {"balance_ms", t->balanceMs},
                             {"collision_ms", t->collisionMs}, {"skate_ms", t->skateMs},
-                            {"dispersion_ms", t->dispersionMs}, {"all_ms", t->allMs}};
+                            {"dispersion_ms", t->dispersionMs}, {"all_ms", t->allMs}, {"evaluate_ms", t->evaluateMs}};
         if (parser.isSet(json)) {
             printLine(QJsonDocument(o).toJson(QJsonDocument::Compact));
         } else {
             std::printf("one generation of %d, %d genes, %d frames (median wall time)\n", t->population, t->genes, t->frames);
-            for (const char* key : {"phenotype_ms", "none_ms", "balance_ms", "collision_ms", "skate_ms", "dispersion_ms", "all_ms"})
+            for (const char* key : {"phenotype_ms", "none_ms", "balance_ms", "collision_ms", "skate_ms", "dispersion_ms", "all_ms",
+                                    "evaluate_ms"})
                 std::printf("  %-14s %8.2f ms\n", key, o[QLatin1String(key)].toDouble());
         }
         return 0;

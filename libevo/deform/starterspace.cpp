@@ -21,7 +21,7 @@ constexpr int kRows = 2;
 // The middle column's Bernstein weight at its peak, B_{2,4}(1/2) = 6/16: a point offset of Δ
 // box heights on every row of that column moves the curve by 0.375 Δ box heights there.
 constexpr double kMiddlePeak = 0.375;
-constexpr double kTimingFraction = 0.5; // of the column spacing: 12.5 % of the window
+constexpr double kTimingFraction = 0.2; // of the column spacing: 5 % of the window
 
 struct Range {
     double lo = 0, hi = 0;
@@ -302,7 +302,7 @@ private:
         const double share = spec.share;
         const QString degrees = QStringLiteral("°");
         p.firstGene = int(mSpace.genes.size());
-        gene(role + QStringLiteral(".swing"), p.lattice, QStringLiteral("scale"), {100 * spec.swing.lo, 100 * spec.swing.hi}, 100.0,
+        gene(role + QStringLiteral(".swing"), p.lattice, QStringLiteral("scale"), {std::round(100 * spec.swing.lo), std::round(100 * spec.swing.hi)}, 100.0,
              QStringLiteral("%"), 0.01);
         gene(role + QStringLiteral(".pitch"), p.lattice, QStringLiteral("offset"), spec.pitch, 0.0, degrees, share * p.pitchSign / p.height);
         const double bendFactor = share * p.pitchSign / (p.height * kMiddlePeak);
@@ -353,14 +353,14 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     std::vector<JointSpec> out;
     const char* sides[2] = {"left", "right"};
     auto name = [&](int side, const char* part) { return QLatin1String(sides[side]) + QLatin1String(part); };
-    const Range swing{0.4, 2.0}, legSwing{0.6, 1.6};
+    const Range swing{0.4, 2.2}, legSwing{0.85, 1.25};
     auto legs = [&](const BodyRoles::Leg (&pair)[2], const char* prefix) {
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Leg& l = pair[side];
             const QString p = QLatin1String(prefix);
-            out.push_back(jointSpec(name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-20, 20}, {-20, 20}, {-4, 10}));
-            out.push_back(jointSpec(name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-4, 20}, {-20, 20}, {}));
-            out.push_back(jointSpec(name(side, "Foot") + p, l.foot, l.toe, side, false, {0.6, 1.5}, {-20, 20}, {-15, 15}, {}));
+            out.push_back(jointSpec(name(side, "Thigh") + p, l.thigh, l.shin, side, false, legSwing, {-8, 8}, {-8, 8}, {-2, 4}));
+            out.push_back(jointSpec(name(side, "Shin") + p, l.shin, l.foot, side, true, legSwing, {-2, 8}, {-8, 8}, {}));
+            out.push_back(jointSpec(name(side, "Foot") + p, l.foot, l.toe, side, false, {0.85, 1.2}, {-8, 8}, {-6, 6}, {}));
         }
     };
     if (roles.kind == BodyKind::Quadruped) {
@@ -369,9 +369,9 @@ std::vector<JointSpec> jointSpecs(const Clip& clip, const BodyRoles& roles)
     } else if (roles.kind == BodyKind::Biped) {
         for (int side = 0; side < 2; ++side) {
             const BodyRoles::Arm& a = roles.arms[side];
-            out.push_back(jointSpec(name(side, "Clavicle"), a.clavicle, a.upperArm, side, false, {0.5, 2.0}, {-10, 10}, {-8, 8}, {-5, 12}));
-            out.push_back(jointSpec(name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-25, 25}, {-20, 20}, {-5, 35}));
-            out.push_back(jointSpec(name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 40}, {-20, 20}, {}));
+            out.push_back(jointSpec(name(side, "Clavicle"), a.clavicle, a.upperArm, side, false, {0.5, 2.0}, {-15, 15}, {-10, 10}, {-5, 20}));
+            out.push_back(jointSpec(name(side, "UpperArm"), a.upperArm, a.forearm, side, false, swing, {-30, 30}, {-25, 25}, {-5, 40}));
+            out.push_back(jointSpec(name(side, "Forearm"), a.forearm, a.hand, side, true, swing, {-10, 45}, {-25, 25}, {}));
         }
         legs(roles.legs, "");
     }

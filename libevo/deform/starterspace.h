@@ -36,12 +36,15 @@ struct StarterOptions {
 //   in degrees, positive outward (or raising the arm; for the midline, to the left). The spine's
 //   joints share "spine.*" genes in total degrees, each joint taking an even share.
 // - timing: "timing.t1" … "timing.t3" move the inner column times, in frames, of one lattice
-//   over every moving channel (±50 % of the column spacing, 12.5 % of the clip: parts of the
-//   clip come early or late; the root travels with the limbs, so the feet stay planted), and
+//   over every moving channel (±20 % of the column spacing, 5 % of the clip: parts of the clip
+//   come early or late; the root travels with the limbs, so the feet stay planted), and
 //   "tempo" the speed of the whole clip in % (a TempoDeformer, 80–125 %: same frames, the frame
 //   time divided by the tempo).
-// Ranges stay plausible: swing 40–200 % (legs 60–160 %), offsets within −25…+40° (the larger
-// ones only in the direction a joint bends), bends ±20°. Role names are "leftUpperArm",
+// Ranges stay plausible, and the legs and timing narrow enough that children judged against the
+// input pass balance and foot skate (at most 2 best-effort children in 25 over three scripted
+// generations on every shared clip): arms swing 40–220 %, pitch ±30° (elbows −10…+45°), spread
+// −5…+40°, bends ±25°; legs swing 85–125 %, pitch and bend within ±8°, spread −2…+4°; the spine
+// ±25° lean, ±20° bend, ±12° tilt in all; neck ±20°. Role names are "leftUpperArm",
 // "rightShin", "spine1", "neck", … (symmetric: "upperArm", "shin"). Deterministic. Fails only
 // for a clip with a single frame or without any rotation channel on a varied joint.
 Result<SearchSpace> starterSearchSpace(const Clip& clip, const StarterOptions& options = {});

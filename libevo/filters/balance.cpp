@@ -9,118 +9,11 @@ namespace evo {
 
 namespace {
 
-// File units are estimated from the skeleton's standing height, taken to be an adult's.
-constexpr double kAdultHeight = 1.75; // m
-constexpr double kGravity = 9.81;     // m/s^2
-
-// Speeds: central differences over about 1/60 s either side of a frame (one frame at 30 fps,
-// two at 120 fps), so a planted foot's mocap jitter does not read as motion.
-int speedHalfWindow(double frameTime)
-{
-    return std::max(1, int(std::lround((1.0 / 60.0) / frameTime)));
-}
-
-// The p-quantile (0..1) of the values, reordering them.
-double quantile(std::vector<double>& values, double p)
-{
-    const auto at = values.begin() + std::ptrdiff_t(p * double(values.size() - 1));
-    std::nth_element(values.begin(), at, values.end());
-    return *at;
-}
+// File units are estimated from the skeleton's standing height, taken to be an adult's
+// (judging.h, kAssumedBodyHeightCm).
+constexpr double kGravity = 9.81; // m/s^2
 
 } // namespace
-
-FootPoints footPoints(const Skeleton& skeleton)
-{
-    FootPoints out;
-    out.jointCount = skeleton.jointCount();
-    const std::vector<JointPart> parts = bodyParts(skeleton);
-    const double eps = 1e-6 * skeleton.restSize();
-    for (int j = 0; j < skeleton.jointCount(); ++j) {
-        const JointPart part = parts[size_t(j)];
-        if (part.part != BodyPart::Foot && part.part != BodyPart::Toe)
-            continue;
-        out.ids.push_back(j);
-        out.sides.push_back(part.side);
-        const auto& e = skeleton.joint(j).endSite;
-        if (e && e->norm() > eps) { // a zero End Site would only repeat the joint
-            out.ids.push_back(out.jointCount + j);
-            out.sides.push_back(part.side);
-        }
-    }
-    return out;
-}
-
-GroundContacts detectContacts(const FootPoints& points, const Poses& poses, double frameTime,
-                              const ContactSettings& settings)
-{
-    GroundContacts out;
-    out.points = points;
-    const int frames = poses.frameCount;
-    const size_t n = points.ids.size();
-    const int up = settings.upAxis;
-    out.frames.resize(size_t(frames));
-    out.soleOffset.assign(n, 0.0);
-    out.groundLevel = std::isfinite(settings.groundLevel) ? settings.groundLevel : 0.0;
-    if (n == 0 || frames == 0 || poses.endSites.empty())
-        return out;
-
-    // Standing heights (10th percentile) and sole offsets.
-    std::vector<double> values(static_cast<size_t>(frames));
-    std::vector<double> standing(n);
-    for (size_t i = 0; i < n; ++i) {
-        for (int f = 0; f < frames; ++f)
-            values[size_t(f)] = contactPointPosition(poses, f, points.ids[i])[up];
-        standing[i] = quantile(values, 0.1);
-    }
-    for (size_t i = 0; i < n; ++i) {
-        double lowest = standing[i];
-        for (size_t k = 0; k < n; ++k) {
-            if (points.sides[k] == points.sides[i])
-                lowest = std::min(lowest, standing[k]);
-        }
-        out.soleOffset[i] = std::clamp(standing[i] - lowest, 0.0, std::max(settings.maxSoleOffset, 0.0));
-    }
-
-    // Sole points: down the foot's rest-pose down direction (the world's -up in the rest pose,
-    // where every world rotation is the identity), turned with the joint.
-    out.soles.resize(size_t(frames) * n);
-    for (int f = 0; f < frames; ++f) {
-        for (size_t i = 0; i < n; ++i) {
-            const int id = points.ids[i];
-            const int joint = id < points.jointCount ? id : id - points.jointCount;
-            out.soles[size_t(f) * n + i] = contactPointPosition(poses, f, id)
-                                           - out.soleOffset[i] * poses.rotation(f, joint).col(up);
-        }
-    }
-
-    if (!std::isfinite(settings.groundLevel)) {
-        values.resize(out.soles.size());
-        for (size_t k = 0; k < out.soles.size(); ++k)
-            values[k] = out.soles[k][up];
-        out.groundLevel = quantile(values, 0.05);
-    }
-
-    const int k = speedHalfWindow(frameTime);
-    for (int f = 0; f < frames; ++f) {
-        const int lo = std::max(0, f - k), hi = std::min(frames - 1, f + k);
-        std::vector<int>& touching = out.frames[size_t(f)];
-        for (size_t i = 0; i < n; ++i) {
-            if (out.sole(f, i)[up] - out.groundLevel > settings.contactHeight)
-                continue;
-            const double speed = hi > lo ? (out.sole(hi, i) - out.sole(lo, i)).norm() / (double(hi - lo) * frameTime) : 0.0;
-            if (speed <= settings.contactSpeed)
-                touching.push_back(int(i));
-        }
-    }
-    return out;
-}
-
-GroundContacts detectContacts(const Skeleton& skeleton, const Poses& poses, double frameTime,
-                              const ContactSettings& settings)
-{
-    return detectContacts(footPoints(skeleton), poses, frameTime, settings);
-}
 
 // The defaults, all relative to the body height H (bodyHeight()) so that one default fits any
 // clip:
@@ -136,39 +29,37 @@ GroundContacts detectContacts(const Skeleton& skeleton, const Poses& poses, doub
 //  - smoothingTime 0.1 s: walking's ZMP moves with the step (about 2 Hz); mocap position noise
 //    grows as 1 / dt^2 in the acceleration, and fits over +-0.05 s still put captured walks'
 //    ZMPs tens of cm off;
-//  - tolerance: an average of 0.03 H (5 cm) between the ZMP and the support polygon per frame,
-//    times the frame count. The error is a sum over frames, so a per-frame allowance means the
-//    same for any clip length and frame rate. Captured and hand-made walks that are balanced
-//    stay within about 0.01-0.02 H per frame (the heel is not a joint, feet are not boxes, and
-//    kinematic accelerations are noisy); a body falling or leaning far is tens of cm out in
-//    every frame.
+//  - tolerance: kBalanceToleranceCm (balance.h) of ZMP distance outside the support beyond the
+//    input's, at the 90th percentile of the frames (see balance.h for why and the figures).
 BalanceSettings defaultBalanceSettings(const Skeleton& skeleton, double frameTime, int frameCount)
 {
     (void)frameTime; // per-frame allowances need no frame rate; kept for a uniform filter API
     const double height = bodyHeight(skeleton);
     BalanceSettings s;
     s.upAxis = upAxis(skeleton);
-    s.gravity = kGravity * height / kAdultHeight;
+    s.gravity = kGravity * 100.0 / centimetresPerUnit(skeleton);
     s.contactHeight = 0.05 * height;
     s.contactSpeed = 0.5 * height;
     s.footWidth = 0.055 * height;
     s.smoothingTime = 0.1;
     s.maxSoleOffset = 0.1 * height;
-    s.tolerance = 0.03 * height * std::max(frameCount, 0);
+    (void)frameCount; // a mean over frames needs no clip length either
+    s.tolerance = kBalanceToleranceCm;
     return s;
 }
 
 BalanceResult evaluateBalance(const Skeleton& skeleton, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings)
+                              const MassModel& model, const BalanceSettings& settings, const std::vector<double>& reference)
 {
     if (!settings.enabled)
         return {};
     return evaluateBalance(detectContacts(skeleton, poses, motion.frameTime(), settings.contactSettings()),
-                           motion, poses, model, settings);
+                           motion, poses, model, settings, BalanceReference{reference, centimetresPerUnit(skeleton)});
 }
 
 BalanceResult evaluateBalance(const GroundContacts& contacts, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings)
+                              const MassModel& model, const BalanceSettings& settings,
+                              const BalanceReference& reference)
 {
     BalanceResult result;
     if (!settings.enabled)
@@ -279,10 +170,20 @@ BalanceResult evaluateBalance(const GroundContacts& contacts, const Motion& moti
             hull = scaleAbout(hull, hullCentroid(hull), settings.supportScale);
         const double d = hull.empty() ? 0.0 : distanceToHull(*result.zmp[size_t(f)], hull);
         result.frameError[size_t(f)] = d;
-        result.error += d;
         if (!touching.empty())
             result.support[size_t(f)] = std::move(hull);
     }
+
+    // Judged against the input: only the distance beyond the input's own counts.
+    result.addedError.assign(size_t(frames), 0.0);
+    const int inputFrames = int(reference.frameError.size());
+    for (int f = 0; f < frames; ++f) {
+        const int r = referenceFrame(f, frames, inputFrames);
+        const double own = r >= 0 ? reference.frameError[size_t(r)] : 0.0;
+        const double added = std::max(0.0, result.frameError[size_t(f)] - own) * reference.cmPerUnit;
+        result.addedError[size_t(f)] = added;
+    }
+    result.error = scoreOf(result.addedError);
     result.pass = result.error <= settings.tolerance;
     return result;
 }

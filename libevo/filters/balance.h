@@ -1,5 +1,7 @@
 #pragma once
 
+#include "libevo/filters/contacts.h"
+#include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/massmodel.h"
@@ -10,84 +12,20 @@
 
 #include <cmath>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace evo {
 
 // ---------------------------------------------------------------------------------------------
-// Ground contacts of the feet, shared by the balance and foot-skate filters.
-//
-// Heights are along the positive `upAxis` in file units. "Ground-plane coordinates" are the two
-// other axes in axis order: (x, z) for Y-up, (x, y) for Z-up, (y, z) for X-up.
-
-struct ContactSettings {
-    int upAxis = 1;
-    double contactHeight = 0.0; // file units: how far above the ground a sole point still touches it
-    double contactSpeed = 0.0;  // file units per second: how fast a touching sole point may move
-    double groundLevel = NAN;   // height of the ground; NaN: estimated from the clip
-    double maxSoleOffset = INFINITY; // file units: cap on a point's height above its sole
-};
-
-// The points a foot touches the ground with: every Foot and Toe joint and their End Sites
-// (zero-length End Sites left out). A point id is a joint index j for the joint and
-// jointCount + j for j's End Site.
-struct FootPoints {
-    int jointCount = 0;
-    std::vector<int> ids;
-    std::vector<Side> sides;
-};
-FootPoints footPoints(const Skeleton& skeleton);
-
-// World position of a point id (see FootPoints) at a frame; `poses` must hold End Sites.
-inline const Eigen::Vector3d& contactPointPosition(const Poses& poses, int frame, int id)
-{
-    return id < poses.jointCount ? poses.position(frame, id)
-                                 : poses.endSites[size_t(frame) * size_t(poses.jointCount) + size_t(id - poses.jointCount)];
-}
-
-// The two ground-plane coordinates of a position.
-inline Eigen::Vector2d groundPlane(const Eigen::Vector3d& p, int upAxis)
-{
-    return upAxis == 0 ? Eigen::Vector2d(p.y(), p.z())
-                       : upAxis == 1 ? Eigen::Vector2d(p.x(), p.z()) : Eigen::Vector2d(p.x(), p.y());
-}
-
-struct GroundContacts {
-    double groundLevel = 0.0;             // the one given, or the estimate
-    FootPoints points;                    // the candidates
-    std::vector<double> soleOffset;       // per candidate: its standing height above the sole
-    std::vector<Eigen::Vector3d> soles;   // frame-major, one per candidate: its sole point
-    std::vector<std::vector<int>> frames; // per frame: indices into `points` of those in contact
-
-    const Eigen::Vector3d& sole(int frame, size_t point) const { return soles[size_t(frame) * points.ids.size() + point]; }
-};
-
-// Which foot points touch the ground in each frame.
-//
-// Joints sit inside the foot, above the sole: an ankle stands about 8 cm above the ground, a
-// toe joint about 1 cm. So each point is taken down to its sole point, `soleOffset` along the
-// foot's own down direction (the rest pose's down, turned with the joint), where soleOffset is
-// the point's 10th-percentile height over the clip less the lowest such height of its foot (at
-// most maxSoleOffset). The ankle's sole point lies a few cm in front of the heel and keeps
-// still while the foot rolls over the heel, as the heel does.
-//
-// A point touches when its sole point is at most contactHeight above the ground and moves at
-// most contactSpeed (central difference over about 1/60 s either side, one-sided at the clip's
-// ends). Without a given ground level the ground is the 5th percentile of all sole points'
-// heights over the clip. `poses` must hold End Sites; frameTime in seconds.
-GroundContacts detectContacts(const FootPoints& points, const Poses& poses, double frameTime,
-                              const ContactSettings& settings);
-// Convenience: footPoints(skeleton), then the above.
-GroundContacts detectContacts(const Skeleton& skeleton, const Poses& poses, double frameTime,
-                              const ContactSettings& settings);
-
-// ---------------------------------------------------------------------------------------------
-// Balance (seed 1, section 4.2, eq. 1): the sum over frames of the distance from the zero moment
-// point to the support polygon scaled by K about its centroid.
+// Balance (seed 1, section 4.2, eq. 1), judged against the input (issue 12): per frame, the
+// distance from the zero moment point to the support polygon scaled by K about its centroid,
+// beyond the input's own distance at that frame; the score is the 90th percentile of that added
+// distance over the frames, in cm.
 
 struct BalanceSettings {
     bool enabled = true;
-    double tolerance = 0.0;     // largest acceptable error: a sum over frames of file-unit distances
+    double tolerance = 0.0;     // cm: largest accepted BalanceResult::error (a 90th percentile over frames)
     double supportScale = 1.0;  // K
     double contactHeight = 0.0; // see ContactSettings
     double contactSpeed = 0.0;
@@ -101,12 +39,32 @@ struct BalanceSettings {
     ContactSettings contactSettings() const { return {upAxis, contactHeight, contactSpeed, groundLevel, maxSoleOffset}; }
 };
 
-// Defaults that fit any clip, from the skeleton's standing height H (bodyHeight()) and the clip
-// length. See balance.cpp for the numbers and why. frameTime in seconds.
+// The score is the kScoreQuantile (90th percentile) of the per-frame added distance, not its
+// mean: leaning the upper body forward pushes the ZMP out of the support in single support
+// only (a third to a half of a walk's frames; in double support the polygon spans both feet).
+// Measured: 40° of lower-back lean adds only 1.4-2.4 cm on average over the frames of kenney,
+// CMU 01_01, CMU 02_01 and MASS walk, about what three unfiltered generations of their starter
+// spaces add (medians 0.1-1.8 cm), but 3.5-7.2 cm at the 90th percentile.
+// The default tolerance, cm (see kScoreQuantile). Measured 2026-12-18 against their inputs: a 40°
+// forward lean of the lower back scores 3.7 (kenney) to 43 cm (MakeHuman walk1) on every shared
+// biped; three unfiltered scripted generations of the starter spaces have medians of 0.1-4.3 cm;
+// with the filters on no generation of any shared clip keeps a best-effort child.
+constexpr double kBalanceToleranceCm = 3.0;
+
+// Defaults that fit any clip, from the skeleton's standing height H (bodyHeight()); the
+// tolerance is kBalanceToleranceCm. See balance.cpp for the numbers and why. frameTime in
+// seconds.
 BalanceSettings defaultBalanceSettings(const Skeleton& skeleton, double frameTime, int frameCount);
 
+// The input's own distances that a child is judged against: per frame, the input's
+// BalanceResult::frameError (file units). Empty: nothing to subtract (the absolute figures).
+struct BalanceReference {
+    std::span<const double> frameError;
+    double cmPerUnit = 1.0; // centimetresPerUnit() of the skeleton
+};
+
 struct BalanceResult {
-    double error = 0.0;       // eq. 1, in file units summed over frames
+    double error = 0.0;       // cm: the kScoreQuantile quantile of addedError over all frames
     int flightFrames = 0;     // frames without contact in which the body is airborne (skipped)
     int unsupportedFrames = 0; // frames without contact in which the body is not airborne
     double groundLevel = 0.0;
@@ -115,7 +73,10 @@ struct BalanceResult {
     std::vector<std::vector<Eigen::Vector2d>> support;  // per frame: K * support polygon (empty in flight)
     std::vector<std::vector<int>> contacts;             // per frame: foot point ids in contact
                                                         // (see FootPoints)
-    std::vector<double> frameError;                     // per frame: its term of the sum
+    std::vector<double> frameError;                     // per frame: the distance from the ZMP to the
+                                                        // support (file units, absolute; 0 in flight)
+    std::vector<double> addedError;                     // per frame, cm: max(0, frameError(f) −
+                                                        // reference(f')) with f' = referenceFrame()
     bool pass = true;                                   // error <= tolerance
 };
 
@@ -137,15 +98,23 @@ struct BalanceResult {
 // frame with contacts in which the body carries under 1 % of its weight has no ZMP and counts
 // as flight too.
 //
+// Judged against `reference` (the input's per-frame distances, see BalanceReference): frame f
+// adds max(0, frameError(f) − reference(referenceFrame(f))), in cm, and `error` is the
+// kScoreQuantile quantile of that over every frame (flight frames add 0). With an empty reference every distance counts:
+// the absolute figures. A motion judged against its own reference scores exactly 0.
+//
 // `poses` is the FK of `motion` with End Sites; `contacts` come from detectContacts() on those
 // poses with settings.contactSettings() (the foot-skate filter can share them). Disabled
 // settings give an empty passing result. Pure; for the 32-frame sample walk it takes 10-20
 // microseconds given its contacts, 30-50 with the convenience overload (which also reads the
 // joint names).
 BalanceResult evaluateBalance(const GroundContacts& contacts, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings);
-// Convenience: detectContacts() from the skeleton, then the above.
+                              const MassModel& model, const BalanceSettings& settings,
+                              const BalanceReference& reference);
+// Convenience: detectContacts() from the skeleton, then the above, judged against `reference`
+// (empty: absolute) with the skeleton's centimetresPerUnit().
 BalanceResult evaluateBalance(const Skeleton& skeleton, const Motion& motion, const Poses& poses,
-                              const MassModel& model, const BalanceSettings& settings);
+                              const MassModel& model, const BalanceSettings& settings,
+                              const std::vector<double>& reference = {});
 
 } // namespace evo

@@ -3,6 +3,8 @@
 #include "libevo/evolve/session.h"
 #include "libevo/io/projectfile.h"
 
+#include <QStringList>
+
 namespace evo {
 
 // The evolution state inside a project file's "settings", "history" and "library" objects:
@@ -17,13 +19,20 @@ namespace evo {
 // A "ga" object has "populationSize", "crossoverProbability", "mutationProbability",
 // "mutationAmount", "elitism" and, only when some joints are frozen, "frozenJoints": [names]
 // (missing: none frozen).
+// "scores" has "balance" (cm), "collision" (cm³), "skate" (cm/s), the three "…Pass" flags and,
+// only when there is one, the why: "balanceFrame", "collisionFrame", "skateFrame" and
+// "collisionPair" (version 1 files have none).
 // A ground level of NaN ("estimate it from each clip") and a tolerance of infinity ("no
 // limit") are written as null.
 
 // A session for the project's search space and clip, with its saved state when the project
 // has one (empty objects start a new session whose generator is seeded with `seed`). Errors
 // name the JSON path of what is wrong.
-Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed = 1);
+// A version 1 project's filter tolerances were absolute sums in file units: they are replaced
+// by this clip's defaults (in the settings and in every generation), and its history's scores
+// are judged again against the input in the new units (tries and best-effort flags stay as
+// they were bred); `warnings`, when given, gets a sentence saying so.
+Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed = 1, QStringList* warnings = nullptr);
 // Writes the session's history, library, settings and generator into the project.
 void storeSession(const EvolutionSession& session, Project& project);
 

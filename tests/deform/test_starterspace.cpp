@@ -156,11 +156,11 @@ TEST_P(StarterSpace, GenesAreInDegreesPercentAndFramesWithinPlausibleRanges)
             EXPECT_EQ(g.unit, QStringLiteral("%"));
             EXPECT_EQ(g.defaultValue, 100.0);
             EXPECT_GE(g.minimum, 40.0);
-            EXPECT_LE(g.maximum, 200.0);
+            EXPECT_LE(g.maximum, 220.0);
         } else if (g.name.startsWith(QLatin1String("timing."))) {
             EXPECT_EQ(g.unit, QStringLiteral("frames"));
-            EXPECT_NEAR(g.maximum, 0.5 * spacing, 1e-9);
-            EXPECT_NEAR(g.minimum, -0.5 * spacing, 1e-9);
+            EXPECT_NEAR(g.maximum, 0.2 * spacing, 1e-9);
+            EXPECT_NEAR(g.minimum, -0.2 * spacing, 1e-9);
         } else if (g.name == QStringLiteral("tempo")) {
             EXPECT_EQ(g.unit, QStringLiteral("%"));
             EXPECT_EQ(g.minimum, 80.0);
@@ -168,8 +168,10 @@ TEST_P(StarterSpace, GenesAreInDegreesPercentAndFramesWithinPlausibleRanges)
         } else {
             EXPECT_EQ(g.unit, QStringLiteral("°"));
             EXPECT_EQ(g.defaultValue, 0.0);
-            EXPECT_GE(g.minimum, -25.0);
-            EXPECT_LE(g.maximum, 40.0);
+            EXPECT_GE(g.minimum, -30.0);
+            EXPECT_LE(g.maximum, 45.0);
+            if (g.name.contains(QLatin1String("Thigh")) || g.name.contains(QLatin1String("Shin")) || g.name.contains(QLatin1String("Foot")))
+                EXPECT_LE(std::max(-g.minimum, g.maximum), 8.0); // the legs carry the balance and the contacts
         }
     }
 }
@@ -180,23 +182,23 @@ TEST_P(StarterSpace, TenDegreesMoveTheChannelTenDegrees)
     const SearchSpace space = starterSearchSpace(clip).value();
     const int last = clip.motion.frameCount() - 1;
     const double spineJoints = double(findBodyRoles(clip).spine.size());
-    // Lattice, genes, and the degrees a 10° gene gives that joint: the spine's genes lean it as
+    // Lattice, genes, and the degrees a 6° gene gives that joint: the spine's genes lean it as
     // a whole, each of its joints taking an even share.
     const std::tuple<const char*, const char*, double> cases[] = {
-        {"leftThigh", "leftThigh", 10.0}, {"rightUpperArm", "rightUpperArm", 10.0}, {"spine1", "spine", 10.0 / spineJoints},
-        {"leftShin", "leftShin", 10.0}};
+        {"leftThigh", "leftThigh", 6.0}, {"rightUpperArm", "rightUpperArm", 6.0}, {"spine1", "spine", 6.0 / spineJoints},
+        {"leftShin", "leftShin", 6.0}};
     for (const auto& [role, genes, degrees] : cases) {
         SCOPED_TRACE(role);
         const LatticeChannel& box = latticeOf(space, QLatin1String(role));
         const int ch = resolveChannel(clip.skeleton, box.ref).value();
         // Pitch: the whole channel by ±10°, the same at every frame.
-        const Motion pitched = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".pitch"), 10.0);
+        const Motion pitched = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".pitch"), 6.0);
         const double shift = pitched.value(0, ch) - clip.motion.value(0, ch);
         EXPECT_NEAR(std::abs(shift), degrees, 1e-9);
         for (int f = 0; f <= last; ++f)
             ASSERT_NEAR(pitched.value(f, ch) - clip.motion.value(f, ch), shift, 1e-9) << "frame " << f;
-        // Bend: 10° in the same direction at the clip's middle, nothing at its ends.
-        const Motion bent = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".bend"), 10.0);
+        // Bend: 6° in the same direction at the clip's middle, nothing at its ends.
+        const Motion bent = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".bend"), 6.0);
         EXPECT_NEAR(bent.value(0, ch), clip.motion.value(0, ch), 1e-9);
         EXPECT_NEAR(bent.value(last, ch), clip.motion.value(last, ch), 1e-9);
         for (int f = 0; f <= last; f += 3) {
@@ -204,13 +206,13 @@ TEST_P(StarterSpace, TenDegreesMoveTheChannelTenDegrees)
             const double t = double(f) / last, weight = 6 * t * t * (1 - t) * (1 - t);
             ASSERT_NEAR(bent.value(f, ch) - clip.motion.value(f, ch), shift * weight / 0.375, 1e-9) << "frame " << f;
         }
-        // Swing 150 %: the values spread 1.5 times as far about the box centre (the straight end for a knee).
-        const Motion swung = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".swing"), 150.0);
+        // Swing 120 %: the values spread 1.2 times as far about the box centre (the straight end for a knee).
+        const Motion swung = withGene(space, clip, QLatin1String(genes) + QStringLiteral(".swing"), 120.0);
         const double pivot = 0.5 * (box.minValue + box.maxValue);
         for (int f = 0; f <= last; f += 7) {
             const double in = clip.motion.value(f, ch), out = swung.value(f, ch);
             // The Phenotyper keeps the input's own turns: compare the change.
-            ASSERT_NEAR(out - in, 0.5 * (unwrapChannelValue(clip, ch, f) - pivot), 1e-6) << "frame " << f;
+            ASSERT_NEAR(out - in, 0.2 * (unwrapChannelValue(clip, ch, f) - pivot), 1e-6) << "frame " << f;
         }
     }
 }
@@ -226,15 +228,18 @@ TEST_P(StarterSpace, PositivePitchMovesTheBoneForwardAndSpreadOutward)
     for (int side = 0; side < 2; ++side) {
         const QString s = side == 0 ? QStringLiteral("left") : QStringLiteral("right");
         const double outward = side == 0 ? 1.0 : -1.0;
-        // +15° at the hip: the knee goes forward (about 15° of the thigh's length).
-        const double knee = meanShift(clip, withGene(space, clip, s + QStringLiteral("Thigh.pitch"), 15.0), roles.legs[side].shin, forward);
-        EXPECT_GT(knee / h, 0.03) << s.toStdString();
-        // +10° spread: the knee goes outward.
-        const double spread = meanShift(clip, withGene(space, clip, s + QStringLiteral("Thigh.spread"), 10.0), roles.legs[side].shin, left);
-        EXPECT_GT(outward * spread / h, 0.015) << s.toStdString();
-        // +20° at the knee bends it: the ankle goes backward.
-        const double ankle = meanShift(clip, withGene(space, clip, s + QStringLiteral("Shin.pitch"), 20.0), roles.legs[side].foot, forward);
-        EXPECT_LT(ankle / h, -0.01) << s.toStdString();
+        // +8° at the hip: the knee goes forward (about 8° of the thigh's length, 0.25 H × 0.14).
+        const double knee = meanShift(clip, withGene(space, clip, s + QStringLiteral("Thigh.pitch"), 8.0), roles.legs[side].shin, forward);
+        EXPECT_GT(knee / h, 0.015) << s.toStdString();
+        // +4° spread: the knee goes outward.
+        const double spread = meanShift(clip, withGene(space, clip, s + QStringLiteral("Thigh.spread"), 4.0), roles.legs[side].shin, left);
+        EXPECT_GT(outward * spread / h, 0.006) << s.toStdString();
+        // +8° at the knee bends it: the ankle goes backward.
+        const double ankle = meanShift(clip, withGene(space, clip, s + QStringLiteral("Shin.pitch"), 8.0), roles.legs[side].foot, forward);
+        EXPECT_LT(ankle / h, -0.004) << s.toStdString();
+        // +20° spread of the arm: the elbow goes outward (or up).
+        const double arm = meanShift(clip, withGene(space, clip, s + QStringLiteral("UpperArm.spread"), 20.0), roles.arms[side].forearm, left);
+        EXPECT_GT(outward * arm / h, 0.008) << s.toStdString();
     }
 }
 
@@ -253,19 +258,19 @@ TEST_P(StarterSpace, SymmetricGenesDriveBothSidesMirrored)
     const BodyDirections body = bodyDirections(clip, roles);
     const std::vector<Eigen::Vector3d>&forward = body.forward, &left = body.left;
     const double h = bodyHeight(clip.skeleton);
-    const Motion pitched = withGene(symmetric, clip, QStringLiteral("thigh.pitch"), 15.0);
+    const Motion pitched = withGene(symmetric, clip, QStringLiteral("thigh.pitch"), 8.0);
     const double l = meanShift(clip, pitched, roles.legs[0].shin, forward), r = meanShift(clip, pitched, roles.legs[1].shin, forward);
-    EXPECT_GT(l / h, 0.03);
+    EXPECT_GT(l / h, 0.015);
     // Both knees forward alike (within a third: on the Blender rig every hip channel sits about
     // 45° off the sagittal plane, so the swing on one channel is partly sideways).
     EXPECT_NEAR(l / r, 1.0, 0.35);
-    const Motion spread = withGene(symmetric, clip, QStringLiteral("thigh.spread"), 10.0);
-    EXPECT_GT(meanShift(clip, spread, roles.legs[0].shin, left) / h, 0.015);
-    EXPECT_LT(meanShift(clip, spread, roles.legs[1].shin, left) / h, -0.015); // mirrored: outward is the other way
+    const Motion spread = withGene(symmetric, clip, QStringLiteral("upperArm.spread"), 20.0);
+    EXPECT_GT(meanShift(clip, spread, roles.arms[0].forearm, left) / h, 0.008);
+    EXPECT_LT(meanShift(clip, spread, roles.arms[1].forearm, left) / h, -0.008); // mirrored: outward is the other way
     // The same gene values give the same motion as the separate genes set alike.
     Genome both = separate.defaultGenome();
-    both[size_t(geneNamed(separate, QStringLiteral("leftThigh.pitch")))] = 15.0;
-    both[size_t(geneNamed(separate, QStringLiteral("rightThigh.pitch")))] = 15.0;
+    both[size_t(geneNamed(separate, QStringLiteral("leftThigh.pitch")))] = 8.0;
+    both[size_t(geneNamed(separate, QStringLiteral("rightThigh.pitch")))] = 8.0;
     const Motion pair = applySearchSpace(separate, both, clip).value();
     for (size_t i = 0; i < pair.values().size(); ++i)
         ASSERT_NEAR(pair.values()[i], pitched.values()[i], 1e-9);

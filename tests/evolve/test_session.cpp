@@ -180,9 +180,11 @@ TEST(Session, SavedWithTheProjectAndResumedExactly)
 TEST(Session, FailingChildrenAreReplacedAndTheBestKept)
 {
     EvolutionSession s = sessionFor(sampleProject());
-    // A balance threshold no walk meets: every place uses all its tries and keeps its best.
+    // A balance threshold no variant meets (scores are what a child adds over the input, >= 0;
+    // a negative tolerance fails even a child that adds nothing): every place uses all its
+    // tries and keeps its best.
     s.filters.balance.enabled = true;
-    s.filters.balance.tolerance = 1e-9;
+    s.filters.balance.tolerance = -1.0;
     s.filters.collision.enabled = false;
     s.filters.maxTries = 3;
     ASSERT_TRUE(s.breed({}).ok());
@@ -218,6 +220,40 @@ TEST(Session, DispersionRaisesTheSmallestDistance)
             EXPECT_EQ(s.currentGeneration().dispersed, 25);
     }
     EXPECT_GT(with, without * 1.2) << "without " << without << ", with " << with;
+}
+
+// Issue 12: dispersion keeps passing children first. With one try per place, `rejected` counts
+// the failing candidates among all 50 bred (25 places + 25 extra), so exactly
+// min(25, 50 − rejected) of the kept 25 must pass, whatever the tolerance.
+TEST(Session, DispersionKeepsPassingChildrenFirst)
+{
+    // Seed 1's 14-gene setup of the sample (the bundled sample now has the wider starter space,
+    // whose children fail balance more often, so "enough pass" would not be met).
+    auto loaded = loadProject(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"));
+    ASSERT_TRUE(loaded.ok());
+    const Project project = loaded.value();
+    int sawTooFew = 0, sawEnough = 0;
+    for (const double tolerance : {0.0, 0.5, 1.0, 2.0, 4.0}) {
+        EvolutionSession s = sessionFor(project, 21);
+        s.filters = s.filters.none();
+        s.filters.balance.enabled = true;
+        s.filters.balance.tolerance = tolerance;
+        s.filters.dispersion.enabled = true;
+        s.filters.dispersion.level = 1.0;
+        s.filters.maxTries = 1;
+        ASSERT_TRUE(s.breed({}).ok());
+        const Generation& g = s.currentGeneration();
+        ASSERT_EQ(g.dispersed, 25);
+        int passing = 0;
+        for (const Individual& i : g.individuals)
+            passing += i.scores.pass();
+        const int candidatesPassing = 50 - g.rejected;
+        EXPECT_EQ(passing, std::min(25, candidatesPassing)) << "tolerance " << tolerance << " cm";
+        (candidatesPassing < 25 ? sawTooFew : sawEnough) += 1;
+    }
+    // Both cases were met: too few pass (all passing kept, the rest filled) and enough pass.
+    EXPECT_GT(sawTooFew, 0);
+    EXPECT_GT(sawEnough, 0);
 }
 
 TEST(Session, ElitesAreTheParentsUnchanged)
