@@ -104,8 +104,12 @@ constexpr const char* kUsage =
     "                               height and which joint plays which role\n"
     "  convert IN OUT               write IN (a motion file or a project's clip) as OUT\n"
     "                               (.bvh, .fbx, .glb, .gltf or .dae)\n"
-    "  init CLIP --out P.motionevo  a project with a starter search space for CLIP\n"
-    "  genes P.motionevo            the project's genes as JSON\n"
+    "  init CLIP --out P.motionevo [--symmetric]\n"
+    "                               a project with a starter search space for CLIP: a lattice\n"
+    "                               per joint of the arms, legs, spine and head found by shape,\n"
+    "                               step timing and tempo; --symmetric: one gene per left/right\n"
+    "                               pair, mirrored\n"
+    "  genes P.motionevo            the project's genes as JSON (ranges in each gene's unit)\n"
     "  phenotype P.motionevo [--genome v1,v2,...] --out FILE\n"
     "                               the motion for a genome (all defaults when omitted)\n"
     "  filters FILE [--reference INPUT] [--json]\n"
@@ -159,6 +163,7 @@ int main(int argc, char* argv[])
     const QCommandLineOption genome(QStringLiteral("genome"), QStringLiteral("Gene values, comma-separated, in gene order."),
                                     QStringLiteral("v1,v2,..."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+    const QCommandLineOption symmetric(QStringLiteral("symmetric"), QStringLiteral("init: one gene drives both sides, mirrored."));
     const QCommandLineOption reference(QStringLiteral("reference"),
                                        QStringLiteral("filters: judge FILE against this input (same skeleton and frame count)."),
                                        QStringLiteral("INPUT"));
@@ -189,7 +194,7 @@ int main(int argc, char* argv[])
                                    QStringLiteral("100"));
     for (const QCommandLineOption& o : tolerances)
         parser.addOption(o);
-    parser.addOptions({take, out, genome, json, reference, supportScale,
+    parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
                        columns, cell, limit});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
@@ -244,7 +249,9 @@ int main(int argc, char* argv[])
         const auto clip = load(args[1], parser.value(take));
         if (!clip)
             return 1;
-        auto space = evo::starterSearchSpace(*clip);
+        evo::StarterOptions options;
+        options.symmetric = parser.isSet(symmetric);
+        auto space = evo::starterSearchSpace(*clip, options);
         if (!space) {
             printError(QStringLiteral("%1: %2").arg(args[1], space.error().message));
             return 1;

@@ -227,7 +227,11 @@ TEST(Session, DispersionRaisesTheSmallestDistance)
 // min(25, 50 − rejected) of the kept 25 must pass, whatever the tolerance.
 TEST(Session, DispersionKeepsPassingChildrenFirst)
 {
-    const Project project = sampleProject();
+    // Seed 1's 14-gene setup of the sample (the bundled sample now has the wider starter space,
+    // whose children fail balance more often, so "enough pass" would not be met).
+    auto loaded = loadProject(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"));
+    ASSERT_TRUE(loaded.ok());
+    const Project project = loaded.value();
     int sawTooFew = 0, sawEnough = 0;
     for (const double tolerance : {0.0, 0.5, 1.0, 2.0, 4.0}) {
         EvolutionSession s = sessionFor(project, 21);
