@@ -86,7 +86,7 @@ struct Shape {
     std::vector<std::vector<Vector3d>> ends;   // per sample, per joint: End Site, NaN where none
     std::vector<std::vector<int>> children;
     std::vector<double> length;  // bone length from the parent into the joint (0 for the root)
-    std::vector<double> endLength; // End Site length, capped at the bone into the joint
+    std::vector<double> endLength; // End Site length, capped at twice the bone into the joint
     std::vector<double> down;    // longest path below the joint (bones, then a capped End Site)
     std::vector<int> next;       // the child that path goes through, -1 at a leaf
     double size = 1.0;           // the tree's longest leaf-to-leaf path: about the body height
@@ -128,7 +128,7 @@ Shape makeShape(const Skeleton& skeleton, std::vector<std::vector<Vector3d>> joi
     double diameter = 0.0;
     for (int j = n - 1; j >= 0; --j) {
         if (s.children[size_t(j)].empty())
-            s.endLength[size_t(j)] = std::min(s.endLength[size_t(j)], s.length[size_t(j)]);
+            s.endLength[size_t(j)] = std::min(s.endLength[size_t(j)], 2.0 * s.length[size_t(j)]);
         bool anyReal = false;
         for (const int c : s.children[size_t(j)])
             anyReal = anyReal || !point(c);
@@ -145,7 +145,8 @@ Shape makeShape(const Skeleton& skeleton, std::vector<std::vector<Vector3d>> joi
                 second = std::max(second, b);
             }
         }
-        // A leaf's End Site counts as far as its own bone reaches: rigs leave stray End Sites
+        // A leaf's End Site counts up to twice its own bone (a head is longer than its neck
+        // bone): rigs leave stray End Sites
         // a body length off a hand.
         if (s.children[size_t(j)].empty())
             best = s.endLength[size_t(j)];
@@ -586,8 +587,9 @@ void collectChains(const Shape& s, std::vector<std::vector<int>>& chains, const 
     });
 }
 
-// The standing height: the median over the samples of the extent along up of the joints the
-// body is made of (and their End Sites, capped as in Shape).
+// The standing height: the extent along up of the joints the body stands on and holds up
+// (and their End Sites, capped as in Shape), at the 90th percentile of the samples: the most
+// upright moments of a walk (one leg straight), not a crouch or a tucked jump.
 double standingHeight(const Shape& s, const BodyRoles& roles, const std::vector<bool>& inBody)
 {
     const Vector3d up = roles.up.vector();
@@ -612,8 +614,9 @@ double standingHeight(const Shape& s, const BodyRoles& roles, const std::vector<
     }
     if (extents.empty())
         return 1e-9;
-    std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
-    return std::max(extents[extents.size() / 2], 1e-9);
+    const size_t at = std::min(extents.size() - 1, size_t(0.9 * double(extents.size() - 1) + 0.5));
+    std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(at), extents.end());
+    return std::max(extents[at], 1e-9);
 }
 
 BodyRoles find(const Shape& s)
@@ -669,7 +672,23 @@ BodyRoles find(const Shape& s)
         best.up = {1, 1};
         best.forward = {2, 1};
     }
-    best.height = standingHeight(s, best, inBody);
+    // A biped's arms can rise above its head: they do not count towards its height.
+    std::vector<bool> standing = inBody;
+    if (best.kind == BodyKind::Biped) {
+        for (const BodyRoles::Arm& a : best.arms) {
+            if (a.upperArm < 0)
+                continue;
+            for (int j = a.upperArm; j < s.count(); ++j) {
+                bool under = false;
+                for (int k = j; k >= 0 && !under; k = s.skeleton->joint(k).parent)
+                    under = k == a.upperArm;
+                if (!under)
+                    break; // pre-order: the arm's subtree is the run after its first joint
+                standing[size_t(j)] = false;
+            }
+        }
+    }
+    best.height = standingHeight(s, best, standing);
     return best;
 }
 
@@ -690,7 +709,13 @@ BodyRoles findBodyRoles(const Clip& clip)
         const int f = samples == 1 ? 0 : int(std::lround(double(k) * (frames - 1) / (samples - 1)));
         computeFramePose(skeleton, clip.motion.frame(f), joints[size_t(k)], rotations, ends[size_t(k)]);
     }
-    return find(makeShape(skeleton, std::move(joints), std::move(ends)));
+    BodyRoles roles = find(makeShape(skeleton, std::move(joints), std::move(ends)));
+    // Where the rest pose stands as the frames do (BVH's bind pose), its height is the
+    // standing height itself; frames only ever show a walk's slightly bent one.
+    const BodyRoles rest = findBodyRoles(skeleton);
+    if (roles.kind != BodyKind::Other && rest.kind == roles.kind && rest.up == roles.up && rest.legs[0] == roles.legs[0])
+        roles.height = rest.height;
+    return roles;
 }
 
 BodyRoles findBodyRoles(const Skeleton& skeleton)

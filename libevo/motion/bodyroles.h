@@ -48,7 +48,10 @@ struct BodyRoles {
     BodyKind kind = BodyKind::Other;
     SignedAxis up;
     SignedAxis forward{2, 1};
-    double height = 0.0;   // standing height along `up` in file units (bodyHeight()), > 0
+    // Standing height along `up` in file units (> 0): the extent of the legs, trunk and head
+    // (not the arms) in the rest pose when that stands like the frames (BVH), else at the most
+    // upright of the sampled frames (90th percentile).
+    double height = 0.0;
     int pelvis = -1;       // where the legs and the spine meet
     std::vector<int> spine; // pelvis (exclusive) up to the chest joint the arms hang from, in order
     int neck = -1;         // first joint of the chain from the chest to the head
