@@ -158,9 +158,10 @@ Shape makeShape(const Skeleton& skeleton, std::vector<std::vector<Vector3d>> joi
 }
 
 // Children of `j` that start a branch worth a limb: at least a fifth of the longest branch
-// there and 5 % of the body, and more than a point. A child fork reached by a very short bone
-// (MakeHuman's "Hips", 0.54 from "Root" beside "Spine1") is looked through, one level: its
-// branches count as `j`'s, so the legs and the spine meet at one joint.
+// there and 5 % of the body, and more than a point. A child fork reached by a bone under a
+// tenth of its own shortest branch (MakeHuman's "Hips", 0.54 from "Root" beside "Spine1") is
+// looked through, one level: its branches count as `j`'s, so the legs and the spine meet at
+// one joint.
 std::vector<int> majorChildren(const Shape& s, int j)
 {
     std::vector<int> out;
@@ -179,12 +180,13 @@ std::vector<int> branches(const Shape& s, int j)
 {
     std::vector<int> out;
     for (const int c : majorChildren(s, j)) {
-        if (s.length[size_t(c)] < 0.04 * s.size) {
-            const std::vector<int> inner = majorChildren(s, c);
-            if (inner.size() >= 2) {
-                out.insert(out.end(), inner.begin(), inner.end());
-                continue;
-            }
+        const std::vector<int> inner = majorChildren(s, c);
+        double shortest = INFINITY;
+        for (const int k : inner)
+            shortest = std::min(shortest, s.branch(k));
+        if (inner.size() >= 2 && s.length[size_t(c)] < 0.1 * shortest) {
+            out.insert(out.end(), inner.begin(), inner.end());
+            continue;
         }
         out.push_back(c);
     }
