@@ -35,18 +35,24 @@ bool sameBalanceTerms(const BalanceSettings& a, const BalanceSettings& b)
 
 } // namespace
 
-// The input's own per-frame terms at one set of settings (tolerances and switches ignored).
+// The input's own per-frame terms at one set of settings (tolerances and switches ignored),
+// at each rate (kFullRate: every frame; kFilterRate: every stride-th, see evaluate()).
 struct IndividualEvaluator::Reference {
+    struct Terms {
+        std::vector<double> balanceFrames; // BalanceResult::frameError of the input
+        std::vector<double> skateSlides;   // FootSkateResult::slide of the input
+        std::vector<std::vector<int>> planted; // the input's contacts at the skate's settings
+    };
     BalanceSettings balance;
     FootSkateSettings skate;
-    std::vector<double> balanceFrames; // BalanceResult::frameError of the input
-    std::vector<double> skateSlides;   // FootSkateResult::slide of the input
-    std::vector<std::vector<int>> planted; // the input's contacts at the skate's settings
+    Terms terms[2];
 };
 
 struct IndividualEvaluator::References {
     bool absolute = false;
-    Poses inputPoses;
+    Poses inputPoses;  // every frame of the input
+    Motion thinInput;  // the input at the filters' rate, and its poses
+    Poses thinPoses;
     std::mutex lock;
     std::vector<std::shared_ptr<const Reference>> list;
 };
@@ -100,9 +106,16 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
     e.mReferences->absolute = judged == Judged::Absolute;
     e.mReferences->inputPoses = computePoses(input, true);
     const Poses& poses = e.mReferences->inputPoses;
-    e.mCollision = SelfCollisionModel::prepare(input.skeleton, poses, e.mCmPerUnit);
-    if (judged == Judged::Absolute)
-        e.mCollision = e.mCollision.withoutReference();
+    e.mStride = std::max(1, int(std::floor(kFilterFrameTime / input.motion.frameTime() + 1e-6)));
+    e.mReferences->thinInput = e.thinned(input.motion);
+    ForwardKinematicsJob thinFk{&input.skeleton, &e.mReferences->thinInput, 0, -1, true, &e.mReferences->thinPoses};
+    (void)thinFk.run(); // the input's own layout: cannot fail
+    e.mCollision[kFullRate] = SelfCollisionModel::prepare(input.skeleton, poses, e.mCmPerUnit);
+    e.mCollision[kFilterRate] = SelfCollisionModel::prepare(input.skeleton, e.mReferences->thinPoses, e.mCmPerUnit);
+    if (judged == Judged::Absolute) {
+        for (SelfCollisionModel& c : e.mCollision)
+            c = c.withoutReference();
+    }
 
     // What can apply to this input at all.
     FilterApplicability& a = e.mApplicable;
@@ -119,11 +132,11 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
             a.balanceNote = a.skateNote = QStringLiteral("the input never touches the ground: no frame has a planted foot");
         }
     }
-    if (e.mCollision.pairs().size() < 2) {
+    if (e.mCollision[kFullRate].pairs().size() < 2) {
         a.collision = false;
         a.collisionNote = QStringLiteral("fewer than two testable bone pairs (%1): bones within two links of each other "
                                          "or both in the trunk are never tested")
-                              .arg(e.mCollision.pairs().size());
+                              .arg(e.mCollision[kFullRate].pairs().size());
     }
     (void)e.referenceFor(defaults); // the default reference, computed once here
     return e;
@@ -143,18 +156,21 @@ std::shared_ptr<const IndividualEvaluator::Reference> IndividualEvaluator::refer
     r->balance = settings.balance;
     r->skate = settings.skate;
     if (!refs.absolute && !mFeet.ids.empty()) {
-        const Motion& motion = mPhenotyper.input().motion;
-        const Poses& poses = refs.inputPoses;
-        BalanceSettings b = settings.balance;
-        b.enabled = true;
-        const GroundContacts contacts = detectContacts(mFeet, poses, motion.frameTime(), b.contactSettings());
-        r->balanceFrames = evaluateBalance(contacts, motion, poses, mMass, b, BalanceReference{{}, mCmPerUnit}).frameError;
-        FootSkateSettings k = settings.skate;
-        k.enabled = true;
-        const GroundContacts skating = sameContacts(k.contactSettings(), b.contactSettings())
-            ? contacts : detectContacts(mFeet, poses, motion.frameTime(), k.contactSettings());
-        r->skateSlides = evaluateFootSkate(skating, motion, poses, k, FootSkateReference{{}, mCmPerUnit}).slide;
-        r->planted = skating.frames;
+        for (const int rate : {kFullRate, kFilterRate}) {
+            const Motion& motion = rate == kFullRate ? mPhenotyper.input().motion : refs.thinInput;
+            const Poses& poses = rate == kFullRate ? refs.inputPoses : refs.thinPoses;
+            Reference::Terms& t = r->terms[rate];
+            BalanceSettings b = settings.balance;
+            b.enabled = true;
+            const GroundContacts contacts = detectContacts(mFeet, poses, motion.frameTime(), b.contactSettings());
+            t.balanceFrames = evaluateBalance(contacts, motion, poses, mMass, b, BalanceReference{{}, mCmPerUnit}).frameError;
+            FootSkateSettings k = settings.skate;
+            k.enabled = true;
+            const GroundContacts skating = sameContacts(k.contactSettings(), b.contactSettings())
+                ? contacts : detectContacts(mFeet, poses, motion.frameTime(), k.contactSettings());
+            t.skateSlides = evaluateFootSkate(skating, motion, poses, k, FootSkateReference{{}, mCmPerUnit}).slide;
+            t.planted = skating.frames;
+        }
     }
     if (int(refs.list.size()) >= limits::kInputReferences)
         refs.list.erase(refs.list.begin() + 1); // the defaults (first) stay
@@ -164,22 +180,28 @@ std::shared_ptr<const IndividualEvaluator::Reference> IndividualEvaluator::refer
 
 FilterJudgement IndividualEvaluator::judge(const Motion& motion, const Poses& poses, const FilterSettings& settings) const
 {
+    return judgeAt(kFullRate, motion, poses, settings);
+}
+
+FilterJudgement IndividualEvaluator::judgeAt(int rate, const Motion& motion, const Poses& poses, const FilterSettings& settings) const
+{
     FilterJudgement j;
     j.applicable = mApplicable;
     const bool balance = settings.balance.enabled && mApplicable.balance;
     const bool skate = settings.skate.enabled && mApplicable.skate;
     const bool collision = settings.collision.enabled && mApplicable.collision;
     std::shared_ptr<const Reference> ref = balance || skate ? referenceFor(settings) : nullptr;
+    const Reference::Terms* terms = ref ? &ref->terms[rate] : nullptr;
     // One contact pass serves balance and skate when they agree on what a contact is.
     std::optional<GroundContacts> contacts;
     if (balance) {
         contacts = detectContacts(mFeet, poses, motion.frameTime(), settings.balance.contactSettings());
-        j.balance = evaluateBalance(*contacts, motion, poses, mMass, settings.balance, BalanceReference{ref->balanceFrames, mCmPerUnit});
+        j.balance = evaluateBalance(*contacts, motion, poses, mMass, settings.balance, BalanceReference{terms->balanceFrames, mCmPerUnit});
     }
     if (collision)
-        j.collision = mCollision.evaluate(poses, settings.collision);
+        j.collision = mCollision[rate].evaluate(poses, settings.collision);
     if (skate) {
-        const FootSkateReference r{ref->skateSlides, mCmPerUnit, &ref->planted};
+        const FootSkateReference r{terms->skateSlides, mCmPerUnit, &terms->planted};
         const ContactSettings sc = settings.skate.contactSettings();
         j.skate = contacts && sameContacts(sc, settings.balance.contactSettings())
             ? evaluateFootSkate(*contacts, motion, poses, settings.skate, r)
@@ -190,30 +212,57 @@ FilterJudgement IndividualEvaluator::judge(const Motion& motion, const Poses& po
 
 FilterScores IndividualEvaluator::score(const Motion& motion, const Poses& poses, const FilterSettings& settings) const
 {
-    const FilterJudgement j = judge(motion, poses, settings);
+    return scoresOf(judgeAt(kFullRate, motion, poses, settings), 1);
+}
+
+FilterScores IndividualEvaluator::scoresOf(const FilterJudgement& j, int stride) const
+{
     FilterScores s;
     for (const FilterDescriptor& d : filterTable()) {
         d.scoreRef(s) = d.judgedScore(j);
         d.passRef(s) = d.judgedPass(j);
-        d.worstFrameRef(s) = worstFrame(d.perFrame(j));
+        const int worst = worstFrame(d.perFrame(j));
+        d.worstFrameRef(s) = worst < 0 ? worst : worst * stride; // in the motion's own frames
     }
     if (!j.collision.worstPair.empty())
         s.collisionPair = pairName(j.collision.worstPair.front());
     return s;
 }
 
+Motion IndividualEvaluator::thinned(const Motion& motion) const
+{
+    if (mStride <= 1)
+        return motion;
+    const int frames = motion.frameCount();
+    const int kept = frames <= 0 ? 0 : (frames - 1) / mStride + 1;
+    Motion out(motion.channelCount(), kept, motion.frameTime() * mStride);
+    for (int f = 0; f < kept; ++f) {
+        const std::span<const double> from = motion.frame(f * mStride);
+        std::copy(from.begin(), from.end(), out.frame(f).begin());
+    }
+    return out;
+}
+
 QString IndividualEvaluator::pairName(const std::pair<int, int>& pair) const
 {
-    return mCollision.boneName(pair.first) + QStringLiteral(" \u00d7 ") + mCollision.boneName(pair.second);
+    return mCollision[kFullRate].boneName(pair.first) + QStringLiteral(" \u00d7 ") + mCollision[kFullRate].boneName(pair.second);
 }
 
 Evaluated IndividualEvaluator::evaluate(const Genome& genome, const FilterSettings& settings) const
 {
     Evaluated out;
     mPhenotyper.applyInto(genome, out.motion);
-    ForwardKinematicsJob fk{&mPhenotyper.input().skeleton, &out.motion, 0, -1, true, &out.poses};
-    (void)fk.run(); // the phenotype has the input's layout: cannot fail
-    out.scores = score(out.motion, out.poses, settings);
+    const Skeleton& skeleton = mPhenotyper.input().skeleton;
+    if (mStride <= 1) {
+        ForwardKinematicsJob fk{&skeleton, &out.motion, 0, -1, true, &out.poses};
+        (void)fk.run(); // the phenotype has the input's layout: cannot fail
+        out.scores = scoresOf(judgeAt(kFullRate, out.motion, out.poses, settings), 1);
+        return out;
+    }
+    const Motion thin = thinned(out.motion);
+    ForwardKinematicsJob fk{&skeleton, &thin, 0, -1, true, &out.poses};
+    (void)fk.run();
+    out.scores = scoresOf(judgeAt(kFilterRate, thin, out.poses, settings), mStride);
     return out;
 }
 

@@ -81,7 +81,16 @@ struct FilterJudgement {
     FilterApplicability applicable;
 };
 
-// A phenotype with its world poses and scores.
+// The filters judge a child at up to 60 frames per second: a clip captured faster (120 fps
+// CMU and MASS takes) is judged on every 2nd (or n-th) frame, against its input at the same
+// frames, so a child costs half as much and the input still scores exactly 0. Balance, collision
+// and skate are physical rates and distances: 60 samples a second resolve a step (2 Hz) and a
+// foot's contact as well as 120 do.
+constexpr double kFilterFrameTime = 1.0 / 60.0;
+
+// A phenotype with its world poses and scores. `poses` are those the filters judged: every
+// frame, or every stride-th at the filters' rate (kFilterFrameTime) — for dispersion's clouds,
+// not for display; `motion` always has every frame.
 struct Evaluated {
     Motion motion;
     Poses poses;
@@ -107,7 +116,8 @@ public:
     IndividualEvaluator() = default; // empty; prepare() makes usable ones
     static Result<IndividualEvaluator> prepare(const Phenotyper& phenotyper, Judged judged = Judged::AgainstInput);
 
-    // Phenotype, FK (with End Sites) and the enabled filters, for a genome valid for the space.
+    // Phenotype, FK (with End Sites) and the enabled filters, for a genome valid for the space,
+    // at the filters' rate (kFilterFrameTime; worst frames given in the motion's own frames).
     Evaluated evaluate(const Genome& genome, const FilterSettings& settings) const;
     // The filters only, on a motion with the input's layout (e.g. a library motion).
     FilterScores score(const Motion& motion, const Poses& poses, const FilterSettings& settings) const;
@@ -124,11 +134,17 @@ private:
     struct Reference; // the input's per-frame terms at one set of contact/balance settings
     struct References;
     std::shared_ptr<const Reference> referenceFor(const FilterSettings& settings) const;
+    static constexpr int kFullRate = 0, kFilterRate = 1;
+    FilterJudgement judgeAt(int rate, const Motion& motion, const Poses& poses, const FilterSettings& settings) const;
+    FilterScores scoresOf(const FilterJudgement& judgement, int stride) const;
+    // Every mStride-th frame of a motion (from the first), frame time × mStride.
+    Motion thinned(const Motion& motion) const;
 
     Phenotyper mPhenotyper;
     MassModel mMass;
     FootPoints mFeet; // the contact candidates, found once
-    SelfCollisionModel mCollision;
+    SelfCollisionModel mCollision[2]; // at kFullRate and kFilterRate
+    int mStride = 1;                  // input frames per filter frame
     FilterApplicability mApplicable;
     std::shared_ptr<References> mReferences;
     double mCmPerUnit = 1.0;

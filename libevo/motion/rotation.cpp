@@ -26,7 +26,8 @@ Eigen::Matrix3d axisRotation(int axis, double degrees)
 void rotateColumns(Eigen::Matrix3d& m, int axis, double degrees)
 {
     const double a = degrees * kDegToRad;
-    const double c = std::cos(a), s = std::sin(a);
+    double s = 0.0, c = 1.0;
+    ::sincos(a, &s, &c); // one call for both (glibc: the same values as std::sin and std::cos)
     // Columns of R(axis): X (1,0,0) (0,c,s) (0,−s,c); Y (c,0,−s) (0,1,0) (s,0,c); Z (c,s,0) (−s,c,0) (0,0,1).
     const int i = axis == 0 ? 1 : (axis == 1 ? 2 : 0); // the pair (i, j) turns like a plane rotation
     const int j = axis == 0 ? 2 : (axis == 1 ? 0 : 1);
