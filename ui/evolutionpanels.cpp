@@ -201,13 +201,14 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
     });
 }
 
-void FilterPanel::setSettings(const FilterSettings& settings, const FilterSettings& defaults, const Skeleton& skeleton)
+void FilterPanel::setSettings(const FilterSettings& settings, const FilterSettings& defaults, const Clip& input)
 {
     mSettings = settings;
     mDefaults = defaults;
     for (auto& joints : mPartJoints)
         joints.clear();
-    const std::vector<JointPart> parts = bodyParts(skeleton);
+    // Dispersion's body parts (trunk, arms, legs) by the body's shape, not its joint names.
+    const std::vector<JointPart> parts = bodyParts(input.skeleton, findBodyRoles(input));
     for (int j = 0; j < int(parts.size()); ++j) {
         switch (parts[size_t(j)].part) {
         case BodyPart::UpperArm: case BodyPart::ForeArm: case BodyPart::Hand:

@@ -49,9 +49,9 @@ class FilterPanel : public QWidget {
     Q_OBJECT
 public:
     explicit FilterPanel(QWidget* parent = nullptr);
-    // `defaults` is what the Defaults button restores; `skeleton` names the body parts that
-    // dispersion may compare.
-    void setSettings(const FilterSettings& settings, const FilterSettings& defaults, const Skeleton& skeleton);
+    // `defaults` is what the Defaults button restores; the body parts dispersion may compare
+    // are those of `input`'s body roles (found by shape).
+    void setSettings(const FilterSettings& settings, const FilterSettings& defaults, const Clip& input);
     FilterSettings settings() const { return mSettings; }
 
 signals:

@@ -458,7 +458,7 @@ void PopulationView::refresh(bool force)
 {
     if (mSession) {
         mGa->setSettings(mSession->ga);
-        mFilters->setSettings(mSession->filters, mDefaultFilters, mSession->evaluator().phenotyper().input().skeleton);
+        mFilters->setSettings(mSession->filters, mDefaultFilters, mSession->evaluator().phenotyper().input());
     }
     mGa->setEnabled(bool(mSession));
     mFilters->setEnabled(bool(mSession));
@@ -486,8 +486,9 @@ void PopulationView::refresh(bool force)
                 mPoses.push_back(std::make_shared<const Poses>(computePoses(clipWith(input, motion), true)));
                 mSpeeds.push_back(input.motion.frameTime() / motion.frameTime()); // a tempo gene plays faster or slower
             }
-            const int up = upAxis(input.skeleton);
-            const double h = bodyHeight(input.skeleton);
+            const BodyFrame body = bodyFrame(input);
+            const int up = body.upAxis;
+            const double h = body.height;
             mGridPoses.clear();
             for (const auto& poses : mPoses)
                 mGridPoses.push_back(inPlace(poses, up, h));
@@ -601,8 +602,9 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
     // cell, and so every character, small); the sketchbook draws the path. Cells are as large
     // as the largest character over all its frames, so neighbours never overlap.
     const auto& shown = mScene->sketchbook() ? mPoses : mGridPoses;
-    const Eigen::Matrix3d axes = sceneAxes(upAxis(skeleton));
-    const double h = bodyHeight(skeleton);
+    const BodyFrame body = bodyFrame(mSession->evaluator().phenotyper().input());
+    const Eigen::Matrix3d axes = sceneAxes(body.upAxis);
+    const double h = body.height;
     std::vector<Eigen::AlignedBox3d> boxes;
     Eigen::Vector3d cell(0.8 * h, 0, 0.8 * h);
     const std::vector<bool> helper = rigHelperJoints(skeleton);

@@ -489,6 +489,15 @@ BodyFrame bodyFrame(const Clip& clip)
     return frame;
 }
 
+BodyFrame bodyFrame(const Skeleton& skeleton, const Poses& poses)
+{
+    const BodyRoles roles = findBodyRoles(skeleton, poses);
+    BodyFrame frame = bodyFrame(roles);
+    if (roles.kind == BodyKind::Other)
+        frame.upAxis = upAxis(skeleton);
+    return frame;
+}
+
 BodyFrame bodyFrame(const Skeleton& skeleton)
 {
     return {upAxis(skeleton), bodyHeight(skeleton)};

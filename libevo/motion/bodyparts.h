@@ -114,6 +114,8 @@ struct BodyFrame {
 // upAxis() but takes the roles' height of its frames.
 BodyFrame bodyFrame(const Clip& clip);
 BodyFrame bodyFrame(const BodyRoles& roles);
+// From poses of the skeleton (findBodyRoles(skeleton, poses)), as bodyFrame(clip) does.
+BodyFrame bodyFrame(const Skeleton& skeleton, const Poses& poses);
 // A skeleton's alone: {upAxis(skeleton), bodyHeight(skeleton)} from its rest pose.
 BodyFrame bodyFrame(const Skeleton& skeleton);
 

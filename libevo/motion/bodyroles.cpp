@@ -696,21 +696,18 @@ BodyRoles find(const Shape& s)
 
 } // namespace
 
-BodyRoles findBodyRoles(const Clip& clip)
+namespace {
+
+constexpr int kSamples = 16;
+
+int sampleFrame(int k, int samples, int frames)
 {
-    const Skeleton& skeleton = clip.skeleton;
-    const int frames = clip.motion.frameCount();
-    if (skeleton.jointCount() == 0 || frames == 0 || clip.motion.channelCount() != skeleton.channelCount())
-        return findBodyRoles(skeleton);
-    const int samples = std::min(frames, 16);
-    const size_t n = size_t(skeleton.jointCount());
-    std::vector<std::vector<Vector3d>> joints(size_t(samples), std::vector<Vector3d>(n, Vector3d::Zero()));
-    std::vector<std::vector<Vector3d>> ends(size_t(samples), std::vector<Vector3d>(n, Vector3d::Zero()));
-    std::vector<Eigen::Matrix3d> rotations(n);
-    for (int k = 0; k < samples; ++k) {
-        const int f = samples == 1 ? 0 : int(std::lround(double(k) * (frames - 1) / (samples - 1)));
-        computeFramePose(skeleton, clip.motion.frame(f), joints[size_t(k)], rotations, ends[size_t(k)]);
-    }
+    return samples == 1 ? 0 : int(std::lround(double(k) * (frames - 1) / (samples - 1)));
+}
+
+BodyRoles findFromSamples(const Skeleton& skeleton, std::vector<std::vector<Vector3d>> joints,
+                          std::vector<std::vector<Vector3d>> ends)
+{
     BodyRoles roles = find(makeShape(skeleton, std::move(joints), std::move(ends)));
     // Where the rest pose stands as the frames do (BVH's bind pose), its height is the
     // standing height itself; frames only ever show a walk's slightly bent one.
@@ -718,6 +715,44 @@ BodyRoles findBodyRoles(const Clip& clip)
     if (roles.kind != BodyKind::Other && rest.kind == roles.kind && rest.up == roles.up && rest.legs[0] == roles.legs[0])
         roles.height = rest.height;
     return roles;
+}
+
+} // namespace
+
+BodyRoles findBodyRoles(const Clip& clip)
+{
+    const Skeleton& skeleton = clip.skeleton;
+    const int frames = clip.motion.frameCount();
+    if (skeleton.jointCount() == 0 || frames == 0 || clip.motion.channelCount() != skeleton.channelCount())
+        return findBodyRoles(skeleton);
+    const int samples = std::min(frames, kSamples);
+    const size_t n = size_t(skeleton.jointCount());
+    std::vector<std::vector<Vector3d>> joints(size_t(samples), std::vector<Vector3d>(n, Vector3d::Zero()));
+    std::vector<std::vector<Vector3d>> ends(size_t(samples), std::vector<Vector3d>(n, Vector3d::Zero()));
+    std::vector<Eigen::Matrix3d> rotations(n);
+    for (int k = 0; k < samples; ++k)
+        computeFramePose(skeleton, clip.motion.frame(sampleFrame(k, samples, frames)), joints[size_t(k)], rotations, ends[size_t(k)]);
+    return findFromSamples(skeleton, std::move(joints), std::move(ends));
+}
+
+BodyRoles findBodyRoles(const Skeleton& skeleton, const Poses& poses)
+{
+    const int frames = poses.frameCount;
+    const size_t n = size_t(skeleton.jointCount());
+    if (n == 0 || frames == 0 || poses.jointCount != skeleton.jointCount() || poses.positions.size() != size_t(frames) * n)
+        return findBodyRoles(skeleton);
+    const bool ends = poses.endSites.size() == poses.positions.size();
+    const int samples = std::min(frames, kSamples);
+    std::vector<std::vector<Vector3d>> joints(static_cast<size_t>(samples)), endSites(static_cast<size_t>(samples));
+    for (int k = 0; k < samples; ++k) {
+        const size_t f = size_t(sampleFrame(k, samples, frames));
+        joints[size_t(k)].assign(poses.positions.begin() + std::ptrdiff_t(f * n), poses.positions.begin() + std::ptrdiff_t((f + 1) * n));
+        if (ends)
+            endSites[size_t(k)].assign(poses.endSites.begin() + std::ptrdiff_t(f * n), poses.endSites.begin() + std::ptrdiff_t((f + 1) * n));
+        else
+            endSites[size_t(k)].assign(n, Vector3d::Constant(NAN));
+    }
+    return findFromSamples(skeleton, std::move(joints), std::move(endSites));
 }
 
 BodyRoles findBodyRoles(const Skeleton& skeleton)

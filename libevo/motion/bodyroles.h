@@ -1,5 +1,6 @@
 #pragma once
 
+#include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/motion.h"
 #include "libevo/motion/skeleton.h"
 
@@ -82,6 +83,9 @@ std::vector<QString> roleLabels(const BodyRoles& roles, int jointCount);
 // rest offsets are not a standing pose (Assimp imports, whose rotations live in the channels)
 // get the same roles as BVH files. Pure.
 BodyRoles findBodyRoles(const Clip& clip);
+// The same from poses already computed for the skeleton (forward kinematics; End Sites used
+// when present): for views that hold poses, not a clip.
+BodyRoles findBodyRoles(const Skeleton& skeleton, const Poses& poses);
 // The same from the skeleton's rest pose alone (offsets, every rotation zero): for BVH files,
 // whose rest pose is the standing bind pose.
 BodyRoles findBodyRoles(const Skeleton& skeleton);

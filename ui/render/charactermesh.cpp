@@ -286,8 +286,9 @@ CharacterMesh::CharacterMesh(const Skeleton& skeleton, const MeshStyle& style)
 {
     if (mJointCount == 0)
         return;
-    mBodyHeight = evo::bodyHeight(skeleton);
-    mAxes = sceneAxes(evo::upAxis(skeleton));
+    const BodyFrame body = style.body ? *style.body : bodyFrame(skeleton);
+    mBodyHeight = body.height;
+    mAxes = sceneAxes(body.upAxis);
     const std::vector<JointPart> parts = bodyParts(skeleton);
     const BodyLandmarks marks = bodyLandmarks(skeleton, parts);
     const RestPose rest = restPose(skeleton);

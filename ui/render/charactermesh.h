@@ -1,5 +1,6 @@
 #pragma once
 
+#include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/skeleton.h"
 
@@ -9,6 +10,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -102,6 +104,9 @@ struct MeshStyle {
     // Copies of the figure in the mesh, oldest first (sketchbook drawings): older copies are
     // washed out towards a pale grey, the last is in full colour. >= 1.
     int poseCount = 1;
+    // The body's up axis and height as its poses show it (bodyFrame(skeleton, poses)); empty:
+    // from the skeleton's rest pose, which imported files (the Fox) do not stand in.
+    std::optional<BodyFrame> body;
 };
 
 // Joints that are not drawn: on a humanoid, leaf joints of no body part (rig helpers such as

@@ -98,8 +98,9 @@ Figure::Figure(const Skeleton& skeleton, const Poses& poses)
         return;
     mValid = true;
     mHaveEndSites = poses.endSites.size() == poses.positions.size();
-    mBodyHeight = evo::bodyHeight(skeleton);
-    mAxes = sceneAxes(evo::upAxis(skeleton));
+    const BodyFrame body = bodyFrame(skeleton, poses); // as it stands in its frames
+    mBodyHeight = body.height;
+    mAxes = sceneAxes(body.upAxis);
     const std::vector<JointPart> parts = bodyParts(skeleton);
     const BodyLandmarks marks = bodyLandmarks(skeleton, parts);
     const RestPose rest = restPose(skeleton);

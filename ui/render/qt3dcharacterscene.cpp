@@ -413,6 +413,8 @@ void Qt3DCharacterScene::buildMesh(Character& c)
 {
     delete c.entity;
     c.style.poseCount = mSketchbook ? int(c.sketchFrames.size()) : 1;
+    if (!c.style.body && c.poses)
+        c.style.body = bodyFrame(c.skeleton, *c.poses); // the way it stands in its frames
     c.mesh = CharacterMesh(c.skeleton, c.style);
     c.bounds = c.mesh.bounds(*c.poses, c.offset);
     c.vertexBytes = QByteArray(qsizetype(c.mesh.vertexCount()) * CharacterMesh::kFloatsPerVertex * qsizetype(sizeof(float)), Qt::Uninitialized);
