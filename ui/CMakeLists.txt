@@ -9,7 +9,7 @@ add_library(evo_ui STATIC
   genepanel.cpp genepanel.h
   historypanels.cpp historypanels.h
   mainwindow.cpp mainwindow.h
-  populationview.cpp populationview.h
+  populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp
 )
 target_include_directories(evo_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(evo_ui PUBLIC evo Qt6::Widgets Qt6::Concurrent)

@@ -7,7 +7,6 @@
 #include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
 #include "ui/render/posesketch.h"
-#include "ui/render/sheet.h"
 
 #include "libevo/core/limits.h"
 #include "libevo/evolve/filtertable.h"
@@ -16,10 +15,7 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QDir>
 #include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
@@ -28,15 +24,12 @@
 #include <QMessageBox>
 #include <QPointer>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSettings>
 #include <QSlider>
 #include <QToolBar>
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
-
-#include <QRegularExpression>
 
 #include <cmath>
 #include <numeric>
@@ -94,14 +87,14 @@ std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, 
     return out;
 }
 
-Clip clipWith(const Clip& input, Motion motion)
+} // namespace
+
+Clip PopulationView::clipWith(const Clip& input, Motion motion)
 {
     Clip clip = input;
     clip.motion = std::move(motion);
     return clip;
 }
-
-} // namespace
 
 PopulationView::PopulationView(Document* document, PlaybackController* playback, QWidget* parent)
     : QMainWindow(parent), mDocument(document), mPlayback(playback), mCancel(std::make_shared<std::atomic<bool>>(false))
@@ -436,7 +429,8 @@ void PopulationView::reloadSession()
     }
     mSession = opened ? std::make_shared<EvolutionSession>(std::move(opened.value())) : nullptr;
     mTimeline->setRange(0, std::max(0, project.input.motion.frameCount() - 1));
-    mDefaultFilters = FilterSettings::defaults(project.input);
+    mBody = bodyFrame(project.input); // once per clip: every grid character shares it
+    mDefaultFilters = FilterSettings::defaults(project.input, mBody);
     if (mSession && mPlayingLibrary.size() && std::none_of(mSession->library().begin(), mSession->library().end(),
                                                           [&](const LibraryEntry& e) { return e.name == mPlayingLibrary; }))
         mPlayingLibrary.clear();
@@ -486,9 +480,8 @@ void PopulationView::refresh(bool force)
                 mPoses.push_back(std::make_shared<const Poses>(computePoses(clipWith(input, motion), true)));
                 mSpeeds.push_back(input.motion.frameTime() / motion.frameTime()); // a tempo gene plays faster or slower
             }
-            const BodyFrame body = bodyFrame(input);
-            const int up = body.upAxis;
-            const double h = body.height;
+            const int up = mBody.upAxis;
+            const double h = mBody.height;
             mGridPoses.clear();
             for (const auto& poses : mPoses)
                 mGridPoses.push_back(inPlace(poses, up, h));
@@ -592,6 +585,7 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
         CharacterInstance c;
         c.skeleton = &skeleton;
         c.poses = mLibraryPoses;
+        c.body = mBody;
         characters.push_back(c);
         return characters;
     }
@@ -602,9 +596,8 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
     // cell, and so every character, small); the sketchbook draws the path. Cells are as large
     // as the largest character over all its frames, so neighbours never overlap.
     const auto& shown = mScene->sketchbook() ? mPoses : mGridPoses;
-    const BodyFrame body = bodyFrame(mSession->evaluator().phenotyper().input());
-    const Eigen::Matrix3d axes = sceneAxes(body.upAxis);
-    const double h = body.height;
+    const Eigen::Matrix3d axes = sceneAxes(mBody.upAxis);
+    const double h = mBody.height;
     std::vector<Eigen::AlignedBox3d> boxes;
     Eigen::Vector3d cell(0.8 * h, 0, 0.8 * h);
     const std::vector<bool> helper = rigHelperJoints(skeleton);
@@ -622,6 +615,7 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
         CharacterInstance c;
         c.skeleton = &skeleton;
         c.poses = shown[size_t(i)];
+        c.body = mBody;
         c.highlighted = std::binary_search(mSelected.begin(), mSelected.end(), i);
         c.colour = c.highlighted ? kSelectedColour : ind.bestEffort ? kBestEffortColour : kBodyColour;
         c.jointColours = jointColours;
@@ -792,141 +786,6 @@ void PopulationView::cancel()
         mCancel->store(true);
 }
 
-QString PopulationView::projectName() const
-{
-    const QString path = mDocument->filePath();
-    return path.isEmpty() ? tr("untitled") : QFileInfo(path).completeBaseName();
-}
-
-std::vector<ExportItem> PopulationView::exportItems(ExportRequest::Source source) const
-{
-    std::vector<ExportItem> items;
-    if (!mSession)
-        return items;
-    const Clip& input = mSession->evaluator().phenotyper().input();
-    auto individual = [&](int i) {
-        ExportItem item;
-        item.generation = mSession->current();
-        item.index = i;
-        item.name = tr("g%1-%2").arg(item.generation).arg(i);
-        item.clip = clipWith(input, mSession->motionOf(i));
-        items.push_back(std::move(item));
-    };
-    switch (source) {
-    case ExportRequest::Source::Selection:
-        if (mSession->current() >= 0)
-            for (int i : mSelected)
-                individual(i);
-        break;
-    case ExportRequest::Source::Generation:
-        if (mSession->current() >= 0)
-            for (int i = 0; i < int(mSession->currentGeneration().individuals.size()); ++i)
-                individual(i);
-        break;
-    case ExportRequest::Source::Library:
-        for (int k = 0; k < int(mSession->library().size()); ++k) {
-            const LibraryEntry& entry = mSession->library()[size_t(k)];
-            ExportItem item;
-            item.index = k;
-            item.name = entry.name;
-            item.clip = clipWith(input, entry.motion);
-            items.push_back(std::move(item));
-        }
-        break;
-    }
-    return items;
-}
-
-void PopulationView::exportMotions()
-{
-    if (!mSession || isBusy())
-        return;
-    const int generation = mSession->current() >= 0 ? int(mSession->currentGeneration().individuals.size()) : 0;
-    ExportDialog dialog(int(mSelected.size()), int(mSession->library().size()), generation, projectName(), this);
-    if (dialog.exec() != QDialog::Accepted)
-        return;
-    if (Status s = startExport(dialog.request()); !s)
-        QMessageBox::warning(this, tr("Export"), s.error().message);
-}
-
-Status PopulationView::startExport(const ExportRequest& request, Existing existing)
-{
-    if (isBusy())
-        return Error{QString(), 0, tr("wait for the current job to finish, or cancel it")};
-    if (request.folder.isEmpty())
-        return Error{QString(), 0, tr("choose a folder to export to")};
-    ExportPlan plan = planExport(exportItems(request.source), request, projectName());
-    if (plan.items.empty())
-        return Error{QString(), 0, tr("there is nothing to export: select individuals, save to the library or breed first")};
-    bool replace = existing == Existing::Replace;
-    if (existing == Existing::Ask && !plan.existing.isEmpty()) {
-        QMessageBox box(QMessageBox::Question, tr("Export"),
-                        tr("%1 of the %2 files exist already in %3.").arg(plan.existing.size()).arg(plan.paths.size()).arg(request.folder),
-                        QMessageBox::Cancel, this);
-        box.setInformativeText(tr("Replace them, or keep them and write only the others?"));
-        QPushButton* replaceButton = box.addButton(tr("Replace"), QMessageBox::DestructiveRole);
-        QPushButton* keepButton = box.addButton(tr("Keep Existing"), QMessageBox::AcceptRole);
-        box.setDefaultButton(keepButton);
-        box.exec();
-        if (box.clickedButton() != replaceButton && box.clickedButton() != keepButton)
-            return Ok{}; // the designer cancelled: nothing written
-        replace = box.clickedButton() == replaceButton;
-    }
-    mCancel->store(false);
-    const int total = int(plan.items.size());
-    emit busyChanged(true, tr("Exporting %1 motions to %2…").arg(total).arg(request.folder));
-    auto cancel = mCancel;
-    QPointer<PopulationView> self(this);
-    const QString folder = request.folder;
-    mExportWatcher.setFuture(QtConcurrent::run([plan = std::move(plan), replace, cancel, self] {
-        return runExport(plan, replace, cancel.get(), [self](int done, int all) {
-            QMetaObject::invokeMethod(qApp, [self, done, all] {
-                if (self)
-                    emit self->progress(done, all);
-            });
-        });
-    }));
-    disconnect(&mExportWatcher, nullptr, this, nullptr);
-    connect(&mExportWatcher, &QFutureWatcherBase::finished, this, [this, folder, total] {
-        mLastExport = mExportWatcher.result();
-        const ExportOutcome& o = mLastExport;
-        QString message = o.cancelled ? tr("Export cancelled: %1 of %2 files written to %3").arg(o.written).arg(total).arg(folder)
-                                      : tr("Exported %1 files to %2").arg(o.written).arg(folder);
-        if (o.skipped > 0)
-            message += tr("; %1 existing files kept").arg(o.skipped);
-        if (!o.errors.isEmpty())
-            message += tr("; %1 failed: %2").arg(o.errors.size()).arg(o.errors.front());
-        emit busyChanged(false, message);
-    });
-    return Ok{};
-}
-
-Status PopulationView::exportContactSheet(QString path)
-{
-    std::vector<ExportItem> items = exportItems(mSelected.empty() ? ExportRequest::Source::Generation : ExportRequest::Source::Selection);
-    if (items.empty())
-        return Error{QString(), 0, tr("there is no generation to draw yet: breed first")};
-    if (path.isEmpty()) {
-        QSettings settings;
-        const QString suggestion = QDir(settings.value(QStringLiteral("export/folder"), QDir::homePath()).toString())
-                                       .filePath(tr("%1 generation %2.png").arg(projectName()).arg(mSession->current()));
-        path = QFileDialog::getSaveFileName(this, tr("Export Contact Sheet"), suggestion, tr("PNG images (*.png)"));
-        if (path.isEmpty())
-            return Ok{};
-        if (!path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
-            path += QLatin1String(".png");
-    }
-    std::vector<SheetMotion> motions;
-    for (ExportItem& item : items)
-        motions.push_back({tr("generation %1 #%2").arg(item.generation).arg(item.index), std::move(item.clip)});
-    const QImage sheet = drawSheet(motions);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || !sheet.save(&file, "PNG") || !file.commit())
-        return Error{path, 0, tr("cannot write the picture: %1").arg(file.errorString())};
-    emit busyChanged(false, tr("Contact sheet of %1 motions saved to %2").arg(motions.size()).arg(path));
-    return Ok{};
-}
-
 void PopulationView::back()
 {
     if (!mSession || mSession->current() < 0)
@@ -948,78 +807,6 @@ Status PopulationView::backstep(int generation)
     commitSession(tr("Back to generation %1").arg(generation));
     refresh(false);
     return Ok{};
-}
-
-Status PopulationView::saveSelectionToLibrary(const QString& name)
-{
-    if (!mSession || mSession->current() < 0 || mSelected.empty())
-        return Error{QString(), 0, tr("select the individuals to save first")};
-    if (name.isEmpty())
-        return Error{QString(), 0, tr("a library motion needs a name")};
-    // Tried on a copy first so that a refused name saves nothing; then added in place, since a
-    // running breed reads the session's evaluator (assigning the copy would replace it).
-    EvolutionSession edited = *mSession;
-    const QStringList tags{tr("generation %1").arg(mSession->current())};
-    auto entry = [&](size_t k) { return mSelected.size() == 1 ? name : QStringLiteral("%1 %2").arg(name).arg(k + 1); };
-    for (size_t k = 0; k < mSelected.size(); ++k)
-        if (Status s = edited.addToLibrary(mSelected[k], entry(k), tags); !s)
-            return s;
-    for (size_t k = 0; k < mSelected.size(); ++k)
-        (void)mSession->addToLibrary(mSelected[k], entry(k), tags);
-    commitSession(mSelected.size() == 1 ? tr("Save “%1” to the library").arg(name)
-                                        : tr("Save %1 motions to the library").arg(mSelected.size()));
-    mLibrary->setLibrary(mSession.get());
-    return Ok{};
-}
-
-Status PopulationView::renameLibraryEntry(const QString& name, const QString& newName)
-{
-    if (!mSession)
-        return Error{QString(), 0, tr("there is no library in this project")};
-    if (Status s = mSession->renameInLibrary(name, newName); !s)
-        return s;
-    if (mPlayingLibrary == name)
-        mPlayingLibrary = newName;
-    QStringList parents = mLibrary->parents();
-    parents.replaceInStrings(QRegularExpression(QStringLiteral("^%1$").arg(QRegularExpression::escape(name))), newName);
-    commitSession(tr("Rename “%1” to “%2”").arg(name, newName));
-    mLibrary->setLibrary(mSession.get());
-    mLibrary->setParents(parents);
-    updateInfo();
-    return Ok{};
-}
-
-Status PopulationView::removeLibraryEntry(const QString& name)
-{
-    if (!mSession)
-        return Error{QString(), 0, tr("there is no library in this project")};
-    if (Status s = mSession->removeFromLibrary(name); !s)
-        return s;
-    commitSession(tr("Delete “%1” from the library").arg(name));
-    if (mPlayingLibrary == name)
-        playLibraryEntry({});
-    mLibrary->setLibrary(mSession.get());
-    updateInfo();
-    return Ok{};
-}
-
-void PopulationView::setLibraryParents(const QStringList& names)
-{
-    mLibrary->setParents(names);
-    updateInfo();
-}
-
-QStringList PopulationView::libraryParents() const
-{
-    return mLibrary->parents();
-}
-
-void PopulationView::playLibraryEntry(const QString& name)
-{
-    mPlayingLibrary = name;
-    mFocus = -1; // one motion alone, then the whole grid again
-    refresh(false);
-    mScene->frameAll();
 }
 
 void PopulationView::setFrozen(QStringList joints, const QString& text)

@@ -134,6 +134,8 @@ protected:
     void hideEvent(QHideEvent* event) override;
 
 private:
+    // The input clip with another motion in it (a phenotype, a library motion).
+    static Clip clipWith(const Clip& input, Motion motion);
     void createDocks();
     void createActions();
     // Rebuilds the session from the document's project (after open, undo, redo or a change of
@@ -159,6 +161,7 @@ private:
     Document* mDocument;
     PlaybackController* mPlayback;
     std::shared_ptr<EvolutionSession> mSession;
+    BodyFrame mBody; // the input clip's body (bodyFrame(clip)), measured when the session loads
     FilterSettings mDefaultFilters;
     QString mSessionProblem;     // why the saved history could not be used, if it could not
     QString mSessionNote;        // what opening the saved session changed (openSession's warnings)

@@ -59,7 +59,11 @@ struct IndividualEvaluator::References {
 
 FilterSettings FilterSettings::defaults(const Clip& input)
 {
-    const BodyFrame body = bodyFrame(input);
+    return defaults(input, bodyFrame(input));
+}
+
+FilterSettings FilterSettings::defaults(const Clip& input, const BodyFrame& body)
+{
     const double frameTime = input.motion.frameTime();
     const int frames = input.motion.frameCount();
     FilterSettings f;
@@ -97,7 +101,7 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
     const Clip& input = phenotyper.input();
     // The body as its frames show it (findBodyRoles(clip)): feet, masses, up and size by shape.
     const BodyRoles roles = findBodyRoles(input);
-    const BodyFrame body = bodyFrame(input);
+    const BodyFrame body = bodyFrame(roles, input.skeleton);
     e.mMass = massModel(input.skeleton, roles);
     e.mFeet = footPoints(input.skeleton, bodyParts(input.skeleton, roles));
     e.mUpAxis = body.upAxis;
@@ -119,7 +123,7 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
 
     // What can apply to this input at all.
     FilterApplicability& a = e.mApplicable;
-    const FilterSettings defaults = FilterSettings::defaults(input);
+    const FilterSettings defaults = FilterSettings::defaults(input, body);
     if (e.mFeet.ids.empty()) {
         a.balance = a.skate = false;
         a.balanceNote = a.skateNote = QStringLiteral("no feet found: the skeleton has no foot or toe joints");

@@ -29,6 +29,8 @@ struct FilterSettings {
     // self-collision on, foot skate and dispersion off — seed 1's advice: filters early,
     // dispersion late.
     static FilterSettings defaults(const Clip& input);
+    // The same for the clip's body measured already (bodyFrame(clip)).
+    static FilterSettings defaults(const Clip& input, const BodyFrame& body);
     // These settings with every filter off (thresholds kept).
     FilterSettings none() const;
 };

@@ -475,27 +475,19 @@ int upAxis(const Skeleton& skeleton)
     return axis;
 }
 
-BodyFrame bodyFrame(const BodyRoles& roles)
+BodyFrame bodyFrame(const BodyRoles& roles, const Skeleton& skeleton)
 {
-    return {roles.up.axis, std::max(roles.height, 1e-9)};
+    return {roles.kind == BodyKind::Other ? upAxis(skeleton) : roles.up.axis, std::max(roles.height, 1e-9)};
 }
 
 BodyFrame bodyFrame(const Clip& clip)
 {
-    const BodyRoles roles = findBodyRoles(clip);
-    BodyFrame frame = bodyFrame(roles);
-    if (roles.kind == BodyKind::Other)
-        frame.upAxis = upAxis(clip.skeleton);
-    return frame;
+    return bodyFrame(findBodyRoles(clip), clip.skeleton);
 }
 
 BodyFrame bodyFrame(const Skeleton& skeleton, const Poses& poses)
 {
-    const BodyRoles roles = findBodyRoles(skeleton, poses);
-    BodyFrame frame = bodyFrame(roles);
-    if (roles.kind == BodyKind::Other)
-        frame.upAxis = upAxis(skeleton);
-    return frame;
+    return bodyFrame(findBodyRoles(skeleton, poses), skeleton);
 }
 
 BodyFrame bodyFrame(const Skeleton& skeleton)

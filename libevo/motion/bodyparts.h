@@ -109,11 +109,12 @@ struct BodyFrame {
     double height = 1.0;
     bool operator==(const BodyFrame&) const = default;
 };
-// A clip's: from its body roles (findBodyRoles(clip): the posed frames, right for files
-// whose rest offsets are no standing pose). A body of kind Other keeps the rest pose's
-// upAxis() but takes the roles' height of its frames.
+// From body roles found for `skeleton`: their up axis and height, except that a body of kind
+// Other keeps the rest pose's upAxis() (it has no legs to stand on) with the roles' height.
+BodyFrame bodyFrame(const BodyRoles& roles, const Skeleton& skeleton);
+// A clip's: bodyFrame(findBodyRoles(clip), clip.skeleton) — the posed frames, right for files
+// whose rest offsets are no standing pose.
 BodyFrame bodyFrame(const Clip& clip);
-BodyFrame bodyFrame(const BodyRoles& roles);
 // From poses of the skeleton (findBodyRoles(skeleton, poses)), as bodyFrame(clip) does.
 BodyFrame bodyFrame(const Skeleton& skeleton, const Poses& poses);
 // A skeleton's alone: {upAxis(skeleton), bodyHeight(skeleton)} from its rest pose.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/skeleton.h"
 
@@ -10,6 +11,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QImage;
@@ -32,8 +34,11 @@ struct CharacterInstance {
     // them on every setTime().
     std::shared_ptr<const Poses> poses;
     QColor colour = QColor(224, 138, 60);
+    // The body's up axis and height (bodyFrame()), when the caller measured it once for many
+    // characters of one clip; empty: measured from `poses`.
+    std::optional<BodyFrame> body;
     // Where the character is placed, in scene units: the file units, after the turn that puts
-    // the skeleton's up axis (evo::upAxis()) on the scene's +Y. The ground is the plane y = 0.
+    // the body's up axis on the scene's +Y. The ground is the plane y = 0.
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     bool highlighted = false; // a ring on the ground under the character
     // Optional: when the size is the skeleton's joint count, a valid entry overrides the colour

@@ -396,6 +396,7 @@ void Qt3DCharacterScene::setCharacters(const std::vector<CharacterInstance>& cha
         c->style.colour = in.colour;
         c->style.jointColours = in.jointColours;
         c->style.highlighted = in.highlighted;
+        c->style.body = in.body;
         c->style.markColour = markColour(in.mark);
         c->sketchFrames = sketchFrames(in.poses->frameCount);
         c->poses = in.poses;
