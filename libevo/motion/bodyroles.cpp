@@ -570,11 +570,13 @@ void collectChains(const Shape& s, std::vector<std::vector<int>>& chains, const 
 {
     for (int j = 0; j < s.count(); ++j) {
         const int p = s.skeleton->joint(j).parent;
-        const bool starts = p < 0 || branches(s, p).size() >= 2;
-        if (!starts || used[size_t(j)] || !s.substantial(j))
+        if (used[size_t(j)] || !s.substantial(j))
             continue;
-        if (p >= 0 && std::find(branches(s, p).begin(), branches(s, p).end(), j) == branches(s, p).end())
-            continue;
+        if (p >= 0) { // a chain starts at a fork, on one of its branches
+            const std::vector<int> forks = branches(s, p);
+            if (forks.size() < 2 || std::find(forks.begin(), forks.end(), j) == forks.end())
+                continue;
+        }
         std::vector<int> chain;
         for (int k = j; k >= 0 && !used[size_t(k)]; k = s.next[size_t(k)]) {
             chain.push_back(k);
@@ -585,7 +587,7 @@ void collectChains(const Shape& s, std::vector<std::vector<int>>& chains, const 
             chains.push_back(std::move(chain));
     }
     std::stable_sort(chains.begin(), chains.end(), [&](const std::vector<int>& a, const std::vector<int>& b) {
-        return s.length[size_t(a.front())] + s.down[size_t(a.front())] > s.length[size_t(b.front())] + s.down[size_t(b.front())];
+        return s.branch(a.front()) > s.branch(b.front());
     });
 }
 
