@@ -44,12 +44,17 @@ struct Generation {
     bool operator==(const Generation& o) const;
 };
 
-// A saved individual (seed 1 §3): its genome, baked motion, name and tags.
+// A saved individual (seed 1 §3): its genome, baked motion, name and tags, and where it came
+// from: the generation and place it was saved from (-1 when unknown: saved by an older version)
+// and its filter scores there (valid when `generation` >= 0).
 struct LibraryEntry {
     QString name;
     Genome genome;
     Motion motion;
     QStringList tags;
+    int generation = -1;
+    int individual = -1;
+    FilterScores scores;
     bool operator==(const LibraryEntry&) const = default;
 };
 

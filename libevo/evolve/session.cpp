@@ -137,7 +137,8 @@ Status EvolutionSession::addToLibrary(int individual, const QString& name, const
         return Error{QString(), 0, QStringLiteral("a library motion needs a name")};
     if (std::any_of(mLibrary.begin(), mLibrary.end(), [&](const LibraryEntry& e) { return e.name == name; }))
         return Error{QString(), 0, QStringLiteral("the library already has a motion \"%1\"").arg(name)};
-    mLibrary.push_back({name, currentGeneration().individuals[size_t(individual)].genome, motionOf(individual), tags});
+    const Individual& saved = currentGeneration().individuals[size_t(individual)];
+    mLibrary.push_back({name, saved.genome, motionOf(individual), tags, currentGeneration().id, individual, saved.scores});
     return Ok{};
 }
 
