@@ -12,7 +12,7 @@ namespace evo {
 namespace {
 
 // One edit as the whole value before and after: a search space (a few deformers and genes), a
-// clip, or the evolution state (implicitly shared JSON). `apply` puts a value into the document.
+// clip, or the evolution state (typed values, never JSON). `apply` puts a value into the document.
 // Commands of one kind with the same merge id ≥ 0 merge into one step (a drag).
 template <class T>
 class ReplaceCommand : public QUndoCommand {
@@ -43,10 +43,6 @@ private:
     int mMergeId;
 };
 
-struct EvolutionState {
-    QJsonObject settings, history, library;
-};
-
 QUndoCommand* spaceCommand(Document* d, SearchSpace before, SearchSpace after, const QString& text, int mergeId)
 {
     return new ReplaceCommand<SearchSpace>(
@@ -62,7 +58,7 @@ QUndoCommand* clipCommand(Document* d, Clip before, Clip after, const QString& t
 QUndoCommand* evolutionCommand(Document* d, EvolutionState before, EvolutionState after, const QString& text, int mergeId)
 {
     return new ReplaceCommand<EvolutionState>(
-        d, [](Document* doc, const EvolutionState& e) { doc->replaceEvolution(e.settings, e.history, e.library); }, 2,
+        d, [](Document* doc, const EvolutionState& e) { doc->replaceEvolution(e); }, 2,
         std::move(before), std::move(after), text, mergeId);
 }
 
@@ -302,20 +298,16 @@ void Document::removeGene(int gene)
     (void)pushSpace(after, tr("Unbind gene %1").arg(name));
 }
 
-void Document::setEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library,
-                            const QString& text, int mergeId)
+void Document::setEvolution(EvolutionState state, const QString& text, int mergeId)
 {
-    if (settings == mProject.settings && history == mProject.history && library == mProject.library)
+    if (state == mProject.evolution)
         return;
-    mUndo.push(evolutionCommand(this, {mProject.settings, mProject.history, mProject.library}, {settings, history, library},
-                                text, mergeId));
+    mUndo.push(evolutionCommand(this, mProject.evolution, std::move(state), text, mergeId));
 }
 
-void Document::replaceEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library)
+void Document::replaceEvolution(const EvolutionState& state)
 {
-    mProject.settings = settings;
-    mProject.history = history;
-    mProject.library = library;
+    mProject.evolution = state;
     emit evolutionChanged();
 }
 
@@ -363,6 +355,18 @@ void Document::setPreviewGene(int gene, double value)
     const Gene& g = mProject.space.genes[size_t(gene)];
     mPreview[size_t(gene)] = std::clamp(value, g.minimum, g.maximum);
     recomputePreview();
+}
+
+bool Document::setPreviewGenome(const Genome& genome)
+{
+    if (genome.size() != mProject.space.genes.size())
+        return false;
+    for (size_t k = 0; k < genome.size(); ++k) {
+        const Gene& g = mProject.space.genes[k];
+        mPreview[k] = std::clamp(genome[k], g.minimum, g.maximum);
+    }
+    recomputePreview();
+    return true;
 }
 
 void Document::resetPreview()

@@ -70,15 +70,13 @@ public:
     void replaceSpace(const SearchSpace& space);
     void replaceInput(const Clip& input);
 
-    // The designer's evolution state (settings, history and library as io/sessionfile.h writes
-    // them) replaced as one undo step named `text`: a breed, a backstep, a library edit, a
-    // settings change (`mergeId` ≥ 0 merges consecutive changes with the same id, as a spin box
-    // being stepped). The view that made the change is told like everyone else, through
-    // evolutionChanged().
-    void setEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library,
-                      const QString& text, int mergeId = -1);
+    // The designer's evolution state replaced as one undo step named `text`: a breed, a
+    // backstep, a library edit, a settings change (`mergeId` ≥ 0 merges consecutive changes with
+    // the same id, as a spin box being stepped). No step when nothing changed. The controller
+    // that made the change is told like everyone else, through evolutionChanged().
+    void setEvolution(EvolutionState state, const QString& text, int mergeId = -1);
     // Applied by the undo commands; emits evolutionChanged().
-    void replaceEvolution(const QJsonObject& settings, const QJsonObject& history, const QJsonObject& library);
+    void replaceEvolution(const EvolutionState& state);
 
     // Pro-active control (seed 2): pins the rotation channels of `joint` at `frame` to their
     // values in `motion` (a motion of the project's clip layout, e.g. an individual's), so that
@@ -91,6 +89,9 @@ public:
     // The preview genome (one value per gene) and its phenotype.
     const Genome& previewGenome() const { return mPreview; }
     void setPreviewGene(int gene, double value);
+    // Every gene at once (an individual's genome, each clamped to its range); false, and no
+    // change, for a genome of another size.
+    bool setPreviewGenome(const Genome& genome);
     void resetPreview();
     const Motion& previewMotion() const { return mPreviewMotion; }
 

@@ -28,35 +28,34 @@ QString PopulationView::projectName() const
 std::vector<ExportItem> PopulationView::exportItems(ExportRequest::Source source) const
 {
     std::vector<ExportItem> items;
-    if (!mSession)
+    const EvolutionSession* session = mController->session();
+    if (!session)
         return items;
-    const Clip& input = mSession->evaluator().phenotyper().input();
     auto individual = [&](int i) {
         ExportItem item;
-        item.generation = mSession->current();
+        item.generation = session->current();
         item.index = i;
         item.name = tr("g%1-%2").arg(item.generation).arg(i);
-        item.clip = clipWith(input, mSession->motionOf(i));
+        item.clip = mController->clipWith(session->motionOf(i));
         items.push_back(std::move(item));
     };
     switch (source) {
     case ExportRequest::Source::Selection:
-        if (mSession->current() >= 0)
-            for (int i : mSelected)
+        if (session->current() >= 0)
+            for (int i : mController->selection())
                 individual(i);
         break;
     case ExportRequest::Source::Generation:
-        if (mSession->current() >= 0)
-            for (int i = 0; i < int(mSession->currentGeneration().individuals.size()); ++i)
-                individual(i);
+        for (int i = 0; i < mController->individualCount(); ++i)
+            individual(i);
         break;
     case ExportRequest::Source::Library:
-        for (int k = 0; k < int(mSession->library().size()); ++k) {
-            const LibraryEntry& entry = mSession->library()[size_t(k)];
+        for (int k = 0; k < int(session->library().size()); ++k) {
+            const LibraryEntry& entry = session->library()[size_t(k)];
             ExportItem item;
             item.index = k;
             item.name = entry.name;
-            item.clip = clipWith(input, entry.motion);
+            item.clip = mController->clipWith(entry.motion);
             items.push_back(std::move(item));
         }
         break;
@@ -66,10 +65,11 @@ std::vector<ExportItem> PopulationView::exportItems(ExportRequest::Source source
 
 void PopulationView::exportMotions()
 {
-    if (!mSession || isBusy())
+    const EvolutionSession* session = mController->session();
+    if (!session || isBusy())
         return;
-    const int generation = mSession->current() >= 0 ? int(mSession->currentGeneration().individuals.size()) : 0;
-    ExportDialog dialog(int(mSelected.size()), int(mSession->library().size()), generation, projectName(), this);
+    ExportDialog dialog(int(mController->selection().size()), int(session->library().size()), mController->individualCount(),
+                        projectName(), this);
     if (dialog.exec() != QDialog::Accepted)
         return;
     if (Status s = startExport(dialog.request()); !s)
@@ -99,10 +99,10 @@ Status PopulationView::startExport(const ExportRequest& request, Existing existi
             return Ok{}; // the designer cancelled: nothing written
         replace = box.clickedButton() == replaceButton;
     }
-    mCancel->store(false);
+    mExportCancel->store(false);
     const int total = int(plan.items.size());
     emit busyChanged(true, tr("Exporting %1 motions to %2…").arg(total).arg(request.folder));
-    auto cancel = mCancel;
+    auto cancel = mExportCancel;
     QPointer<PopulationView> self(this);
     const QString folder = request.folder;
     mExportWatcher.setFuture(QtConcurrent::run([plan = std::move(plan), replace, cancel, self] {
@@ -130,22 +130,43 @@ Status PopulationView::startExport(const ExportRequest& request, Existing existi
 
 Status PopulationView::exportContactSheet(QString path)
 {
-    std::vector<ExportItem> items = exportItems(mSelected.empty() ? ExportRequest::Source::Generation : ExportRequest::Source::Selection);
+    const bool picked = !mController->selection().empty();
+    std::vector<ExportItem> items = exportItems(picked ? ExportRequest::Source::Selection : ExportRequest::Source::Generation);
     if (items.empty())
         return Error{QString(), 0, tr("there is no generation to draw yet: breed first")};
+    return writeSheet(std::move(items), std::move(path), tr("%1 generation %2.png").arg(projectName()).arg(session()->current()), false);
+}
+
+Status PopulationView::exportLibrarySheet(QString path)
+{
+    std::vector<ExportItem> items = exportItems(ExportRequest::Source::Library);
+    if (items.empty())
+        return Error{QString(), 0, tr("the library is empty: save motions to it first (L)")};
+    return writeSheet(std::move(items), std::move(path), tr("%1 library.png").arg(projectName()), true);
+}
+
+Status PopulationView::writeSheet(std::vector<ExportItem> items, QString path, const QString& suggestion, bool library)
+{
     if (path.isEmpty()) {
         QSettings settings;
-        const QString suggestion = QDir(settings.value(QStringLiteral("export/folder"), QDir::homePath()).toString())
-                                       .filePath(tr("%1 generation %2.png").arg(projectName()).arg(mSession->current()));
-        path = QFileDialog::getSaveFileName(this, tr("Export Contact Sheet"), suggestion, tr("PNG images (*.png)"));
+        const QString proposed = QDir(settings.value(QStringLiteral("export/folder"), QDir::homePath()).toString()).filePath(suggestion);
+        path = QFileDialog::getSaveFileName(this, library ? tr("Library Contact Sheet") : tr("Export Contact Sheet"), proposed,
+                                            tr("PNG images (*.png)"));
         if (path.isEmpty())
             return Ok{};
         if (!path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
             path += QLatin1String(".png");
     }
+    const EvolutionSession* session = mController->session();
     std::vector<SheetMotion> motions;
-    for (ExportItem& item : items)
-        motions.push_back({tr("generation %1 #%2").arg(item.generation).arg(item.index), std::move(item.clip)});
+    for (ExportItem& item : items) {
+        QString label = tr("generation %1 #%2").arg(item.generation).arg(item.index);
+        if (library) {
+            const LibraryEntry& e = session->library()[size_t(item.index)];
+            label = e.generation >= 0 ? tr("%1 (generation %2 #%3)").arg(e.name).arg(e.generation).arg(e.individual) : e.name;
+        }
+        motions.push_back({label, std::move(item.clip)});
+    }
     const QImage sheet = drawSheet(motions);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || !sheet.save(&file, "PNG") || !file.commit())

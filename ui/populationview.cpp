@@ -3,6 +3,7 @@
 #include "ui/document.h"
 #include "ui/evolutionpanels.h"
 #include "ui/historypanels.h"
+#include "ui/inspectorpanel.h"
 #include "ui/render/charactermesh.h"
 #include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
@@ -89,15 +90,9 @@ std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, 
 
 } // namespace
 
-Clip PopulationView::clipWith(const Clip& input, Motion motion)
-{
-    Clip clip = input;
-    clip.motion = std::move(motion);
-    return clip;
-}
-
 PopulationView::PopulationView(Document* document, PlaybackController* playback, QWidget* parent)
-    : QMainWindow(parent), mDocument(document), mPlayback(playback), mCancel(std::make_shared<std::atomic<bool>>(false))
+    : QMainWindow(parent), mDocument(document), mPlayback(playback), mController(new EvolutionController(document, this)),
+      mExportCancel(std::make_shared<std::atomic<bool>>(false))
 {
     setWindowFlags(Qt::Widget); // a view inside the main window, with docks of its own
     setDockOptions(AnimatedDocks | AllowTabbedDocks);
@@ -107,7 +102,7 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
     centreLayout->setContentsMargins(0, 0, 0, 0);
     centreLayout->addWidget(mScene->widget(), 1);
     mTimeline = new QSlider(Qt::Horizontal, centre);
-    mTimeline->setToolTip(tr("Scrub through the motions (Space plays and pauses)"));
+    mTimeline->setToolTip(tr("Scrub through the motions (P plays and pauses)"));
     centreLayout->addWidget(mTimeline);
     setCentralWidget(centre);
     connect(mTimeline, &QSlider::valueChanged, this, [this](int frame) {
@@ -135,60 +130,77 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
     createDocks();
     createActions();
 
-    mSpaceTimer.setSingleShot(true);
-    mSpaceTimer.setInterval(150);
-    connect(&mSpaceTimer, &QTimer::timeout, this, [this] {
-        mStale = false;
-        reloadSession();
-    });
     connect(mPlayback, &PlaybackController::frameChanged, this, [this](double f) {
         mScene->setTime(f);
         const QSignalBlocker blocker(mTimeline);
         mTimeline->setValue(int(std::lround(f)));
     });
     connect(document, &Document::projectReset, this, [this] {
-        mSelected.clear();
         mFocus = -1;
+        mCompare = {-1, -1};
         mPlayingLibrary.clear();
+        mLastReport.clear();
         mThumbnails.clear();
         mShownGenomes.clear();
-        reloadSession();
-    });
-    connect(document, &Document::evolutionChanged, this, [this] {
-        if (!mApplying)
-            reloadSession(); // undo or redo
     });
     connect(document, &Document::spaceChanged, this, [this] {
         mThumbnails.clear();
         mShownGenomes.clear(); // every motion changes with the space
-        if (isVisible())
-            mSpaceTimer.start();
-        else
-            mStale = true;
     });
-    connect(&mWatcher, &QFutureWatcherBase::finished, this, [this] {
-        const bool cancelled = mCancel->load();
-        Outcome outcome = mWatcher.result();
-        mBreed->setEnabled(true);
-        if (!cancelled && outcome.generation) {
-            mSession->commit(outcome.job, std::move(*outcome.generation));
-            mSelected.clear();
-            mFocus = -1;
+    connect(mController, &EvolutionController::sessionReset, this, [this] {
+        const EvolutionSession* session = mController->session();
+        if (session && mPlayingLibrary.size()
+            && std::none_of(session->library().begin(), session->library().end(),
+                            [&](const LibraryEntry& e) { return e.name == mPlayingLibrary; }))
             mPlayingLibrary.clear();
-            commitSession(tr("Breed generation %1").arg(mSession->current()));
-            refresh(false);
-        }
-        emit busyChanged(false, cancelled             ? tr("Breeding cancelled; the generation on screen is unchanged")
-                                : outcome.generation ? tr("Generation %1 is ready").arg(mSession->current())
-                                                     : outcome.error);
+        refresh(false);
     });
-    reloadSession();
+    connect(mController, &EvolutionController::generationChanged, this, [this] {
+        mPlayingLibrary.clear();
+        refresh(false);
+    });
+    connect(mController, &EvolutionController::selectionChanged, this, [this] {
+        syncList();
+        updateInfo();
+        updateCharacters();
+        updateInspector();
+        mLibrary->setParents(mController->libraryParents());
+    });
+    connect(mController, &EvolutionController::currentIndividualChanged, this, [this](int i) {
+        if (i >= 0 && i < mList->count()) {
+            const QSignalBlocker blocker(mList);
+            mList->setCurrentRow(i);
+        }
+        updateCharacters();
+        updateInspector();
+    });
+    connect(mController, &EvolutionController::libraryChanged, this, [this] {
+        mLibrary->setLibrary(mController->session(), [this](int k) { return libraryThumbnail(k); });
+        mLibrary->setParents(mController->libraryParents());
+        updateInfo();
+        showStatus();
+    });
+    connect(mController, &EvolutionController::settingsChanged, this, [this] {
+        if (const EvolutionSession* session = mController->session()) {
+            mGa->setSettings(session->ga);
+            mFilters->setSettings(session->filters, mController->defaultFilters(), session->evaluator().phenotyper().input());
+        }
+        updateCharacters(); // frozen joints are drawn in their own colour
+        updateInspector();
+    });
+    connect(mController, &EvolutionController::breedingStarted, this, [this](int generation) {
+        mBreed->setEnabled(false);
+        emit busyChanged(true, tr("Breeding generation %1…").arg(generation));
+    });
+    connect(mController, &EvolutionController::breedingProgress, this, &PopulationView::progress);
+    connect(mController, &EvolutionController::breedingFinished, this, &PopulationView::onBreedFinished);
+    refresh(false);
 }
 
 PopulationView::~PopulationView()
 {
-    cancel();
-    mWatcher.waitForFinished(); // never let a job outlive the session it reads
+    mExportCancel->store(true);
+    mExportWatcher.waitForFinished();
 }
 
 void PopulationView::createDocks()
@@ -225,51 +237,44 @@ void PopulationView::createDocks()
     QDockWidget* gaDock = dock(tr("Breeding"), QStringLiteral("breeding"), mGa, Qt::RightDockWidgetArea);
     mFilters = new FilterPanel(this);
     QDockWidget* filterDock = dock(tr("Filters"), QStringLiteral("filters"), mFilters, Qt::RightDockWidgetArea);
-    tabifyDockWidget(individualsDock, gaDock);
+    mInspector = new InspectorPanel(this);
+    QDockWidget* inspectorDock = dock(tr("Inspector"), QStringLiteral("inspector"), mInspector, Qt::RightDockWidgetArea);
+    tabifyDockWidget(individualsDock, inspectorDock);
+    tabifyDockWidget(inspectorDock, gaDock);
     tabifyDockWidget(gaDock, filterDock);
     individualsDock->raise();
 
     mHistory = new HistoryPanel(this);
-    QDockWidget* historyDock = dock(tr("History"), QStringLiteral("history"), mHistory, Qt::LeftDockWidgetArea);
+    dock(tr("History"), QStringLiteral("history"), mHistory, Qt::LeftDockWidgetArea);
     mLibrary = new LibraryPanel(this);
-    QDockWidget* libraryDock = dock(tr("Library"), QStringLiteral("library"), mLibrary, Qt::LeftDockWidgetArea);
-    // The grid is what the designer looks at: the docks start narrow.
+    dock(tr("Library"), QStringLiteral("library"), mLibrary, Qt::LeftDockWidgetArea);
 
     connect(mBreed, &QPushButton::clicked, this, &PopulationView::breed);
     connect(mBack, &QPushButton::clicked, this, &PopulationView::back);
     connect(mList, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
         const int i = mList->row(item);
-        const bool on = item->checkState() == Qt::Checked;
-        const bool was = std::binary_search(mSelected.begin(), mSelected.end(), i);
-        if (on != was)
-            toggleSelected(i);
+        if ((item->checkState() == Qt::Checked) != mController->isSelected(i))
+            mController->toggleSelected(i);
     });
-    connect(mGa, &GaPanel::edited, this, [this](int field) {
-        if (!mSession)
-            return;
-        mSession->ga = mGa->settings();
-        commitSession(tr("Change breeding settings"), kGaMerge + field);
-    });
-    connect(mFilters, &FilterPanel::edited, this, [this](int field) {
-        if (!mSession)
-            return;
-        mSession->filters = mFilters->settings();
-        commitSession(tr("Change filter settings"), kFilterMerge + field);
-    });
+    connect(mList, &QListWidget::currentRowChanged, this, [this](int row) { mController->setCurrentIndividual(row); });
+    connect(mGa, &GaPanel::edited, this, [this](int field) { mController->setGaSettings(mGa->settings(), kGaMerge + field); });
+    connect(mFilters, &FilterPanel::edited, this,
+            [this](int field) { mController->setFilterSettings(mFilters->settings(), kFilterMerge + field); });
     connect(mHistory, &HistoryPanel::generationActivated, this, [this](int g) {
-        if (mSession && g != mSession->current())
-            if (Status s = backstep(g); !s)
-                warn(s.error().message);
+        if (Status s = mController->backstep(g); !s)
+            warn(s.error().message);
     });
+    connect(mInspector, &InspectorPanel::openInEditorRequested, this, &PopulationView::openInEditorRequested);
     connect(mLibrary, &LibraryPanel::saveRequested, this, [this] {
-        if (mSelected.empty()) {
-            warn(tr("Select the individuals to save first (click them in the grid)."));
+        const std::vector<int>& selected = mController->selection();
+        if (selected.empty()) {
+            warn(tr("Select the individuals to save first (click them in the grid, or Space on one)."));
             return;
         }
         bool ok = false;
-        const QString suggestion = tr("Generation %1 #%2").arg(mSession->current()).arg(mSelected.front());
+        const QString suggestion = tr("generation %1 #%2").arg(session()->current()).arg(selected.front());
         const QString name = QInputDialog::getText(this, tr("Save to Library"),
-                                                   mSelected.size() == 1 ? tr("Name:") : tr("Name (numbered for each of the %1):").arg(mSelected.size()),
+                                                   selected.size() == 1 ? tr("Name:") : tr("Name (numbered for each of the %1):").arg(selected.size()),
                                                    QLineEdit::Normal, suggestion, &ok);
         if (ok)
             if (Status s = saveSelectionToLibrary(name.trimmed()); !s)
@@ -278,7 +283,7 @@ void PopulationView::createDocks()
     connect(mLibrary, &LibraryPanel::renameRequested, this, [this](const QString& name, const QString& newName) {
         if (Status s = renameLibraryEntry(name, newName); !s) {
             warn(s.error().message);
-            mLibrary->setLibrary(mSession.get());
+            mLibrary->setLibrary(mController->session(), [this](int k) { return libraryThumbnail(k); });
         }
     });
     connect(mLibrary, &LibraryPanel::removeRequested, this, [this](const QString& name) {
@@ -286,7 +291,11 @@ void PopulationView::createDocks()
             warn(s.error().message);
     });
     connect(mLibrary, &LibraryPanel::playRequested, this, &PopulationView::playLibraryEntry);
-    connect(mLibrary, &LibraryPanel::parentsChanged, this, &PopulationView::updateInfo);
+    connect(mLibrary, &LibraryPanel::parentsChanged, this, [this] { mController->setLibraryParents(mLibrary->parents()); });
+    connect(mLibrary, &LibraryPanel::contactSheetRequested, this, [this] {
+        if (Status s = exportLibrarySheet(); !s)
+            QMessageBox::warning(this, tr("Library Contact Sheet"), s.error().message);
+    });
 
     QSettings settings;
     mLayoutRestored = restoreState(settings.value(QStringLiteral("population/state")).toByteArray());
@@ -294,11 +303,13 @@ void PopulationView::createDocks()
 
 void PopulationView::createActions()
 {
-    auto action = [this](const QString& text, const QKeySequence& key, auto slot) {
+    auto action = [this](const QString& text, const QKeySequence& key, auto slot, const QString& tip = {}) {
         auto* a = new QAction(text, this);
         a->setShortcut(key);
         a->setShortcutContext(Qt::ApplicationShortcut); // the 3D view is a window of its own
         a->setEnabled(false);
+        if (!tip.isEmpty())
+            a->setToolTip(tip);
         connect(a, &QAction::triggered, this, slot);
         addAction(a);
         mViewActions << a;
@@ -314,6 +325,8 @@ void PopulationView::createActions()
             playLibraryEntry({});
         else if (mFocus >= 0)
             enlarge(-1);
+        else if (mCompare.first >= 0)
+            compare(-1, -1);
         else if (isBusy())
             cancel();
     });
@@ -323,15 +336,56 @@ void PopulationView::createActions()
         if (Status s = exportContactSheet(); !s)
             QMessageBox::warning(this, tr("Export Contact Sheet"), s.error().message);
     });
-    mSketchAction = action(tr("Sketchbook"), QKeySequence(Qt::Key_K), [this] { setSketchbook(mSketchAction->isChecked()); });
+    mSketchAction = action(tr("Sketchbook"), QKeySequence(Qt::Key_K), [this] { setSketchbook(mSketchAction->isChecked()); },
+                           tr("Draw every 4th frame of each character along its path (K)"));
     mSketchAction->setCheckable(true);
-    mSketchAction->setToolTip(tr("Draw every 4th frame of each character along its path, like seed 1's figure 4 (K)"));
+    // The keyboard's way through the grid: arrows move the current individual (a dotted frame),
+    // Space picks it, Return enlarges it, C compares the two picked side by side.
+    auto step = [this](int dx, int dy) {
+        const int n = mController->individualCount();
+        if (n == 0)
+            return;
+        const int columns = std::max(1, int(std::ceil(std::sqrt(double(n)))));
+        const int current = mController->currentIndividual();
+        const int next = current < 0 ? 0 : std::clamp(current + dx + dy * columns, 0, n - 1);
+        mController->setCurrentIndividual(next);
+    };
+    action(tr("Next Individual"), QKeySequence(Qt::Key_Right), [step] { step(1, 0); });
+    action(tr("Previous Individual"), QKeySequence(Qt::Key_Left), [step] { step(-1, 0); });
+    action(tr("Individual Below"), QKeySequence(Qt::Key_Down), [step] { step(0, 1); });
+    action(tr("Individual Above"), QKeySequence(Qt::Key_Up), [step] { step(0, -1); });
+    action(tr("Pick"), QKeySequence(Qt::Key_Space), [this] {
+        if (mController->currentIndividual() < 0)
+            mController->setCurrentIndividual(0);
+        mController->toggleSelected(mController->currentIndividual());
+    });
+    action(tr("Enlarge"), QKeySequence(Qt::Key_Return), [this] {
+        const int i = mController->currentIndividual();
+        enlarge(mFocus >= 0 || i < 0 ? -1 : i);
+    });
+    action(tr("Compare Two"), QKeySequence(Qt::Key_C), [this] {
+        const std::vector<int>& picked = mController->selection();
+        if (mCompare.first >= 0)
+            compare(-1, -1);
+        else if (picked.size() >= 2)
+            compare(picked[0], picked[1]);
+        else
+            warn(tr("Pick two individuals to compare them side by side (C)."));
+    });
+    action(tr("Play or Pause"), QKeySequence(Qt::Key_P), [this] {
+        if (mPlayback->isPlaying())
+            mPlayback->pause();
+        else
+            mPlayback->play();
+    });
+    action(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { mScene->frameAll(); });
 
     auto* tools = addToolBar(tr("Population"));
     tools->setObjectName(QStringLiteral("populationTools"));
     tools->addAction(mSketchAction);
     for (QAction* a : mViewActions)
-        if (a != mSketchAction && (a->text() == tr("Select All") || a->text() == tr("Select None") || a->text() == tr("Invert Selection")))
+        if (a->text() == tr("Select All") || a->text() == tr("Select None") || a->text() == tr("Invert Selection")
+            || a->text() == tr("Compare Two"))
             tools->addAction(a);
 }
 
@@ -349,13 +403,11 @@ void PopulationView::showEvent(QShowEvent* event)
         auto* history = findChild<QDockWidget*>(QStringLiteral("history"));
         auto* library = findChild<QDockWidget*>(QStringLiteral("library"));
         auto* individuals = findChild<QDockWidget*>(QStringLiteral("individuals"));
-        resizeDocks({history, individuals}, {240, 270}, Qt::Horizontal);
-        resizeDocks({history, library}, {3 * height() / 5, 2 * height() / 5}, Qt::Vertical);
+        resizeDocks({history, individuals}, {250, 290}, Qt::Horizontal);
+        resizeDocks({history, library}, {height() / 2, height() / 2}, Qt::Vertical);
     }
-    if (mStale) {
-        mStale = false;
-        reloadSession();
-    }
+    mController->setActive(true);
+    showStatus();
 }
 
 void PopulationView::hideEvent(QHideEvent* event)
@@ -369,6 +421,7 @@ void PopulationView::hideEvent(QHideEvent* event)
             mFloatingDocks << dock;
             dock->hide();
         }
+    mController->setActive(false);
     QMainWindow::hideEvent(event);
 }
 
@@ -382,145 +435,163 @@ void PopulationView::warn(const QString& message)
     emit busyChanged(false, message);
 }
 
-namespace {
-// Why the clip is too long for the population view (limits::kPopulationFrameJoints), or empty.
-QString tooLongToEvolve(const Clip& clip)
+QString PopulationView::statusText() const
 {
-    const std::int64_t frames = clip.motion.frameCount(), joints = clip.skeleton.jointCount();
-    if (frames * joints <= limits::kPopulationFrameJoints)
-        return {};
-    return PopulationView::tr("This clip is too long to evolve: %1 frames × %2 joints; the population view shows 25 "
-                              "characters of up to %3 frame·joints (%4 frames of this skeleton). Trim the clip in "
-                              "the editor or a motion editor and open it again.")
-        .arg(frames)
-        .arg(joints)
-        .arg(limits::kPopulationFrameJoints)
-        .arg(limits::kPopulationFrameJoints / std::max<std::int64_t>(joints, 1));
-}
-} // namespace
-
-void PopulationView::reloadSession()
-{
-    cancel();
-    mWatcher.waitForFinished();
-    const Project& project = mDocument->project();
-    mSessionProblem.clear();
-    mSessionNote.clear();
-    // Too long a clip for 25 characters' poses is refused before anything is computed.
-    if (!tooLongToEvolve(project.input).isEmpty()) {
-        mSession = nullptr;
-        mTimeline->setRange(0, std::max(0, project.input.motion.frameCount() - 1));
-        refresh(false);
-        return;
-    }
-    QStringList warnings;
-    auto opened = openSession(project, 1, &warnings);
-    mSessionNote = warnings.join(QLatin1Char(' ')); // e.g. a version 1 project's tolerances upgraded
-    if (!opened) {
-        // A history that no longer fits the search space (genes were added or removed): a new
-        // evolution starts; the old history stays in the undo stack and in the file until the
-        // first breed replaces it.
-        mSessionProblem = opened.error().message;
-        Project fresh = project;
-        fresh.settings = {};
-        fresh.history = {};
-        fresh.library = {};
-        opened = openSession(fresh, 1);
-    }
-    mSession = opened ? std::make_shared<EvolutionSession>(std::move(opened.value())) : nullptr;
-    mTimeline->setRange(0, std::max(0, project.input.motion.frameCount() - 1));
-    mBody = bodyFrame(project.input); // once per clip: every grid character shares it
-    mDefaultFilters = FilterSettings::defaults(project.input, mBody);
-    if (mSession && mPlayingLibrary.size() && std::none_of(mSession->library().begin(), mSession->library().end(),
-                                                          [&](const LibraryEntry& e) { return e.name == mPlayingLibrary; }))
-        mPlayingLibrary.clear();
-    refresh(false);
+    const EvolutionSession* session = mController->session();
+    if (!session)
+        return mController->problem();
+    if (!mPlayingLibrary.isEmpty())
+        return tr("Playing the library motion “%1” — Esc returns to the grid").arg(mPlayingLibrary);
+    if (session->current() < 0)
+        return tr("No generation yet: Breed (N) makes the first %1 variants").arg(session->ga.populationSize);
+    const Generation& g = session->currentGeneration();
+    QString text = g.parentGeneration < 0 ? tr("Generation %1 shown (the first)").arg(g.id)
+                                          : tr("Generation %1 shown (bred from generation %2)").arg(g.id).arg(g.parentGeneration);
+    text += tr(" · %1 of %2 generations").arg(session->current() + 1).arg(session->generations().size());
+    if (mFocus >= 0)
+        text += tr(" · #%1 enlarged").arg(mFocus);
+    else if (mCompare.first >= 0)
+        text += tr(" · comparing #%1 and #%2").arg(mCompare.first).arg(mCompare.second);
+    text += tr(" · %1 picked").arg(mController->selection().size());
+    if (!mLastReport.isEmpty())
+        text += QStringLiteral(" · ") + mLastReport;
+    return text;
 }
 
-void PopulationView::commitSession(const QString& text, int mergeId)
+void PopulationView::showStatus()
 {
-    if (!mSession)
+    if (isVisible() && !isBusy())
+        emit busyChanged(false, statusText());
+}
+
+void PopulationView::onBreedFinished(const BreedReport& report)
+{
+    mBreed->setEnabled(true);
+    if (report.cancelled) {
+        emit busyChanged(false, tr("Breeding cancelled; the generation on screen is unchanged"));
         return;
-    Project project = mDocument->project();
-    storeSession(*mSession, project);
-    mApplying = true;
-    mDocument->setEvolution(project.settings, project.history, project.library, text, mergeId);
-    mApplying = false;
+    }
+    if (report.generation < 0) {
+        emit busyChanged(false, tr("Breeding failed: %1").arg(report.error));
+        return;
+    }
+    mLastReport = tr("bred %1: %2 passed first time, %3 replaced, %4 best effort")
+                      .arg(report.bred - report.kept)
+                      .arg(report.bred - report.kept - report.replaced - report.bestEffort)
+                      .arg(report.replaced)
+                      .arg(report.bestEffort);
+    if (report.kept > 0)
+        mLastReport += tr(", %1 kept").arg(report.kept);
+    if (!mPlayedOnce) {
+        mPlayedOnce = true;
+        mPlayback->play(); // the first generation moves as soon as it is there
+    }
+    emit busyChanged(false, statusText());
+    if (report.mostlyBestEffort()) {
+        QMessageBox box(QMessageBox::Warning, tr("Most Children Failed the Filters"),
+                        tr("%1 of the %2 children of generation %3 failed a filter on every try: they are shown as the "
+                           "least bad (red marks).")
+                            .arg(report.bestEffort)
+                            .arg(report.bred - report.kept)
+                            .arg(report.generation),
+                        QMessageBox::Ok, this);
+        box.setInformativeText(tr("Widen the failing filter's tolerance or switch it off (Filters dock), or vary fewer "
+                                  "genes (switch joints off with Shift+click); the Inspector shows which filter fails."));
+        if (!qEnvironmentVariableIsSet("MOTIONEVO_NO_DIALOGS"))
+            box.exec();
+    }
 }
 
 void PopulationView::refresh(bool force)
 {
-    if (mSession) {
-        mGa->setSettings(mSession->ga);
-        mFilters->setSettings(mSession->filters, mDefaultFilters, mSession->evaluator().phenotyper().input());
+    const EvolutionSession* session = mController->session();
+    if (session) {
+        mGa->setSettings(session->ga);
+        mFilters->setSettings(session->filters, mController->defaultFilters(), session->evaluator().phenotyper().input());
     }
-    mGa->setEnabled(bool(mSession));
-    mFilters->setEnabled(bool(mSession));
-    mHistory->setHistory(mSession.get(), [this](int g) { return thumbnail(g); });
-    mLibrary->setLibrary(mSession.get());
+    mGa->setEnabled(bool(session));
+    mFilters->setEnabled(bool(session));
+    mHistory->setHistory(session, [this](int g) { return thumbnail(g); });
+    mLibrary->setLibrary(session, [this](int k) { return libraryThumbnail(k); });
+    mLibrary->setParents(mController->libraryParents());
+    const Clip& input = mDocument->project().input;
+    mTimeline->setRange(0, std::max(0, input.motion.frameCount() - 1));
 
     std::vector<Genome> genomes;
-    if (mSession && mSession->current() >= 0)
-        for (const Individual& ind : mSession->currentGeneration().individuals)
+    if (session && session->current() >= 0)
+        for (const Individual& ind : session->currentGeneration().individuals)
             genomes.push_back(ind.genome);
-    const int current = mSession ? mSession->current() : -1;
+    const int current = session ? session->current() : -1;
     const bool changed = force || genomes != mShownGenomes || current != mShownGeneration;
     if (changed) {
         if (current != mShownGeneration || genomes.size() != mShownGenomes.size()) {
-            mSelected.clear();
             mFocus = -1;
+            mCompare = {-1, -1};
         }
+        if (current != mShownGeneration)
+            mLastReport.clear();
         mPoses.clear();
         mGridPoses.clear();
         mSpeeds.clear();
         if (current >= 0) {
-            const Clip& input = mSession->evaluator().phenotyper().input();
             for (int i = 0; i < int(genomes.size()); ++i) {
-                const Motion motion = mSession->motionOf(i);
-                mPoses.push_back(std::make_shared<const Poses>(computePoses(clipWith(input, motion), true)));
+                const Motion motion = mController->motionOf(i);
+                mPoses.push_back(std::make_shared<const Poses>(computePoses(mController->clipWith(motion), true)));
                 mSpeeds.push_back(input.motion.frameTime() / motion.frameTime()); // a tempo gene plays faster or slower
             }
-            const int up = mBody.upAxis;
-            const double h = mBody.height;
-            mGridPoses.clear();
+            const BodyFrame& body = mController->body();
             for (const auto& poses : mPoses)
-                mGridPoses.push_back(inPlace(poses, up, h));
+                mGridPoses.push_back(inPlace(poses, body.upAxis, body.height));
         }
         mShownGenomes = std::move(genomes);
         mShownGeneration = current;
     }
     mLibraryPoses.reset();
-    if (mSession && !mPlayingLibrary.isEmpty())
-        for (const LibraryEntry& e : mSession->library())
+    if (session && !mPlayingLibrary.isEmpty())
+        for (const LibraryEntry& e : session->library())
             if (e.name == mPlayingLibrary)
-                mLibraryPoses = std::make_shared<const Poses>(computePoses(clipWith(mSession->evaluator().phenotyper().input(), e.motion), true));
+                mLibraryPoses = std::make_shared<const Poses>(computePoses(mController->clipWith(e.motion), true));
     syncList();
     updateInfo();
     updateCharacters();
-    if (changed) {
-        if (mFocus >= 0)
-            mScene->frameCharacter(mFocus);
-        else
-            mScene->frameAll();
-    }
+    updateInspector();
+    if (changed && mFocus < 0)
+        mScene->frameAll();
+    showStatus();
 }
 
 void PopulationView::syncList()
 {
     const QSignalBlocker blocker(mList);
-    const int count = mSession && mSession->current() >= 0 ? int(mSession->currentGeneration().individuals.size()) : 0;
+    const int count = mController->individualCount();
     if (mList->count() != count)
         mList->clear(); // otherwise updated in place: the current row and the scroll position stay
     if (count == 0)
         return;
-    const Generation& g = mSession->currentGeneration();
-    for (int i = 0; i < int(g.individuals.size()); ++i) {
+    const EvolutionSession* session = mController->session();
+    const Generation& g = session->currentGeneration();
+    for (int i = 0; i < count; ++i) {
         const Individual& ind = g.individuals[size_t(i)];
-        const QString mark = ind.elite ? tr(" — kept") : ind.bestEffort ? tr(" — best effort") : ind.tries > 1 ? tr(" — replaced") : QString();
+        QStringList marks;
+        if (ind.elite)
+            marks << tr("kept");
+        else if (ind.bestEffort)
+            marks << tr("best effort");
+        else if (ind.tries > 1)
+            marks << tr("replaced (try %1)").arg(ind.tries);
+        for (const LibraryEntry& e : session->library())
+            if (e.generation == g.id && e.individual == i)
+                marks << tr("in library “%1”").arg(e.name);
+        QStringList failing;
+        for (const FilterDescriptor& d : filterTable())
+            if (d.enabled(g.filters) && !d.pass(ind.scores))
+                failing << tr(d.label).toLower();
+        if (!failing.isEmpty())
+            marks << tr("fails %1").arg(failing.join(QStringLiteral(", ")));
         QListWidgetItem* item = i < mList->count() ? mList->item(i) : new QListWidgetItem(mList);
-        item->setText(tr("#%1%2").arg(i).arg(mark));
+        item->setText(marks.isEmpty() ? tr("#%1").arg(i) : tr("#%1 — %2").arg(i).arg(marks.join(QStringLiteral(" · "))));
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-        item->setCheckState(std::binary_search(mSelected.begin(), mSelected.end(), i) ? Qt::Checked : Qt::Unchecked);
+        item->setCheckState(mController->isSelected(i) ? Qt::Checked : Qt::Unchecked);
         item->setToolTip(describe(i));
         if (ind.bestEffort)
             item->setForeground(QColor(200, 70, 70));
@@ -529,37 +600,47 @@ void PopulationView::syncList()
         else
             item->setData(Qt::ForegroundRole, QVariant());
     }
+    if (mController->currentIndividual() >= 0)
+        mList->setCurrentRow(mController->currentIndividual());
 }
 
 void PopulationView::updateInfo()
 {
+    const EvolutionSession* session = mController->session();
     QString text;
-    if (const QString tooLong = tooLongToEvolve(mDocument->project().input); !mSession && !tooLong.isEmpty()) {
-        text = tooLong;
-    } else if (!mSession) {
-        text = tr("This project cannot be evolved: its search space does not fit its clip.");
+    if (!session) {
+        text = mController->problem();
     } else if (!mPlayingLibrary.isEmpty()) {
         text = tr("Playing the library motion “%1”. Esc or double-click returns to the grid.").arg(mPlayingLibrary);
-    } else if (mSession->current() < 0) {
-        text = tr("No generation yet: Breed (N) makes %1 variants of the project's motion.").arg(mSession->ga.populationSize);
+    } else if (session->current() < 0) {
+        text = tr("No generation yet: Breed (N) makes %1 variants of the project's motion.").arg(session->ga.populationSize);
     } else {
-        const Generation& g = mSession->currentGeneration();
-        text = g.parentGeneration < 0 ? tr("Generation %1: mutated clones of the input.").arg(g.id)
+        const Generation& g = session->currentGeneration();
+        text = g.parentGeneration < 0 ? tr("Generation %1: mutated copies of the input.").arg(g.id)
                                       : tr("Generation %1, bred from generation %2.").arg(g.id).arg(g.parentGeneration);
-        const QStringList fromLibrary = mLibrary->parents();
+        const QStringList& fromLibrary = mController->libraryParents();
+        const std::vector<int>& picked = mController->selection();
         text += QLatin1Char(' ')
-                + (mSelected.empty() && fromLibrary.isEmpty()
-                       ? tr("Click the characters you like, then Breed (N).")
-                       : tr("%1 selected").arg(mSelected.size())
+                + (picked.empty() && fromLibrary.isEmpty()
+                       ? tr("Click the characters you like (or arrows and Space), then Breed (N).")
+                       : tr("%1 picked").arg(picked.size())
                              + (fromLibrary.isEmpty() ? QString() : tr(" + %1 from the library").arg(fromLibrary.size()))
                              + tr(": one mutates, two or more mate."));
     }
-    if (!mSessionProblem.isEmpty())
-        text += tr("\nThe saved history does not fit the search space any more (%1): a new evolution starts.").arg(mSessionProblem);
-    if (!mSessionNote.isEmpty())
-        text += QLatin1Char('\n') + mSessionNote;
+    if (!mController->historyProblem().isEmpty())
+        text += tr("\nThe saved history does not fit the search space any more (%1): a new evolution starts.").arg(mController->historyProblem());
+    if (!mController->note().isEmpty())
+        text += QLatin1Char('\n') + mController->note();
     mInfo->setText(text);
-    mBack->setEnabled(mSession && mSession->current() >= 0 && mSession->currentGeneration().parentGeneration >= 0);
+    mBack->setEnabled(session && session->current() >= 0 && session->currentGeneration().parentGeneration >= 0);
+}
+
+void PopulationView::updateInspector()
+{
+    int shown = mFocus >= 0 ? mFocus : mController->currentIndividual();
+    if (shown < 0 && !mController->selection().empty())
+        shown = mController->selection().back();
+    mInspector->setIndividual(mController->session(), shown);
 }
 
 void PopulationView::updateCharacters()
@@ -571,33 +652,35 @@ void PopulationView::updateCharacters()
 std::vector<CharacterInstance> PopulationView::gridCharacters() const
 {
     std::vector<CharacterInstance> characters;
-    if (!mSession)
+    const EvolutionSession* session = mController->session();
+    if (!session)
         return characters;
-    const Skeleton& skeleton = mSession->evaluator().phenotyper().input().skeleton;
+    const Skeleton& skeleton = session->evaluator().phenotyper().input().skeleton;
+    const BodyFrame& body = mController->body();
     std::vector<QColor> jointColours;
-    if (!mSession->ga.frozenJoints.isEmpty()) {
+    if (!session->ga.frozenJoints.isEmpty()) {
         jointColours.resize(size_t(skeleton.jointCount()));
         for (int j = 0; j < skeleton.jointCount(); ++j)
-            if (mSession->ga.frozenJoints.contains(skeleton.joint(j).name))
+            if (session->ga.frozenJoints.contains(skeleton.joint(j).name))
                 jointColours[size_t(j)] = kFrozenJointColour;
     }
     if (mLibraryPoses) {
         CharacterInstance c;
         c.skeleton = &skeleton;
         c.poses = mLibraryPoses;
-        c.body = mBody;
+        c.body = body;
         characters.push_back(c);
         return characters;
     }
-    if (mSession->current() < 0 || mPoses.empty())
+    if (session->current() < 0 || mPoses.empty())
         return characters;
 
     // Animated, characters walk in place (a clip that travels far would otherwise make every
     // cell, and so every character, small); the sketchbook draws the path. Cells are as large
     // as the largest character over all its frames, so neighbours never overlap.
     const auto& shown = mScene->sketchbook() ? mPoses : mGridPoses;
-    const Eigen::Matrix3d axes = sceneAxes(mBody.upAxis);
-    const double h = mBody.height;
+    const Eigen::Matrix3d axes = sceneAxes(body.upAxis);
+    const double h = body.height;
     std::vector<Eigen::AlignedBox3d> boxes;
     Eigen::Vector3d cell(0.8 * h, 0, 0.8 * h);
     const std::vector<bool> helper = rigHelperJoints(skeleton);
@@ -609,14 +692,14 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
     const int n = int(mPoses.size());
     const int columns = std::max(1, int(std::ceil(std::sqrt(double(n)))));
     const int rows = (n + columns - 1) / columns;
-    const Generation& g = mSession->currentGeneration();
+    const Generation& g = session->currentGeneration();
     for (int i = 0; i < n; ++i) {
         const Individual& ind = g.individuals[size_t(i)];
         CharacterInstance c;
         c.skeleton = &skeleton;
         c.poses = shown[size_t(i)];
-        c.body = mBody;
-        c.highlighted = std::binary_search(mSelected.begin(), mSelected.end(), i);
+        c.body = body;
+        c.highlighted = mController->isSelected(i);
         c.colour = c.highlighted ? kSelectedColour : ind.bestEffort ? kBestEffortColour : kBodyColour;
         c.jointColours = jointColours;
         c.mark = ind.bestEffort ? CharacterMark::BestEffort : ind.tries > 1 ? CharacterMark::Replaced : CharacterMark::None;
@@ -633,105 +716,111 @@ std::vector<CharacterInstance> PopulationView::gridCharacters() const
 
 QIcon PopulationView::thumbnail(int generation)
 {
-    if (!mSession || generation < 0 || generation >= int(mSession->generations().size()))
+    const EvolutionSession* session = mController->session();
+    if (!session || generation < 0 || generation >= int(session->generations().size()))
         return {};
-    const Generation& g = mSession->generations()[size_t(generation)];
+    const Generation& g = session->generations()[size_t(generation)];
     if (g.individuals.empty())
         return {};
-    const Genome& genome = g.individuals.front().genome;
-    QByteArray key(reinterpret_cast<const char*>(genome.data()), qsizetype(genome.size() * sizeof(double)));
+    // What this generation is about: the first individual that its children were bred from
+    // (a parent the designer picked), else its first child that is not a kept parent.
+    const Genome* genome = &g.individuals.front().genome;
+    bool found = false;
+    for (const Generation& child : session->generations())
+        if (child.parentGeneration == g.id && !child.parents.empty()) {
+            for (const Individual& ind : g.individuals)
+                if (ind.genome == child.parents.front().genome) {
+                    genome = &ind.genome;
+                    found = true;
+                    break;
+                }
+            if (found)
+                break;
+        }
+    if (!found)
+        for (const Individual& ind : g.individuals)
+            if (!ind.elite) {
+                genome = &ind.genome;
+                break;
+            }
+    QByteArray key(reinterpret_cast<const char*>(genome->data()), qsizetype(genome->size() * sizeof(double)));
     key.prepend(QByteArray::number(generation) + ':');
     if (auto it = mThumbnails.constFind(key); it != mThumbnails.constEnd())
         return *it;
-    const Phenotyper& phenotyper = mSession->evaluator().phenotyper();
-    const Poses poses = computePoses(clipWith(phenotyper.input(), phenotyper.applyValid(genome)), true);
-    const QIcon icon(QPixmap::fromImage(poseImage(phenotyper.input().skeleton, poses, poses.frameCount / 3, QSize(80, 80))));
+    const Phenotyper& phenotyper = session->evaluator().phenotyper();
+    const Poses poses = computePoses(mController->clipWith(phenotyper.applyValid(*genome)), true);
+    const QIcon icon(QPixmap::fromImage(poseImage(phenotyper.input().skeleton, poses, poses.frameCount / 3, QSize(64, 64))));
     mThumbnails.insert(key, icon);
     return icon;
 }
 
-void PopulationView::toggleSelected(int individual)
+QIcon PopulationView::libraryThumbnail(int entry)
 {
-    if (!mSession || mSession->current() < 0 || individual < 0 || individual >= int(mPoses.size()))
-        return;
-    auto it = std::lower_bound(mSelected.begin(), mSelected.end(), individual);
-    if (it != mSelected.end() && *it == individual)
-        mSelected.erase(it);
-    else
-        mSelected.insert(it, individual);
-    syncList();
-    updateInfo();
-    updateCharacters();
-}
-
-void PopulationView::setSelection(std::vector<int> individuals)
-{
-    const int n = int(mPoses.size());
-    individuals.erase(std::remove_if(individuals.begin(), individuals.end(), [n](int i) { return i < 0 || i >= n; }),
-                      individuals.end());
-    std::sort(individuals.begin(), individuals.end());
-    individuals.erase(std::unique(individuals.begin(), individuals.end()), individuals.end());
-    mSelected = std::move(individuals);
-    syncList();
-    updateInfo();
-    updateCharacters();
-}
-
-void PopulationView::selectAll()
-{
-    std::vector<int> all(mPoses.size());
-    std::iota(all.begin(), all.end(), 0);
-    setSelection(std::move(all));
-}
-
-void PopulationView::selectNone()
-{
-    setSelection({});
-}
-
-void PopulationView::invertSelection()
-{
-    std::vector<int> inverted;
-    for (int i = 0; i < int(mPoses.size()); ++i)
-        if (!std::binary_search(mSelected.begin(), mSelected.end(), i))
-            inverted.push_back(i);
-    setSelection(std::move(inverted));
+    const EvolutionSession* session = mController->session();
+    if (!session || entry < 0 || entry >= int(session->library().size()))
+        return {};
+    const LibraryEntry& e = session->library()[size_t(entry)];
+    QByteArray key = QByteArray("library:") + e.name.toUtf8();
+    key += QByteArray(reinterpret_cast<const char*>(e.genome.data()), qsizetype(e.genome.size() * sizeof(double)));
+    if (auto it = mThumbnails.constFind(key); it != mThumbnails.constEnd())
+        return *it;
+    const Poses poses = computePoses(mController->clipWith(e.motion), true);
+    const QIcon icon(QPixmap::fromImage(
+        poseImage(session->evaluator().phenotyper().input().skeleton, poses, poses.frameCount / 3, QSize(48, 48))));
+    mThumbnails.insert(key, icon);
+    return icon;
 }
 
 void PopulationView::onClicked(const SceneHit& hit, Qt::KeyboardModifiers modifiers)
 {
     if (!mPlayingLibrary.isEmpty() || hit.character < 0)
         return;
-    if ((modifiers & Qt::ShiftModifier) && hit.joint >= 0 && mSession) {
-        toggleJointMutation(mSession->evaluator().phenotyper().input().skeleton.joint(hit.joint).name);
+    const EvolutionSession* session = mController->session();
+    if ((modifiers & Qt::ShiftModifier) && hit.joint >= 0 && session) {
+        toggleJointMutation(session->evaluator().phenotyper().input().skeleton.joint(hit.joint).name);
         return;
     }
-    toggleSelected(hit.character);
+    mController->setCurrentIndividual(hit.character);
+    mController->toggleSelected(hit.character);
 }
 
 void PopulationView::onContextMenu(const SceneHit& hit, const QPoint& globalPos)
 {
-    if (!mSession || hit.character < 0 || !mPlayingLibrary.isEmpty())
+    const EvolutionSession* session = mController->session();
+    if (!session || hit.character < 0 || !mPlayingLibrary.isEmpty())
         return;
     const int i = hit.character;
-    const bool selected = std::binary_search(mSelected.begin(), mSelected.end(), i);
+    const bool selected = mController->isSelected(i);
     QMenu menu;
-    menu.addAction(selected ? tr("Deselect #%1").arg(i) : tr("Select #%1").arg(i), this, [this, i] { toggleSelected(i); });
+    menu.addAction(selected ? tr("Unpick #%1").arg(i) : tr("Pick #%1").arg(i), this, [this, i] { mController->toggleSelected(i); });
     menu.addAction(mFocus == i ? tr("Back to the Grid") : tr("Enlarge #%1").arg(i), this, [this, i] { enlarge(mFocus == i ? -1 : i); });
+    for (int other : mController->selection())
+        if (other != i) {
+            menu.addAction(tr("Compare #%1 with #%2").arg(i).arg(other), this, [this, i, other] { compare(i, other); });
+            break;
+        }
+    menu.addAction(tr("Inspect #%1").arg(i), this, [this, i] {
+        mController->setCurrentIndividual(i);
+        if (auto* dock = findChild<QDockWidget*>(QStringLiteral("inspector"))) {
+            dock->show();
+            dock->raise();
+        }
+    });
     menu.addAction(tr("Save #%1 to Library…").arg(i), this, [this, i] {
         setSelection({i});
         emit mLibrary->saveRequested();
     });
+    menu.addAction(tr("Open #%1 in the Editor").arg(i), this, [this, i] { emit openInEditorRequested(i); });
     if (hit.joint >= 0) {
-        const QString joint = mSession->evaluator().phenotyper().input().skeleton.joint(hit.joint).name;
-        const bool frozen = mSession->ga.frozenJoints.contains(joint);
+        const QString joint = session->evaluator().phenotyper().input().skeleton.joint(hit.joint).name;
+        const bool frozen = session->ga.frozenJoints.contains(joint);
         menu.addSection(joint);
         menu.addAction(frozen ? tr("Switch Mutation of %1 On").arg(joint) : tr("Switch Mutation of %1 Off").arg(joint), this,
                        [this, joint] { toggleJointMutation(joint); })
             ->setShortcut(QKeySequence(tr("Shift+Click")));
         menu.addAction(tr("Mutate Only %1").arg(joint), this, [this, joint] { soloJointMutation(joint); });
-        if (!mSession->ga.frozenJoints.isEmpty())
-            menu.addAction(tr("Mutate Every Joint"), this, [this] { setFrozen({}, tr("Mutate every joint")); });
+        if (!session->ga.frozenJoints.isEmpty())
+            menu.addAction(tr("Mutate Every Joint"), this, [this] { mController->setFrozen({}, tr("Mutate every joint")); });
         const int frame = int(std::lround(mPlayback->frame()));
         menu.addAction(tr("Pin %1 of #%2 at Frame %3").arg(joint).arg(i).arg(frame), this, [this, i, joint] {
             if (Status s = pinJoint(i, joint); !s)
@@ -743,115 +832,46 @@ void PopulationView::onContextMenu(const SceneHit& hit, const QPoint& globalPos)
 
 void PopulationView::breed()
 {
-    if (!mSession || mWatcher.isRunning())
-        return;
-    if (mSession->current() >= 0 && mSelected.empty() && mLibrary->parents().isEmpty()) {
-        warn(tr("Select one or more parents first: click the characters you like."));
-        return;
-    }
-    auto job = mSession->makeJob(mSession->current() < 0 ? std::vector<int>{} : mSelected, mLibrary->parents());
-    if (!job) {
-        warn(job.error().message);
-        return;
-    }
-    mCancel->store(false);
-    mBreed->setEnabled(false);
-    emit busyChanged(true, tr("Breeding generation %1…").arg(mSession->generations().size()));
-    std::shared_ptr<const EvolutionSession> session = mSession;
-    auto cancel = mCancel;
-    QPointer<PopulationView> self(this);
-    mWatcher.setFuture(QtConcurrent::run([session, work = std::move(job.value()), cancel, self]() mutable {
-        BreedControl control;
-        control.cancel = cancel.get();
-        control.progress = [self](int done, int total) {
-            QMetaObject::invokeMethod(qApp, [self, done, total] {
-                if (self)
-                    emit self->progress(done, total);
-            });
-        };
-        Outcome outcome;
-        auto result = session->run(work, control);
-        if (result)
-            outcome.generation = std::move(result.value());
-        else
-            outcome.error = result.error().message;
-        outcome.job = std::move(work);
-        return outcome;
-    }));
+    if (Status s = mController->breed(); !s)
+        warn(s.error().message);
 }
 
 void PopulationView::cancel()
 {
-    if (mWatcher.isRunning() || mExportWatcher.isRunning())
-        mCancel->store(true);
+    mController->cancel();
+    if (mExportWatcher.isRunning())
+        mExportCancel->store(true);
 }
 
 void PopulationView::back()
 {
-    if (!mSession || mSession->current() < 0)
-        return;
-    const int parent = mSession->currentGeneration().parentGeneration;
-    if (parent >= 0)
-        (void)backstep(parent);
-}
-
-Status PopulationView::backstep(int generation)
-{
-    if (!mSession)
-        return Error{QString(), 0, tr("there is no evolution in this project")};
-    if (mWatcher.isRunning())
-        return Error{QString(), 0, tr("wait for the breeding to finish, or cancel it")};
-    if (Status s = mSession->backstep(generation); !s)
-        return s;
-    mPlayingLibrary.clear();
-    commitSession(tr("Back to generation %1").arg(generation));
-    refresh(false);
-    return Ok{};
-}
-
-void PopulationView::setFrozen(QStringList joints, const QString& text)
-{
-    if (!mSession)
-        return;
-    joints.sort();
-    mSession->ga.frozenJoints = joints;
-    mGa->setSettings(mSession->ga);
-    commitSession(text);
-    updateCharacters();
+    const EvolutionSession* session = mController->session();
+    if (session && session->current() >= 0 && session->currentGeneration().parentGeneration >= 0)
+        if (Status s = mController->back(); !s)
+            warn(s.error().message);
 }
 
 void PopulationView::toggleJointMutation(const QString& joint)
 {
-    if (!mSession || mSession->evaluator().phenotyper().input().skeleton.findJoint(joint) < 0)
-        return;
-    QStringList frozen = mSession->ga.frozenJoints;
-    const bool wasFrozen = frozen.removeAll(joint) > 0;
-    if (!wasFrozen)
-        frozen << joint;
-    setFrozen(frozen, wasFrozen ? tr("Switch mutation of %1 on").arg(joint) : tr("Switch mutation of %1 off").arg(joint));
+    const QString note = mController->toggleJointMutation(joint);
+    warn(note.isEmpty() ? statusText() : note);
 }
 
 void PopulationView::soloJointMutation(const QString& joint)
 {
-    if (!mSession)
-        return;
-    QStringList frozen;
-    for (const Joint& j : mSession->evaluator().phenotyper().input().skeleton.joints())
-        if (j.name != joint)
-            frozen << j.name;
-    setFrozen(frozen, tr("Mutate only %1").arg(joint));
+    const QString note = mController->soloJointMutation(joint);
+    warn(note.isEmpty() ? statusText() : note);
 }
 
 Status PopulationView::pinJoint(int individual, const QString& joint)
 {
-    if (!mSession || mSession->current() < 0 || individual < 0 || individual >= int(mPoses.size()))
+    if (individual < 0 || individual >= int(mPoses.size()))
         return Error{QString(), 0, tr("there is no individual %1 on screen").arg(individual)};
-    const Motion motion = mSession->motionOf(individual);
-    const int frames = motion.frameCount();
+    const int frames = mPoses[size_t(individual)]->frameCount;
     // The frame this character shows: its own tempo runs its frames faster or slower.
     const double speed = size_t(individual) < mSpeeds.size() ? mSpeeds[size_t(individual)] : 1.0;
     const int frame = ((int(std::lround(mPlayback->frame() * speed)) % frames) + frames) % frames;
-    return mDocument->pinJointPose(joint, frame, motion);
+    return mController->pinJoint(individual, joint, frame);
 }
 
 void PopulationView::enlarge(int individual)
@@ -859,10 +879,26 @@ void PopulationView::enlarge(int individual)
     if (individual >= int(mPoses.size()))
         return;
     mFocus = individual;
+    mCompare = {-1, -1};
     if (mFocus >= 0)
         mScene->frameCharacter(mFocus);
     else
         mScene->frameAll();
+    updateInspector();
+    showStatus();
+}
+
+void PopulationView::compare(int a, int b)
+{
+    const int n = int(mPoses.size());
+    if (a < 0 || b < 0 || a >= n || b >= n || a == b)
+        mCompare = {-1, -1};
+    else
+        mCompare = {a, b};
+    mFocus = -1;
+    updateCharacters();
+    mScene->frameAll();
+    showStatus();
 }
 
 void PopulationView::setSketchbook(bool on)
@@ -883,12 +919,13 @@ bool PopulationView::sketchbook() const
 
 QString PopulationView::describe(int individual) const
 {
-    if (!mSession || mSession->current() < 0 || individual < 0 || individual >= int(mSession->currentGeneration().individuals.size()))
+    const EvolutionSession* session = mController->session();
+    if (!session || individual < 0 || individual >= mController->individualCount())
         return {};
-    const Generation& g = mSession->currentGeneration();
+    const Generation& g = session->currentGeneration();
     const Individual& ind = g.individuals[size_t(individual)];
     const FilterSettings& f = g.filters;
-    const FilterApplicability& a = mSession->evaluator().applicability();
+    const FilterApplicability& a = session->evaluator().applicability();
     const FilterScores& s = ind.scores;
     // Scores are what the child adds over the input, with units, against the tolerance, and
     // where it is worst.

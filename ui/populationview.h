@@ -1,6 +1,7 @@
 #pragma once
 
 #include "libevo/evolve/session.h"
+#include "ui/evolutioncontroller.h"
 #include "ui/exportjob.h"
 
 #include <QFutureWatcher>
@@ -28,34 +29,35 @@ class Document;
 class FilterPanel;
 class GaPanel;
 class HistoryPanel;
+class InspectorPanel;
 class LibraryPanel;
 class PlaybackController;
 
 // The designer's view (seed 1 §3, figure 1): the current generation as a grid of characters
 // playing in sync, picked by clicking them; Breed (N) makes the next generation in the
 // background while the grid keeps playing; docks for the GA settings, the filters, the
-// history tree (backstep) and the library. Pro-active control (seed 2): Shift+click a joint to
-// switch its mutation off or on, or pin its pose from the context menu.
+// inspector, the history (backstep) and the library. Pro-active control (seed 2): Shift+click
+// a joint to switch its mutation off or on, or pin its pose from the context menu.
 //
-// Everything the designer changes — a breed, a backstep, a library edit, a setting — goes into
-// the document's project as one undo step (Document::setEvolution); undo and redo come back
-// through Document::evolutionChanged and the session is rebuilt from the project, so what is on
-// screen is always what Save writes. The selection, the enlarged character and the sketchbook
-// toggle are view state.
+// The evolution itself (session, selection, breeding, backstep, library, masks, pins) is the
+// EvolutionController's; this view only shows it and turns input into its calls. What is on
+// screen besides — the enlarged individual, the A/B pair, the library motion playing, the
+// sketchbook — is view state.
 class PopulationView : public QMainWindow {
     Q_OBJECT
 public:
     PopulationView(Document* document, PlaybackController* playback, QWidget* parent = nullptr);
     ~PopulationView() override;
 
-    const EvolutionSession* session() const { return mSession.get(); }
+    EvolutionController* controller() const { return mController; }
+    const EvolutionSession* session() const { return mController->session(); }
     // Individuals of the current generation selected as parents, ascending.
-    std::vector<int> selection() const { return mSelected; }
-    void setSelection(std::vector<int> individuals);
-    void selectAll();
-    void selectNone();
-    void invertSelection();
-    bool isBreeding() const { return mWatcher.isRunning(); }
+    std::vector<int> selection() const { return mController->selection(); }
+    void setSelection(std::vector<int> individuals) { mController->setSelection(std::move(individuals)); }
+    void selectAll() { mController->selectAll(); }
+    void selectNone() { mController->selectNone(); }
+    void invertSelection() { mController->invertSelection(); }
+    bool isBreeding() const { return mController->isBreeding(); }
     bool isExporting() const { return mExportWatcher.isRunning(); }
     bool isBusy() const { return isBreeding() || isExporting(); }
     // The grid's 3D view, for pictures of the window (QWidget::grab() cannot see it).
@@ -81,11 +83,13 @@ public:
     // A contact sheet (every 4th frame along the path, labelled) of the selection, or of the
     // whole generation when nothing is selected, saved as PNG; asks where when `path` is empty.
     Status exportContactSheet(QString path = {});
+    // The same of every library motion, labelled with its name and origin.
+    Status exportLibrarySheet(QString path = {});
     // The view's commands (for the main window's menus), enabled while the view is shown.
     QList<QAction*> viewActions() const { return mViewActions; }
     // Back to the generation the current one was bred from; backstep() to any.
     void back();
-    Status backstep(int generation);
+    Status backstep(int generation) { return mController->backstep(generation); }
 
     // Saves each selected individual to the library: `name` for one, "name 1", "name 2", …
     // for several. Refused (nothing saved) for an empty selection or a name already used.
@@ -93,22 +97,28 @@ public:
     Status renameLibraryEntry(const QString& name, const QString& newName);
     Status removeLibraryEntry(const QString& name);
     // Library entries brought back as parents of the next breed.
-    void setLibraryParents(const QStringList& names);
-    QStringList libraryParents() const;
+    void setLibraryParents(const QStringList& names) { mController->setLibraryParents(names); }
+    QStringList libraryParents() const { return mController->libraryParents(); }
     // Shows one library motion alone (empty name: back to the grid).
     void playLibraryEntry(const QString& name);
     QString playingLibraryEntry() const { return mPlayingLibrary; }
 
     // Pro-active control: switches a joint's mutation off or back on; "solo" leaves only this
-    // joint mutating (seed 2, figure 2); thawAll switches every joint back on. Undoable.
+    // joint mutating (seed 2, figure 2). Undoable. A joint no gene moves is said so.
     void toggleJointMutation(const QString& joint);
     void soloJointMutation(const QString& joint);
     // Pins the pose of `joint` of an individual at the frame on screen (Document::pinJointPose).
     Status pinJoint(int individual, const QString& joint);
 
-    // Double-click: one character fills the view; -1 goes back to the whole grid.
+    // Double-click: one character alone, large, with the input's ghost and its balance drawn;
+    // -1 goes back to the whole grid.
     void enlarge(int individual);
     int enlarged() const { return mFocus; }
+    // A/B: two individuals side by side (an empty pair goes back to the grid).
+    void compare(int a, int b);
+    std::pair<int, int> compared() const { return mCompare; }
+    // What the status bar should say about what is on screen now.
+    QString statusText() const;
     // Figure 4's sketchbook: every 4th frame of each character overlaid along its path.
     void setSketchbook(bool on);
     bool sketchbook() const;
@@ -121,53 +131,51 @@ public:
     void saveLayout() const;
 
     GaPanel* gaPanel() const { return mGa; }
+    InspectorPanel* inspectorPanel() const { return mInspector; }
     FilterPanel* filterPanel() const { return mFilters; }
     HistoryPanel* historyPanel() const { return mHistory; }
     LibraryPanel* libraryPanel() const { return mLibrary; }
 
 signals:
+    // `message` says what is happening (busy) or what is on screen now (not busy).
     void busyChanged(bool busy, const QString& message);
     void progress(int done, int total);
+    // "Open in Editor": the main window shows this individual's curves (its genome previewed).
+    void openInEditorRequested(int individual);
 
 protected:
     void showEvent(QShowEvent* event) override;
     void hideEvent(QHideEvent* event) override;
 
 private:
-    // The input clip with another motion in it (a phenotype, a library motion).
-    static Clip clipWith(const Clip& input, Motion motion);
     void createDocks();
     void createActions();
-    // Rebuilds the session from the document's project (after open, undo, redo or a change of
-    // the search space).
-    void reloadSession();
-    // Writes the session into the project as one undo step.
-    void commitSession(const QString& text, int mergeId = -1);
-    // Everything on screen from the session; poses are recomputed only when the generation's
-    // genomes (or the search space) changed.
+    // Everything on screen from the controller; poses are recomputed only when the
+    // generation's genomes (or the search space) changed.
     void refresh(bool force);
     void updateCharacters();
     void updateInfo();
+    void updateInspector();
+    void showStatus();
+    void onBreedFinished(const BreedReport& report);
     std::vector<CharacterInstance> gridCharacters() const;
     QIcon thumbnail(int generation);
+    QIcon libraryThumbnail(int entry);
     void onClicked(const SceneHit& hit, Qt::KeyboardModifiers modifiers);
     void onContextMenu(const SceneHit& hit, const QPoint& globalPos);
-    void toggleSelected(int individual);
+    void stepCurrent(int delta);
     void syncList();
-    void setFrozen(QStringList joints, const QString& text);
     void warn(const QString& message);
     QString projectName() const;
+    Status writeSheet(std::vector<ExportItem> items, QString path, const QString& suggestion, bool library);
 
     Document* mDocument;
     PlaybackController* mPlayback;
-    std::shared_ptr<EvolutionSession> mSession;
-    BodyFrame mBody; // the input clip's body (bodyFrame(clip)), measured when the session loads
-    FilterSettings mDefaultFilters;
-    QString mSessionProblem;     // why the saved history could not be used, if it could not
-    QString mSessionNote;        // what opening the saved session changed (openSession's warnings)
+    EvolutionController* mController;
     std::unique_ptr<CharacterScene> mScene;
     GaPanel* mGa = nullptr;
     FilterPanel* mFilters = nullptr;
+    InspectorPanel* mInspector = nullptr;
     HistoryPanel* mHistory = nullptr;
     LibraryPanel* mLibrary = nullptr;
     QListWidget* mList = nullptr;
@@ -179,9 +187,10 @@ private:
     QList<QAction*> mViewActions; // shortcuts live only while the view is shown
     QList<QDockWidget*> mFloatingDocks; // hidden with the view
 
-    std::vector<int> mSelected;
     int mFocus = -1;
+    std::pair<int, int> mCompare{-1, -1};
     QString mPlayingLibrary;
+    QString mLastReport; // what the last breed did, until what is shown changes
     std::vector<Genome> mShownGenomes; // the genomes mPoses were computed for
     int mShownGeneration = -1;
     std::vector<std::shared_ptr<const Poses>> mPoses;     // every frame as the clip moves
@@ -189,20 +198,12 @@ private:
     std::vector<double> mSpeeds; // per individual: the input's frame time / its own (its tempo)
     std::shared_ptr<const Poses> mLibraryPoses;
     QHash<QByteArray, QIcon> mThumbnails;
-    bool mApplying = false;      // our own setEvolution(): the session already has it
     bool mLayoutRestored = false; // the docks' layout came from the settings, or was set once
-    bool mStale = false;         // the search space changed while hidden
-    QTimer mSpaceTimer;          // coalesces search-space edits (a drag) into one reload
+    bool mPlayedOnce = false;     // playback started with the first breed
 
-    struct Outcome {
-        std::optional<Generation> generation;
-        QString error;
-        EvolutionSession::Job job; // with its generator advanced by the breeding
-    };
-    QFutureWatcher<Outcome> mWatcher;
     QFutureWatcher<ExportOutcome> mExportWatcher;
     ExportOutcome mLastExport;
-    std::shared_ptr<std::atomic<bool>> mCancel;
+    std::shared_ptr<std::atomic<bool>> mExportCancel;
 };
 
 } // namespace evo

@@ -23,7 +23,7 @@ struct Place {
 bool Generation::operator==(const Generation& o) const
 {
     return id == o.id && parentGeneration == o.parentGeneration && parents == o.parents && individuals == o.individuals
-           && ga == o.ga && rngState == o.rngState && rejected == o.rejected && dispersed == o.dispersed;
+           && ga == o.ga && filters == o.filters && rngState == o.rngState && rejected == o.rejected && dispersed == o.dispersed;
 }
 
 TriedChild breedUntilPass(const IndividualEvaluator& evaluator, const std::vector<std::vector<int>>& units,

@@ -82,6 +82,20 @@ FilterSettings FilterSettings::none() const
     return f;
 }
 
+bool FilterSettings::operator==(const FilterSettings& o) const
+{
+    const BalanceSettings &b = balance, &ob = o.balance;
+    const FootSkateSettings &s = skate, &os = o.skate;
+    return b.enabled == ob.enabled && same(b.tolerance, ob.tolerance) && same(b.supportScale, ob.supportScale)
+           && same(b.contactHeight, ob.contactHeight) && same(b.contactSpeed, ob.contactSpeed) && b.upAxis == ob.upAxis
+           && same(b.gravity, ob.gravity) && same(b.groundLevel, ob.groundLevel) && same(b.footWidth, ob.footWidth)
+           && same(b.smoothingTime, ob.smoothingTime) && same(b.maxSoleOffset, ob.maxSoleOffset)
+           && collision.enabled == o.collision.enabled && same(collision.tolerance, o.collision.tolerance)
+           && s.enabled == os.enabled && same(s.tolerance, os.tolerance) && same(s.contactHeight, os.contactHeight)
+           && same(s.contactSpeed, os.contactSpeed) && s.upAxis == os.upAxis && same(s.groundLevel, os.groundLevel)
+           && same(s.maxSoleOffset, os.maxSoleOffset) && dispersion == o.dispersion && maxTries == o.maxTries;
+}
+
 double FilterScores::excess(const FilterSettings& settings) const
 {
     double sum = 0.0;

@@ -33,6 +33,8 @@ struct FilterSettings {
     static FilterSettings defaults(const Clip& input, const BodyFrame& body);
     // These settings with every filter off (thresholds kept).
     FilterSettings none() const;
+    // Field by field; NaN equals NaN (an estimated ground level is the same setting).
+    bool operator==(const FilterSettings& o) const;
 };
 
 // What the filters said of one phenotype, judged against the input (issue 12): balance in cm

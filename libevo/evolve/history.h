@@ -6,6 +6,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
+
 #include <vector>
 
 namespace evo {
@@ -56,6 +58,26 @@ struct LibraryEntry {
     int individual = -1;
     FilterScores scores;
     bool operator==(const LibraryEntry&) const = default;
+};
+
+// The designer's evolution state as a project keeps it: what an EvolutionSession holds besides
+// its evaluator (EvolutionSession::state() and restore()). Typed, so that an edit, an undo or a
+// save copies values rather than writing and parsing JSON; io/sessionfile.h reads and writes it.
+struct EvolutionState {
+    struct Settings {
+        GaSettings ga;
+        FilterSettings filters;
+        Rng rng;
+        bool operator==(const Settings&) const = default;
+    };
+    // None: a new session's defaults for the clip (a project never evolved).
+    std::optional<Settings> settings;
+    std::vector<Generation> generations;
+    int current = -1; // the generation on screen, -1 before the first
+    std::vector<LibraryEntry> library;
+
+    bool empty() const { return !settings && generations.empty() && library.empty(); }
+    bool operator==(const EvolutionState&) const = default;
 };
 
 } // namespace evo

@@ -129,6 +129,16 @@ Motion EvolutionSession::motionOf(int individual) const
     return mEvaluator.phenotyper().applyValid(currentGeneration().individuals[size_t(individual)].genome);
 }
 
+EvolutionState EvolutionSession::state() const
+{
+    EvolutionState s;
+    s.settings = EvolutionState::Settings{ga, filters, mRng};
+    s.generations = mGenerations;
+    s.current = mCurrent;
+    s.library = mLibrary;
+    return s;
+}
+
 Status EvolutionSession::addToLibrary(int individual, const QString& name, const QStringList& tags)
 {
     if (mCurrent < 0 || individual < 0 || individual >= int(currentGeneration().individuals.size()))

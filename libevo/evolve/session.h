@@ -22,6 +22,8 @@ public:
     // space, library motions of the clip's shape — and left unchanged on error.
     Status restore(std::vector<Generation> generations, std::vector<LibraryEntry> library, int current, Rng rng);
     const Rng& rng() const { return mRng; }
+    // Everything restore() and the settings put back: what a project keeps.
+    EvolutionState state() const;
 
     const std::vector<Generation>& generations() const { return mGenerations; }
     // The generation on screen, or -1 before the first was bred.

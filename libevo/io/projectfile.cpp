@@ -3,6 +3,7 @@
 #include "libevo/io/atomicsave.h"
 #include "libevo/io/bvhformat.h"
 #include "libevo/io/jsonreader.h"
+#include "libevo/io/sessionfile.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -310,14 +311,17 @@ QByteArray writeProject(const Project& project)
     for (const Gene& g : project.space.genes)
         genes.append(geneJson(g));
 
+    const EvolutionJson evolution = project.evolution.empty() && !project.unreadEvolution.empty()
+                                        ? project.unreadEvolution
+                                        : writeEvolution(project.evolution, project.input);
     const QJsonObject root{
         {"format", kFormat},
         {"version", kProjectVersion},
         {"clip", QJsonObject{{"name", project.input.name}, {"bvh", QString::fromUtf8(writeBvh(project.input))}}},
         {"searchSpace", QJsonObject{{"deformers", deformers}, {"genes", genes}}},
-        {"settings", project.settings},
-        {"history", project.history},
-        {"library", project.library},
+        {"settings", evolution.settings},
+        {"history", evolution.history},
+        {"library", evolution.library},
     };
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
@@ -382,14 +386,21 @@ Result<Project> readProject(const QByteArray& text, const QString& fileName)
     for (qsizetype i = 0; i < genes.size() && !in.failed(); ++i)
         project.space.genes.push_back(readGene(in, genes[i], element(genesPath, i), project.space.deformers));
 
-    project.settings = in.optionalObject(root["settings"], QStringLiteral("settings"));
-    project.history = in.optionalObject(root["history"], QStringLiteral("history"));
-    project.library = in.optionalObject(root["library"], QStringLiteral("library"));
+    EvolutionJson evolution;
+    evolution.settings = in.optionalObject(root["settings"], QStringLiteral("settings"));
+    evolution.history = in.optionalObject(root["history"], QStringLiteral("history"));
+    evolution.library = in.optionalObject(root["library"], QStringLiteral("library"));
     if (in.failed())
         return in.error();
 
     if (Status s = validateSearchSpace(project.space, project.input); !s)
         return Error{fileName, 0, QStringLiteral("search space: %1").arg(s.error().message)};
+    if (auto state = readEvolution(evolution, project.input)) {
+        project.evolution = std::move(state.value());
+    } else {
+        project.unreadEvolution = evolution;
+        project.evolutionProblem = state.error().message;
+    }
     return project;
 }
 

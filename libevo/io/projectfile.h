@@ -2,6 +2,7 @@
 
 #include "libevo/core/error.h"
 #include "libevo/deform/searchspace.h"
+#include "libevo/evolve/history.h"
 #include "libevo/motion/motion.h"
 
 #include <QByteArray>
@@ -15,12 +16,24 @@ struct SaveFaults;
 // The .motionevo project (JSON, versioned): the input clip embedded, the search space, and
 // the designer's settings, history and library (kept as JSON objects until the evolution
 // issue gives them types; a project read and written keeps them unchanged).
+// A project file's "settings", "history" and "library" objects as JSON (io/sessionfile.h).
+struct EvolutionJson {
+    QJsonObject settings, history, library;
+    bool empty() const { return settings.isEmpty() && history.isEmpty() && library.isEmpty(); }
+    bool operator==(const EvolutionJson&) const = default;
+};
+
 struct Project {
     Clip input;
     SearchSpace space;
-    QJsonObject settings;
-    QJsonObject history;
-    QJsonObject library;
+    // The designer's evolution (io/sessionfile.h writes it as "settings", "history", "library").
+    EvolutionState evolution;
+    // A file whose evolution objects cannot be read (an early version's, or damaged) still opens:
+    // `evolution` is empty, `evolutionProblem` says why (a sentence naming the JSON path) and the
+    // objects are kept here, written back unchanged for as long as `evolution` stays empty, so
+    // nothing is lost until the designer starts a new evolution.
+    EvolutionJson unreadEvolution;
+    QString evolutionProblem;
     // The schema version it was read from (kProjectVersion for new ones); written files always
     // carry kProjectVersion. openSession() upgrades older settings (see sessionfile.h).
     int version = 2;
@@ -29,7 +42,7 @@ struct Project {
     // and written again is the same project).
     bool operator==(const Project& o) const
     {
-        return input == o.input && space == o.space && settings == o.settings && history == o.history && library == o.library;
+        return input == o.input && space == o.space && evolution == o.evolution && unreadEvolution == o.unreadEvolution;
     }
 };
 

@@ -168,78 +168,73 @@ public:
 
 } // namespace
 
-void storeSession(const EvolutionSession& session, Project& project)
+EvolutionJson writeEvolution(const EvolutionState& state, const Clip& input)
 {
-    project.settings[QStringLiteral("ga")] = gaJson(session.ga);
-    project.settings[QStringLiteral("filters")] = filtersJson(session.filters);
-    project.settings[QStringLiteral("rng")] = session.rng().state();
-
-    QJsonArray gens;
-    for (const Generation& g : session.generations()) {
-        QJsonArray parents;
-        for (const Parent& p : g.parents)
-            parents.append(QJsonObject{{"source", p.source}, {"genome", numbersJson(p.genome)}});
-        QJsonArray individuals;
-        for (const Individual& i : g.individuals) {
-            QJsonArray from;
-            for (int p : i.parents)
-                from.append(p);
-            individuals.append(QJsonObject{{"genome", numbersJson(i.genome)}, {"parents", from}, {"tries", i.tries},
-                                           {"bestEffort", i.bestEffort}, {"elite", i.elite}, {"scores", scoresJson(i.scores)}});
+    EvolutionJson out;
+    if (state.settings) {
+        out.settings[QStringLiteral("ga")] = gaJson(state.settings->ga);
+        out.settings[QStringLiteral("filters")] = filtersJson(state.settings->filters);
+        out.settings[QStringLiteral("rng")] = state.settings->rng.state();
+    }
+    if (!state.generations.empty() || state.current >= 0) {
+        QJsonArray gens;
+        for (const Generation& g : state.generations) {
+            QJsonArray parents;
+            for (const Parent& p : g.parents)
+                parents.append(QJsonObject{{"source", p.source}, {"genome", numbersJson(p.genome)}});
+            QJsonArray individuals;
+            for (const Individual& i : g.individuals) {
+                QJsonArray from;
+                for (int p : i.parents)
+                    from.append(p);
+                individuals.append(QJsonObject{{"genome", numbersJson(i.genome)}, {"parents", from}, {"tries", i.tries},
+                                               {"bestEffort", i.bestEffort}, {"elite", i.elite}, {"scores", scoresJson(i.scores)}});
+            }
+            gens.append(QJsonObject{{"id", g.id}, {"parentGeneration", g.parentGeneration}, {"rngState", g.rngState},
+                                    {"ga", gaJson(g.ga)}, {"filters", filtersJson(g.filters)}, {"parents", parents},
+                                    {"individuals", individuals}, {"rejected", g.rejected}, {"dispersed", g.dispersed}});
         }
-        gens.append(QJsonObject{{"id", g.id}, {"parentGeneration", g.parentGeneration}, {"rngState", g.rngState},
-                                {"ga", gaJson(g.ga)}, {"filters", filtersJson(g.filters)}, {"parents", parents},
-                                {"individuals", individuals}, {"rejected", g.rejected}, {"dispersed", g.dispersed}});
+        out.history = QJsonObject{{"current", state.current}, {"generations", gens}};
     }
-    project.history = QJsonObject{{"current", session.current()}, {"generations", gens}};
-
-    QJsonArray entries;
-    for (const LibraryEntry& e : session.library()) {
-        QJsonObject o{{"name", e.name}, {"tags", QJsonArray::fromStringList(e.tags)},
-                      {"genome", numbersJson(e.genome)}, {"values", numbersJson(e.motion.values())}};
-        // Optional: only a motion whose tempo differs from the clip's (a tempo gene) has its own.
-        if (e.motion.frameTime() != project.input.motion.frameTime())
-            o["frameTime"] = e.motion.frameTime();
-        entries.append(o);
+    if (state.settings || !state.library.empty()) {
+        QJsonArray entries;
+        for (const LibraryEntry& e : state.library) {
+            QJsonObject o{{"name", e.name}, {"tags", QJsonArray::fromStringList(e.tags)},
+                          {"genome", numbersJson(e.genome)}, {"values", numbersJson(e.motion.values())}};
+            // Optional: only a motion whose tempo differs from the clip's (a tempo gene) has its own.
+            if (e.motion.frameTime() != input.motion.frameTime())
+                o["frameTime"] = e.motion.frameTime();
+            if (e.generation >= 0) { // optional: entries saved before origins were kept have none
+                o["generation"] = e.generation;
+                o["individual"] = e.individual;
+                o["scores"] = scoresJson(e.scores);
+            }
+            entries.append(o);
+        }
+        out.library = QJsonObject{{"entries", entries}};
     }
-    project.library = QJsonObject{{"entries", entries}};
+    return out;
 }
 
-namespace {
-
-// Version 1 tolerances were in other units: the clip's defaults replace them.
-void upgradeTolerances(FilterSettings& f, const FilterSettings& defaults)
+Result<EvolutionState> readEvolution(const EvolutionJson& json, const Clip& input, const QString& fileName)
 {
-    f.balance.tolerance = defaults.balance.tolerance;
-    f.collision.tolerance = defaults.collision.tolerance;
-    f.skate.tolerance = defaults.skate.tolerance;
-}
-
-} // namespace
-
-Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed, QStringList* warnings)
-{
-    auto created = EvolutionSession::create(project.space, project.input, seed);
-    if (!created)
-        return created.error();
-    EvolutionSession& session = created.value();
-    SessionReader in{QString()};
-    const int joints = project.input.skeleton.jointCount();
-    Rng rng = session.rng();
-    if (!project.settings.isEmpty()) {
-        session.ga = in.ga(in.object(project.settings, QStringLiteral("settings"), "ga"), QStringLiteral("settings.ga"));
-        session.filters = in.filters(in.object(project.settings, QStringLiteral("settings"), "filters"),
-                                     QStringLiteral("settings.filters"), joints);
-        const QString state = in.string(project.settings, QStringLiteral("settings"), "rng");
-        if (const auto restored = Rng::fromState(state))
-            rng = *restored;
+    SessionReader in{fileName};
+    EvolutionState state;
+    const int joints = input.skeleton.jointCount();
+    if (!json.settings.isEmpty()) {
+        EvolutionState::Settings settings;
+        settings.ga = in.ga(in.object(json.settings, QStringLiteral("settings"), "ga"), QStringLiteral("settings.ga"));
+        settings.filters = in.filters(in.object(json.settings, QStringLiteral("settings"), "filters"),
+                                      QStringLiteral("settings.filters"), joints);
+        const QString rng = in.string(json.settings, QStringLiteral("settings"), "rng");
+        if (const auto restored = Rng::fromState(rng))
+            settings.rng = *restored;
         else if (!in.failed())
             in.fail(QStringLiteral("settings.rng"), QStringLiteral("expected a generator state of 64 hex digits"));
+        state.settings = settings;
     }
-    std::vector<Generation> gens;
-    int current = -1;
-    if (!project.history.isEmpty()) {
-        const QJsonArray list = in.array(project.history, QStringLiteral("history"), "generations");
+    if (!json.history.isEmpty()) {
+        const QJsonArray list = in.array(json.history, QStringLiteral("history"), "generations");
         for (qsizetype k = 0; k < list.size() && !in.failed(); ++k) {
             const QString path = element(QStringLiteral("history.generations"), k);
             const QJsonObject o = in.JsonReader::object(list[k], path);
@@ -270,14 +265,13 @@ Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed,
             }
             g.rejected = in.integer(o, path, "rejected", 0, 100000000);
             g.dispersed = in.integer(o, path, "dispersed", 0, 100000000);
-            gens.push_back(std::move(g));
+            state.generations.push_back(std::move(g));
         }
-        current = in.integer(project.history, QStringLiteral("history"), "current", -1, 1000000);
+        state.current = in.integer(json.history, QStringLiteral("history"), "current", -1, 1000000);
     }
-    std::vector<LibraryEntry> library;
-    if (!project.library.isEmpty()) {
-        const QJsonArray entries = in.array(project.library, QStringLiteral("library"), "entries");
-        const Motion& clip = project.input.motion;
+    if (!json.library.isEmpty()) {
+        const QJsonArray entries = in.array(json.library, QStringLiteral("library"), "entries");
+        const Motion& clip = input.motion;
         for (qsizetype k = 0; k < entries.size() && !in.failed(); ++k) {
             const QString path = element(QStringLiteral("library.entries"), k);
             const QJsonObject o = in.JsonReader::object(entries[k], path);
@@ -298,15 +292,53 @@ Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed,
                     in.fail(member(path, "frameTime"), QStringLiteral("expected a frame time above 0 seconds, found %1").arg(frameTime));
             }
             e.motion = Motion(clip.channelCount(), frameTime, std::move(values));
-            library.push_back(std::move(e));
+            if (o.contains(QLatin1String("generation"))) {
+                e.generation = in.integer(o, path, "generation", 0, 1000000);
+                e.individual = in.integer(o, path, "individual", 0, 1000000);
+                e.scores = in.scores(in.object(o, path, "scores"), member(path, "scores"));
+            }
+            state.library.push_back(std::move(e));
         }
     }
     if (in.failed())
         return in.error();
-    if (project.version < 2 && (!project.settings.isEmpty() || !gens.empty())) {
+    return state;
+}
+
+void storeSession(const EvolutionSession& session, Project& project)
+{
+    project.evolution = session.state();
+}
+
+namespace {
+
+// Version 1 tolerances were in other units: the clip's defaults replace them.
+void upgradeTolerances(FilterSettings& f, const FilterSettings& defaults)
+{
+    f.balance.tolerance = defaults.balance.tolerance;
+    f.collision.tolerance = defaults.collision.tolerance;
+    f.skate.tolerance = defaults.skate.tolerance;
+}
+
+} // namespace
+
+Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed, QStringList* warnings)
+{
+    auto created = EvolutionSession::create(project.space, project.input, seed);
+    if (!created)
+        return created.error();
+    EvolutionSession& session = created.value();
+    EvolutionState state = project.evolution;
+    Rng rng = session.rng();
+    if (state.settings) {
+        session.ga = state.settings->ga;
+        session.filters = state.settings->filters;
+        rng = state.settings->rng;
+    }
+    if (project.version < 2 && (state.settings || !state.generations.empty())) {
         const FilterSettings defaults = FilterSettings::defaults(project.input);
         upgradeTolerances(session.filters, defaults);
-        for (Generation& g : gens) {
+        for (Generation& g : state.generations) {
             upgradeTolerances(g.filters, defaults);
             for (Individual& ind : g.individuals) {
                 if (validateGenome(project.space, ind.genome))
@@ -321,7 +353,7 @@ Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed,
                              .arg(defaults.collision.tolerance)
                              .arg(defaults.skate.tolerance);
     }
-    if (Status s = session.restore(std::move(gens), std::move(library), current, rng); !s)
+    if (Status s = session.restore(std::move(state.generations), std::move(state.library), state.current, rng); !s)
         return s.error();
     return created;
 }

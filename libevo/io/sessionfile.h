@@ -13,9 +13,11 @@ namespace evo {
 //              "filters", "parents": [{"source", "genome"}], "individuals": [{"genome",
 //              "parents", "tries", "bestEffort", "elite", "scores": {...}}], "rejected",
 //              "dispersed"}]}
-//   library:  {"entries": [{"name", "tags", "genome", "values", "frameTime"}]} (values: the
-//              baked motion, frame-major, in the project clip's layout; "frameTime" in seconds
-//              only when it differs from the clip's — a tempo gene — else the clip's)
+//   library:  {"entries": [{"name", "tags", "genome", "values", "frameTime", "generation",
+//              "individual", "scores"}]} (values: the baked motion, frame-major, in the project
+//              clip's layout; "frameTime" in seconds only when it differs from the clip's — a
+//              tempo gene — else the clip's; "generation", "individual" and "scores" say where
+//              it was saved from, absent for entries saved before they were kept)
 // A "ga" object has "populationSize", "crossoverProbability", "mutationProbability",
 // "mutationAmount", "elitism" and, only when some joints are frozen, "frozenJoints": [names]
 // (missing: none frozen).
@@ -25,6 +27,13 @@ namespace evo {
 // A ground level of NaN ("estimate it from each clip") and a tolerance of infinity ("no
 // limit") are written as null.
 
+// The JSON objects of a project file that hold its evolution state (EvolutionJson), and back. readEvolution()
+// checks shapes and ranges (errors name the JSON path); whether the genomes fit the search space
+// is openSession()'s to check. Empty objects read as the empty state; the empty state writes
+// empty objects.
+EvolutionJson writeEvolution(const EvolutionState& state, const Clip& input);
+Result<EvolutionState> readEvolution(const EvolutionJson& json, const Clip& input, const QString& fileName = {});
+
 // A session for the project's search space and clip, with its saved state when the project
 // has one (empty objects start a new session whose generator is seeded with `seed`). Errors
 // name the JSON path of what is wrong.
@@ -33,7 +42,7 @@ namespace evo {
 // are judged again against the input in the new units (tries and best-effort flags stay as
 // they were bred); `warnings`, when given, gets a sentence saying so.
 Result<EvolutionSession> openSession(const Project& project, std::uint64_t seed = 1, QStringList* warnings = nullptr);
-// Writes the session's history, library, settings and generator into the project.
+// Puts the session's history, library, settings and generator into the project.
 void storeSession(const EvolutionSession& session, Project& project);
 
 } // namespace evo

@@ -225,9 +225,10 @@ TEST(Session, FrozenJointsSurviveTheProjectFile)
     ASSERT_TRUE(s.breed({1, 4}).ok());
     storeSession(s, project);
     // Written only when set: generation 0's "ga" and a session without frozen joints are as before.
-    EXPECT_EQ(project.settings[QStringLiteral("ga")].toObject()[QStringLiteral("frozenJoints")].toArray(),
+    EvolutionJson json = writeEvolution(project.evolution, project.input);
+    EXPECT_EQ(json.settings[QStringLiteral("ga")].toObject()[QStringLiteral("frozenJoints")].toArray(),
               QJsonArray({QStringLiteral("RightForeArm"), QStringLiteral("RightArm")}));
-    const QJsonArray gens = project.history[QStringLiteral("generations")].toArray();
+    const QJsonArray gens = json.history[QStringLiteral("generations")].toArray();
     EXPECT_FALSE(gens[0].toObject()[QStringLiteral("ga")].toObject().contains(QStringLiteral("frozenJoints")));
     EXPECT_TRUE(gens[1].toObject()[QStringLiteral("ga")].toObject().contains(QStringLiteral("frozenJoints")));
 
@@ -245,7 +246,8 @@ TEST(Session, FrozenJointsSurviveTheProjectFile)
     // Cleared again: the key goes, and a file without it reads as nothing frozen.
     s.ga.frozenJoints.clear();
     storeSession(s, project);
-    EXPECT_FALSE(project.settings[QStringLiteral("ga")].toObject().contains(QStringLiteral("frozenJoints")));
+    json = writeEvolution(project.evolution, project.input);
+    EXPECT_FALSE(json.settings[QStringLiteral("ga")].toObject().contains(QStringLiteral("frozenJoints")));
     EXPECT_TRUE(sessionFor(project).ga.frozenJoints.isEmpty());
 }
 
@@ -257,11 +259,13 @@ TEST(Session, ABadFrozenJointNamesItsJsonPath)
     ASSERT_TRUE(s.breed({}).ok());
     storeSession(s, project);
 
-    auto errorFor = [](const Project& p) {
-        auto opened = openSession(p);
-        return opened.ok() ? QStringLiteral("(opened)") : opened.error().message;
+    // The JSON is checked where it is read: with the project file.
+    auto errorFor = [&project](const EvolutionJson& json) {
+        auto read = readEvolution(json, project.input);
+        return read.ok() ? QStringLiteral("(read)") : read.error().message;
     };
-    Project bad = project;
+    const EvolutionJson good = writeEvolution(project.evolution, project.input);
+    EvolutionJson bad = good;
     QJsonObject ga = bad.settings[QStringLiteral("ga")].toObject();
     ga[QStringLiteral("frozenJoints")] = QJsonArray{QStringLiteral("LeftArm"), 3};
     bad.settings[QStringLiteral("ga")] = ga;
@@ -270,7 +274,7 @@ TEST(Session, ABadFrozenJointNamesItsJsonPath)
     bad.settings[QStringLiteral("ga")] = ga;
     EXPECT_EQ(errorFor(bad), QStringLiteral("settings.ga.frozenJoints: expected an array, found a string"));
 
-    bad = project;
+    bad = good;
     QJsonArray gens = bad.history[QStringLiteral("generations")].toArray();
     QJsonObject g0 = gens[0].toObject();
     QJsonObject g0ga = g0[QStringLiteral("ga")].toObject();

@@ -58,8 +58,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     REQUIRE(reopened->ga == session->ga);
     evo::Project restored = reread.value();
     evo::storeSession(reopened.value(), restored);
-    REQUIRE(restored.settings == stored.settings);
-    REQUIRE(restored.history == stored.history);
-    REQUIRE(restored.library == stored.library);
+    REQUIRE(restored.evolution == stored.evolution);
     return 0;
 }

@@ -93,8 +93,11 @@ void expectEveryFaultKeepsThePreviousFile(const QString& path, const QByteArray&
 Project walkProject(int version)
 {
     Project p = loadProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo")).value();
-    if (version == 1)
-        p.settings[QStringLiteral("version")] = 1;
+    if (version == 1) {
+        if (!p.evolution.settings)
+            p.evolution.settings = EvolutionState::Settings{GaSettings{}, FilterSettings::defaults(p.input), Rng(1)};
+        p.evolution.settings->ga.populationSize += 1;
+    }
     return p;
 }
 
@@ -232,7 +235,8 @@ TEST_P(KilledSave, LeavesOneCompleteVersion)
             if (mode == QLatin1String("project")) {
                 const Result<Project> loaded = loadProject(path);
                 ASSERT_TRUE(loaded.ok()) << qPrintable(loaded.error().toString());
-                EXPECT_EQ(loaded->settings.value(QStringLiteral("version")).toInt(), version);
+                ASSERT_TRUE(loaded->evolution.settings.has_value()) << qPrintable(loaded->evolutionProblem);
+                EXPECT_EQ(loaded->evolution.settings->ga.populationSize, 10 + version); // test::projectVersion's mark
             } else {
                 const Result<LoadedClip> loaded = readMotionFile(path);
                 ASSERT_TRUE(loaded.ok()) << qPrintable(loaded.error().toString());

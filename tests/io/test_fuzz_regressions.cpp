@@ -87,9 +87,7 @@ TEST(FuzzRegressions, ProjectInputsReadBackOrFailClearly)
         EXPECT_EQ(reopened->current(), session->current());
         Project restored = reread.value();
         storeSession(reopened.value(), restored);
-        EXPECT_EQ(restored.settings, stored.settings);
-        EXPECT_EQ(restored.history, stored.history);
-        EXPECT_EQ(restored.library, stored.library);
+        EXPECT_TRUE(restored.evolution == stored.evolution);
     }
 }
 

@@ -125,12 +125,14 @@ Project walkProject()
         gene(s, QStringLiteral("bob"), 1, QStringLiteral("Hips.Yposition.o"), -5.0, 5.0),
         gene(s, QStringLiteral("sway"), 2, QStringLiteral("Spine.Zrotation.a1"), -10.0, 10.0),
     };
-    project.settings = QJsonObject{{"population", 12},
-                                   {"filters", QJsonArray{"balance", "collision"}},
-                                   {"seed", 42},
-                                   {"mutation", QJsonObject{{"rate", 0.15}, {"sigma", 0.3333333333333333}}}};
-    project.history = QJsonObject{{"generations", QJsonArray{}}};
-    project.library = QJsonObject{{"kept", QJsonArray{QJsonValue(QJsonArray{0.25, -1.5, 3.0, 0.0})}}};
+    // Settings of a shape no version reads as an evolution (kept as they are, see
+    // Project::unreadEvolution), as the version 1 fixture was written with.
+    project.unreadEvolution.settings = QJsonObject{{"population", 12},
+                                                   {"filters", QJsonArray{"balance", "collision"}},
+                                                   {"seed", 42},
+                                                   {"mutation", QJsonObject{{"rate", 0.15}, {"sigma", 0.3333333333333333}}}};
+    project.unreadEvolution.history = QJsonObject{{"generations", QJsonArray{}}};
+    project.unreadEvolution.library = QJsonObject{{"kept", QJsonArray{QJsonValue(QJsonArray{0.25, -1.5, 3.0, 0.0})}}};
     return project;
 }
 
@@ -201,9 +203,9 @@ TEST(ProjectFile, RoundTripIsExact)
     EXPECT_EQ(back->input.name, QStringLiteral("walk"));
     EXPECT_TRUE(back->space.deformers == project.space.deformers);
     EXPECT_TRUE(back->space.genes == project.space.genes);
-    EXPECT_EQ(back->settings, project.settings);
-    EXPECT_EQ(back->history, project.history);
-    EXPECT_EQ(back->library, project.library);
+    EXPECT_TRUE(back->evolution == project.evolution);
+    EXPECT_TRUE(back->unreadEvolution == project.unreadEvolution);
+    EXPECT_EQ(back->evolutionProblem, QStringLiteral("settings.ga: missing"));
     // Bit for bit, not just ==.
     EXPECT_EQ(std::bit_cast<quint64>(attribute(back->space.deformers[0], QStringLiteral("offset"))),
               std::bit_cast<quint64>(0.1234567890123));
@@ -300,9 +302,10 @@ TEST(ProjectFile, SettingsHistoryLibraryKeptAndOptional)
     const Project project = walkProject();
     auto back = readProject(writeProject(project), QStringLiteral("x.motionevo"));
     ASSERT_TRUE(back) << qPrintable(back.error().toString());
-    EXPECT_EQ(std::as_const(back->settings)["mutation"]["sigma"].toDouble(), 0.3333333333333333);
-    EXPECT_EQ(std::as_const(back->settings)["filters"][1].toString(), QStringLiteral("collision"));
-    EXPECT_EQ(std::as_const(back->library)["kept"][0][1].toDouble(), -1.5);
+    // Objects no version reads as an evolution are kept as they are (Project::unreadEvolution).
+    EXPECT_EQ(std::as_const(back->unreadEvolution.settings)["mutation"]["sigma"].toDouble(), 0.3333333333333333);
+    EXPECT_EQ(std::as_const(back->unreadEvolution.settings)["filters"][1].toString(), QStringLiteral("collision"));
+    EXPECT_EQ(std::as_const(back->unreadEvolution.library)["kept"][0][1].toDouble(), -1.5);
 
     QJsonObject root = QJsonDocument::fromJson(writeProject(project)).object();
     root.remove(QStringLiteral("settings"));
@@ -311,9 +314,9 @@ TEST(ProjectFile, SettingsHistoryLibraryKeptAndOptional)
     root[QStringLiteral("someFutureKey")] = QJsonArray{1, 2, 3}; // ignored
     auto bare = readProject(toText(root), QStringLiteral("x.motionevo"));
     ASSERT_TRUE(bare) << qPrintable(bare.error().toString());
-    EXPECT_TRUE(bare->settings.isEmpty());
-    EXPECT_TRUE(bare->history.isEmpty());
-    EXPECT_TRUE(bare->library.isEmpty());
+    EXPECT_TRUE(bare->evolution.empty());
+    EXPECT_TRUE(bare->unreadEvolution.empty());
+    EXPECT_EQ(bare->evolutionProblem, QString());
     EXPECT_TRUE(bare->space == project.space);
 }
 
@@ -358,7 +361,10 @@ TEST(ProjectFile, V1FixtureLoads)
     EXPECT_EQ(p.space.genes[1].name, QStringLiteral("arm scale"));
     EXPECT_EQ(p.space.genes[1].defaultValue, 1.0 / 3.0 + 1.0);
     EXPECT_EQ(p.space.genes[3].deformer, 2);
-    EXPECT_EQ(p.settings["population"].toInt(), 12);
+    // Its early settings are no evolution state: kept as they are, with the reason.
+    EXPECT_TRUE(p.evolution.empty());
+    EXPECT_EQ(p.unreadEvolution.settings["population"].toInt(), 12);
+    EXPECT_EQ(p.evolutionProblem, QStringLiteral("settings.ga: missing"));
 }
 
 // A version 1 project with an evolution in it (tests/data/projects/v1_session.motionevo, written
@@ -372,7 +378,8 @@ TEST(ProjectFile, V1SessionLoads)
     const Project& p = loaded.value();
     EXPECT_EQ(p.version, 1);
     // As written by version 1: balance 168 (5.25 cm × 32 frames), collision 135.35.
-    EXPECT_EQ(p.settings["filters"]["balance"]["tolerance"].toDouble(), 168.0);
+    ASSERT_TRUE(p.evolution.settings.has_value()) << qPrintable(p.evolutionProblem);
+    EXPECT_EQ(p.evolution.settings->filters.balance.tolerance, 168.0);
     QStringList warnings;
     auto opened = openSession(p, 1, &warnings);
     ASSERT_TRUE(opened) << qPrintable(opened.error().toString());
@@ -615,9 +622,9 @@ TEST(ProjectFile, SaveAndLoad)
     EXPECT_EQ(readAll(path), writeProject(project));
     // Saving again replaces the file.
     Project changed = project;
-    changed.settings[QStringLiteral("seed")] = 7;
+    changed.unreadEvolution.settings[QStringLiteral("seed")] = 7;
     ASSERT_TRUE(saveProject(path, changed));
-    EXPECT_EQ(loadProject(path)->settings[QStringLiteral("seed")].toInt(), 7);
+    EXPECT_EQ(loadProject(path)->unreadEvolution.settings[QStringLiteral("seed")].toInt(), 7);
     EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("walk.motionevo")});
 }
 
@@ -672,7 +679,7 @@ TEST(ProjectFile, FailedWriteKeepsThePreviousFile)
     const QByteArray before = readAll(path);
 
     Project big = walkProject();
-    big.library[QStringLiteral("padding")] = QString(QByteArray(200000, 'x'));
+    big.unreadEvolution.library[QStringLiteral("padding")] = QString(QByteArray(200000, 'x'));
     ASSERT_GT(writeProject(big).size(), before.size() + 100000);
 
     rlimit old{};

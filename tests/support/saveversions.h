@@ -50,7 +50,10 @@ inline Project projectVersion(const Clip& clip, int version)
     Project p;
     p.input = clipVersion(clip, version);
     p.space = starterSearchSpace(p.input).value();
-    p.settings = QJsonObject{{QStringLiteral("version"), version}};
+    EvolutionState::Settings settings;
+    settings.ga.populationSize = 10 + version;
+    settings.filters = FilterSettings::defaults(p.input);
+    p.evolution.settings = settings;
     return p;
 }
 
