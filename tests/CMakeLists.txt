@@ -94,6 +94,10 @@ target_link_libraries(test_render PRIVATE evo_testsupport evo_ui Qt6::Test GTest
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # The designer's loop in the population view, under X (the grid draws).
+add_executable(test_evolutioncontroller ui/test_evolutioncontroller.cpp)
+target_link_libraries(test_evolutioncontroller PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)
+gtest_discover_tests(test_evolutioncontroller DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
 add_executable(test_population ui/test_population.cpp)
 target_link_libraries(test_population PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 gtest_discover_tests(test_population DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)

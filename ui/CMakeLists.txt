@@ -3,6 +3,7 @@ add_library(evo_ui STATIC
   channeltree.cpp channeltree.h
   curveview.cpp curveview.h
   document.cpp document.h
+  evolutioncontroller.cpp evolutioncontroller.h
   evolutionpanels.cpp evolutionpanels.h
   exportdialog.cpp exportdialog.h
   exportjob.cpp exportjob.h

@@ -198,7 +198,7 @@ void EvolutionController::toggleSelected(int individual)
 
 void EvolutionController::selectAll()
 {
-    std::vector<int> all(size_t(individualCount()));
+    std::vector<int> all(static_cast<size_t>(individualCount()));
     std::iota(all.begin(), all.end(), 0);
     setSelection(std::move(all));
 }
