@@ -6,8 +6,11 @@ add_library(evo_ui STATIC
   evolutionpanels.cpp evolutionpanels.h
   exportdialog.cpp exportdialog.h
   exportjob.cpp exportjob.h
+  fieldkeys.cpp fieldkeys.h
+  figures.cpp figures.h
   genepanel.cpp genepanel.h
   historypanels.cpp historypanels.h
+  inspectorpanel.cpp inspectorpanel.h
   mainwindow.cpp mainwindow.h
   populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp
 )

@@ -2,6 +2,8 @@
 
 #include "libevo/evolve/filtertable.h"
 #include "libevo/motion/bodyparts.h"
+#include "ui/fieldkeys.h"
+#include "ui/figures.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -13,30 +15,49 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace evo {
 
 namespace {
 
-QDoubleSpinBox* probabilityBox(QWidget* parent, const QString& tip)
+// A double spin box that shows its value rounded for reading (roundedFigure) while keeping
+// the exact value until the designer types another.
+class FigureBox : public QDoubleSpinBox {
+public:
+    using QDoubleSpinBox::QDoubleSpinBox;
+    QString textFromValue(double value) const override { return roundedFigure(value); }
+};
+
+// A probability (a fraction in [0, 1] in the settings) shown and typed as a percentage.
+class PercentBox : public QDoubleSpinBox {
+public:
+    explicit PercentBox(QWidget* parent) : QDoubleSpinBox(parent)
+    {
+        setRange(0.0, 100.0);
+        setSingleStep(5.0);
+        setDecimals(1);
+        setSuffix(QStringLiteral(" %"));
+    }
+    QString textFromValue(double value) const override { return roundedFigure(value); }
+};
+
+PercentBox* percentBox(QWidget* parent, const QString& tip)
 {
-    auto* box = new QDoubleSpinBox(parent);
-    box->setRange(0.0, 1.0);
-    box->setSingleStep(0.05);
-    box->setDecimals(2);
+    auto* box = new PercentBox(parent);
     box->setToolTip(tip);
     return box;
 }
 
 // Tolerances in physical units (cm, cm³, cm/s of what a child adds over the input), shown
-// with their unit.
+// with their unit, rounded for reading.
 QDoubleSpinBox* toleranceBox(QWidget* parent, const QString& unit, const QString& tip)
 {
-    auto* box = new QDoubleSpinBox(parent);
+    auto* box = new FigureBox(parent);
     box->setSuffix(QLatin1Char(' ') + unit);
     box->setRange(0.0, 1e12);
-    box->setDecimals(3);
+    box->setDecimals(4);
     box->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     box->setToolTip(tip);
     return box;
@@ -48,24 +69,33 @@ void setQuietly(QDoubleSpinBox* box, double value)
     box->setValue(std::isfinite(value) ? value : box->maximum());
 }
 
+// FilterPanel's field ids (edited()): the four groups, then the spin boxes in the order they
+// are connected; the dispersion level is the fifth spin box.
+constexpr int kLevelField = 8;
+
 } // namespace
 
 GaPanel::GaPanel(QWidget* parent) : QWidget(parent)
 {
     mSize = new QSpinBox(this);
     mSize->setRange(1, 100);
-    mSize->setToolTip(tr("How many individuals each generation has (25 is a 5 × 5 grid)"));
-    mCrossover = probabilityBox(this, tr("The chance to switch parents at each gene when two or more parents mate"));
-    mMutation = probabilityBox(this, tr("The chance that a gene mutates"));
-    mAmount = probabilityBox(this, tr("How far a mutation moves a gene, as a fraction of its range"));
+    mSize->setSuffix(tr(" characters"));
+    mSize->setToolTip(tr("How many characters each new generation has: 25 fill a 5 × 5 grid, 5 are quick to judge"));
+    mCrossover = percentBox(this, tr("When two or more characters are selected: how often a child switches from one parent's "
+                                     "values to another's. Higher mixes the parents more finely."));
+    mMutation = percentBox(this, tr("How many of a child's values are changed at random. Higher brings more surprises, "
+                                    "lower keeps children close to their parents."));
+    mAmount = percentBox(this, tr("How far a random change goes, as a share of the value's whole range. Lower for fine "
+                                  "tuning, higher to explore."));
     mElitism = new QCheckBox(tr("Keep the selected parents"), this);
-    mElitism->setToolTip(tr("Elitism: the selected individuals are carried over unchanged"));
+    mElitism->setToolTip(tr("The characters you select come back unchanged in the next generation, beside their children"));
     mFrozen = new QLabel(this);
     mFrozen->setWordWrap(true);
+    mFrozen->setToolTip(tr("Joints whose motion stays as it is in every child"));
     mThawAll = new QPushButton(tr("Mutate every joint"), this);
-    mThawAll->setToolTip(tr("Switch mutation back on for every joint"));
-    auto* preset = new QPushButton(tr("Seed 3 preset"), this);
-    preset->setToolTip(tr("A population of 5: select one to mutate or two to mate"));
+    mThawAll->setToolTip(tr("Let every joint change again in the next children"));
+    auto* preset = new QPushButton(tr("Five at a time"), this);
+    preset->setToolTip(tr("Generations of 5 characters: select one to vary it, or two to mix them"));
 
     auto* form = new QFormLayout;
     form->addRow(tr("Population"), mSize);
@@ -96,6 +126,7 @@ GaPanel::GaPanel(QWidget* parent) : QWidget(parent)
         setSettings(preset);
         emit edited(6);
     });
+    connect(FieldKeys::install(this), &FieldKeys::editingDone, this, &GaPanel::editingDone);
     setSettings(mSettings);
 }
 
@@ -104,9 +135,9 @@ void GaPanel::setSettings(const GaSettings& settings)
     mSettings = settings;
     const QSignalBlocker b0(mSize), b1(mElitism);
     mSize->setValue(settings.populationSize);
-    setQuietly(mCrossover, settings.crossoverProbability);
-    setQuietly(mMutation, settings.mutationProbability);
-    setQuietly(mAmount, settings.mutationAmount);
+    setQuietly(mCrossover, settings.crossoverProbability * 100.0);
+    setQuietly(mMutation, settings.mutationProbability * 100.0);
+    setQuietly(mAmount, settings.mutationAmount * 100.0);
     mElitism->setChecked(settings.elitism);
     mFrozen->setText(settings.frozenJoints.isEmpty()
                          ? tr("Every joint mutates. Shift+click a joint on a character to switch its mutation off.")
@@ -116,11 +147,16 @@ void GaPanel::setSettings(const GaSettings& settings)
 
 void GaPanel::read(int field)
 {
-    mSettings.populationSize = mSize->value();
-    mSettings.crossoverProbability = mCrossover->value();
-    mSettings.mutationProbability = mMutation->value();
-    mSettings.mutationAmount = mAmount->value();
-    mSettings.elitism = mElitism->isChecked();
+    // Only the field that changed: the others keep their exact values (a percentage on screen
+    // is rounded).
+    switch (field) {
+    case 0: mSettings.populationSize = mSize->value(); break;
+    case 1: mSettings.crossoverProbability = mCrossover->value() / 100.0; break;
+    case 2: mSettings.mutationProbability = mMutation->value() / 100.0; break;
+    case 3: mSettings.mutationAmount = mAmount->value() / 100.0; break;
+    case 4: mSettings.elitism = mElitism->isChecked(); break;
+    default: break;
+    }
     emit edited(field);
 }
 
@@ -133,36 +169,45 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
         return box;
     };
     const auto label = [this](FilterId id) { return tr(filterDescriptor(id).label); };
-    mBalance = group(label(FilterId::Balance), tr("Zero moment point against the support polygon (seed 1 §4.2)"));
     const auto unit = [](FilterId id) { return QString::fromUtf8(filterDescriptor(id).unit); };
-    mBalanceTolerance = toleranceBox(mBalance, unit(FilterId::Balance), tr("Largest accepted distance of the ZMP outside the support "
-                                                            "polygon beyond the input's own, in the worst tenth of the frames (90th percentile)"));
-    mSupportScale = new QDoubleSpinBox(mBalance);
+    mBalance = group(label(FilterId::Balance), tr("Breed again any child that would fall over: its weight must stay over its feet "
+                                                  "about as well as in the input clip"));
+    mBalanceTolerance = toleranceBox(mBalance, unit(FilterId::Balance),
+                                     tr("How far outside its feet a child may lean beyond what the input clip does, in its "
+                                        "worst moments (the worst tenth of the frames). Larger lets more through."));
+    mSupportScale = new FigureBox(mBalance);
     mSupportScale->setRange(0.1, 10.0);
     mSupportScale->setSingleStep(0.1);
-    mSupportScale->setToolTip(tr("K: the support polygon is scaled by K about its centroid (larger is more lenient)"));
+    mSupportScale->setSuffix(tr(" × feet"));
+    mSupportScale->setToolTip(tr("How large the area under the feet counts: 1 is the feet themselves, 2 twice their size "
+                                 "(more lenient)"));
     auto* balance = new QFormLayout(mBalance);
     balance->addRow(tr("Tolerance"), mBalanceTolerance);
-    balance->addRow(tr("Support K"), mSupportScale);
+    balance->addRow(tr("Support area"), mSupportScale);
 
-    mCollision = group(label(FilterId::Collision), tr("Bones that pass through each other (seed 1 §4.3)"));
-    mCollisionTolerance = toleranceBox(mCollision, unit(FilterId::Collision), tr("Largest accepted overlap of the bones' boxes beyond the "
-                                                                 "input's own (per bone pair and frame), in the worst tenth of "
-                                                                 "the frames (90th percentile)"));
+    mCollision = group(label(FilterId::Collision), tr("Breed again any child whose limbs pass through each other or through "
+                                                      "the body more than in the input clip"));
+    mCollisionTolerance = toleranceBox(mCollision, unit(FilterId::Collision),
+                                       tr("How much two body parts may overlap beyond what the input clip does, in the worst "
+                                          "tenth of the frames. Larger lets more through."));
     (new QFormLayout(mCollision))->addRow(tr("Tolerance"), mCollisionTolerance);
 
-    mSkate = group(label(FilterId::Skate), tr("Planted feet that slide over the ground"));
-    mSkateTolerance = toleranceBox(mSkate, unit(FilterId::Skate), tr("Largest accepted sliding of planted feet beyond the input's "
-                                                          "own, per second of clip"));
+    mSkate = group(label(FilterId::Skate), tr("Breed again any child whose planted feet slide over the ground more than in "
+                                              "the input clip"));
+    mSkateTolerance = toleranceBox(mSkate, unit(FilterId::Skate),
+                                   tr("How fast a planted foot may slide beyond what the input clip does, averaged over the "
+                                      "clip. Larger lets more through."));
     (new QFormLayout(mSkate))->addRow(tr("Tolerance"), mSkateTolerance);
 
-    mDispersion = group(tr("Dispersion"), tr("Spread the children apart so they do not look alike (seed 1 §4.5)"));
-    mLevel = probabilityBox(mDispersion, tr("How hard to spread: the share of extra candidates bred per individual"));
+    mDispersion = group(tr("Dispersion"), tr("Breed extra children and keep those least alike, so the grid shows more "
+                                             "different motions"));
+    mLevel = percentBox(mDispersion, tr("How hard to spread the children apart: extra children bred per place, as a share "
+                                        "(100 % breeds twice as many to choose from)"));
     const QString names[3] = {tr("Trunk and head"), tr("Arms"), tr("Legs")};
     auto* parts = new QVBoxLayout;
     for (int i = 0; i < 3; ++i) {
         mParts[i] = new QCheckBox(names[i], mDispersion);
-        mParts[i]->setToolTip(tr("Compare these body parts when judging how alike two motions look"));
+        mParts[i]->setToolTip(tr("Look at these body parts when judging how alike two motions are"));
         parts->addWidget(mParts[i]);
     }
     auto* dispersion = new QFormLayout(mDispersion);
@@ -171,12 +216,16 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
 
     mTries = new QSpinBox(this);
     mTries->setRange(1, 100);
-    mTries->setToolTip(tr("How many times a child that fails a filter is bred again before the best one is kept"));
+    mTries->setSuffix(tr(" tries"));
+    mTries->setToolTip(tr("How many times a child that fails a filter is bred again; after the last try the least bad "
+                          "one is kept and marked as best effort"));
     auto* tries = new QFormLayout;
-    tries->addRow(tr("Replacement tries"), mTries);
-    auto* hint = new QLabel(tr("Seed 1's advice: filters early, dispersion late."), this);
+    tries->addRow(tr("Breed again up to"), mTries);
+    auto* hint = new QLabel(tr("Tip: keep the filters on from the start; switch dispersion on later, once the characters "
+                               "move roughly as you want."), this);
     hint->setWordWrap(true);
     auto* defaults = new QPushButton(tr("Defaults for this clip"), this);
+    defaults->setToolTip(tr("Put back the tolerances measured for this clip, with balance and collision on"));
 
     auto* layout = new QVBoxLayout(this);
     for (QWidget* w : std::initializer_list<QWidget*>{mBalance, mCollision, mSkate, mDispersion})
@@ -199,6 +248,7 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
         show(mSettings);
         emit edited(f);
     });
+    connect(FieldKeys::install(this), &FieldKeys::editingDone, this, &FilterPanel::editingDone);
 }
 
 void FilterPanel::setSettings(const FilterSettings& settings, const FilterSettings& defaults, const Clip& input)
@@ -235,7 +285,7 @@ void FilterPanel::show(const FilterSettings& s)
     mSkate->setChecked(s.skate.enabled);
     setQuietly(mSkateTolerance, s.skate.tolerance);
     mDispersion->setChecked(s.dispersion.enabled);
-    setQuietly(mLevel, s.dispersion.level);
+    setQuietly(mLevel, s.dispersion.level * 100.0);
     const std::vector<int>& used = s.dispersion.joints;
     for (int i = 0; i < 3; ++i) {
         const QSignalBlocker blocker(mParts[i]);
@@ -258,7 +308,8 @@ void FilterPanel::read(int field)
     mSettings.skate.enabled = mSkate->isChecked();
     mSettings.skate.tolerance = mSkateTolerance->value();
     mSettings.dispersion.enabled = mDispersion->isChecked();
-    mSettings.dispersion.level = mLevel->value();
+    if (field == kLevelField) // the others keep their exact value (it shows rounded)
+        mSettings.dispersion.level = mLevel->value() / 100.0;
     std::vector<int> joints;
     bool all = true;
     for (int i = 0; i < 3; ++i) {

@@ -15,9 +15,12 @@ class QSpinBox;
 namespace evo {
 
 // The GA settings (seed 1 §3) as a form: population size, crossover and mutation
-// probabilities, mutation amount, elitism, and the joints whose mutation is switched off.
-// setSettings() shows a value without emitting; every change by the user emits edited() with
-// a field id (to merge a spin box's steps into one undo step) after settings() has the value.
+// probabilities and mutation amount (shown as percentages), elitism, and the joints whose
+// mutation is switched off. setSettings() shows a value without emitting; every change by the
+// user emits edited() with a field id (to merge a spin box's steps into one undo step) after
+// settings() has the value. The window's keys (N, Space, undo and redo) keep working while a
+// field has focus (FieldKeys); Enter in a field emits editingDone() (for the owner to give
+// focus back to the grid).
 class GaPanel : public QWidget {
     Q_OBJECT
 public:
@@ -27,6 +30,7 @@ public:
 
 signals:
     void edited(int field);
+    void editingDone();
 
 private:
     void read(int field);
@@ -44,7 +48,8 @@ private:
 // The filters (seed 1 §4): balance, self-collision, foot skate and dispersion, each on/off
 // with its tolerance, and the replacement tries, over the settings of one clip (thresholds
 // are in the clip's file units; the defaults come from FilterSettings::defaults).
-// `Defaults` puts back the clip's defaults. Same signalling as GaPanel.
+// `Defaults` puts back the clip's defaults. Tolerances show rounded to three significant
+// digits with their unit. Same signalling and keys as GaPanel.
 class FilterPanel : public QWidget {
     Q_OBJECT
 public:
@@ -56,6 +61,7 @@ public:
 
 signals:
     void edited(int field);
+    void editingDone();
 
 private:
     void read(int field);

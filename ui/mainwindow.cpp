@@ -217,7 +217,9 @@ void MainWindow::createMenus()
     QAction* undo = mDocument->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = mDocument->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcuts({QKeySequence(QStringLiteral("Ctrl+Shift+Z")), QKeySequence::Redo});
+    // Exactly these two: QKeySequence::Redo is Ctrl+Shift+Z on Linux, and listing a key twice
+    // makes it an "ambiguous shortcut" that does nothing.
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     edit->addAction(undo);
     edit->addAction(redo);
 
@@ -246,9 +248,10 @@ void MainWindow::createMenus()
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     auto* views = new QActionGroup(this);
     mEditorAction = viewMenu->addAction(tr("&Editor"), this, [this] { setView(View::Editor); });
-    mEditorAction->setShortcut(QKeySequence(Qt::Key_F2));
+    // Ctrl+1 and Ctrl+2, not F2: F2 renames in lists and tables (the library, the genes).
+    mEditorAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
     mPopulationAction = viewMenu->addAction(tr("&Population"), this, [this] { setView(View::Population); });
-    mPopulationAction->setShortcut(QKeySequence(Qt::Key_F3));
+    mPopulationAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
     for (QAction* a : {mEditorAction, mPopulationAction}) {
         a->setCheckable(true);
         views->addAction(a);
