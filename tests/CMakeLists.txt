@@ -105,6 +105,14 @@ gtest_discover_tests(test_posesketch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui 
 add_executable(test_sheet ui/render/test_sheet.cpp)
 target_link_libraries(test_sheet PRIVATE evo_testsupport evo_sketch GTest::gtest)
 gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# The population view's docks on a real session, without the 3D grid.
+add_executable(test_panels ui/test_panels.cpp)
+target_link_libraries(test_panels PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_panels DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# Every shortcut of the real main window unique, and the keys reaching it from the docks' fields (X).
+add_executable(test_shortcuts ui/test_shortcuts.cpp)
+target_link_libraries(test_shortcuts PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_shortcuts DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 add_executable(test_export ui/test_export.cpp)
 target_link_libraries(test_export PRIVATE evo_testsupport evo_ui GTest::gtest)
 gtest_discover_tests(test_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

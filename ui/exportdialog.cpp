@@ -1,5 +1,6 @@
 #include "ui/exportdialog.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -16,7 +17,8 @@
 
 namespace evo {
 
-QString exportFileName(const QString& pattern, const QString& project, const ExportItem& item, const QString& extension)
+QString exportFileName(const QString& pattern, const QString& project, const ExportItem& item, const QString& extension,
+                       bool keepSpaces)
 {
     QString name = pattern;
     const QString individual = item.generation >= 0 ? QStringLiteral("g%1-%2").arg(item.generation).arg(item.index) : item.name;
@@ -24,10 +26,10 @@ QString exportFileName(const QString& pattern, const QString& project, const Exp
     name.replace(QLatin1String("{generation}"), item.generation >= 0 ? QString::number(item.generation) : QStringLiteral("library"));
     name.replace(QLatin1String("{index}"), QString::number(item.index));
     name.replace(QLatin1String("{name}"), item.generation >= 0 ? individual : item.name);
-    for (QChar& c : name)
-        if (c.unicode() < 32 || QStringLiteral("/\\:*?\"<>|").contains(c))
-            c = QLatin1Char('_');
     name = name.trimmed();
+    for (QChar& c : name)
+        if (c.unicode() < 32 || QStringLiteral("/\\:*?\"<>|").contains(c) || (!keepSpaces && c.isSpace()))
+            c = QLatin1Char('_');
     while (name.startsWith(QLatin1Char('.')))
         name.remove(0, 1); // no hidden files, no ".."
     if (name.isEmpty())
@@ -36,16 +38,16 @@ QString exportFileName(const QString& pattern, const QString& project, const Exp
 }
 
 QStringList exportFileNames(const QString& pattern, const QString& project, const std::vector<ExportItem>& items,
-                            const QString& extension)
+                            const QString& extension, bool keepSpaces)
 {
     QStringList names;
     QSet<QString> taken;
     for (const ExportItem& item : items) {
-        const QString base = exportFileName(pattern, project, item, extension);
+        const QString base = exportFileName(pattern, project, item, extension, keepSpaces);
         QString name = base;
         const QString stem = base.left(base.size() - extension.size() - 1);
         for (int k = 2; taken.contains(name.toLower()); ++k)
-            name = QStringLiteral("%1 %2.%3").arg(stem).arg(k).arg(extension);
+            name = stem + (keepSpaces ? QLatin1Char(' ') : QLatin1Char('_')) + QString::number(k) + QLatin1Char('.') + extension;
         taken.insert(name.toLower());
         names << name;
     }
@@ -53,7 +55,13 @@ QStringList exportFileNames(const QString& pattern, const QString& project, cons
 }
 
 ExportDialog::ExportDialog(int selected, int library, int generation, const QString& project, QWidget* parent)
-    : QDialog(parent), mProject(project)
+    : ExportDialog(selected, library, generation, project, FirstItem(), parent)
+{
+}
+
+ExportDialog::ExportDialog(int selected, int library, int generation, const QString& project, FirstItem firstItem,
+                           QWidget* parent)
+    : QDialog(parent), mProject(project), mFirstItem(std::move(firstItem)), mCounts{selected, library, generation}
 {
     setWindowTitle(tr("Export Motions"));
     QSettings settings;
@@ -84,7 +92,11 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
 
     mPattern = new QLineEdit(settings.value(QStringLiteral("export/pattern"), ExportRequest().pattern).toString(), this);
     mPattern->setToolTip(tr("{project}, {generation}, {index} and {name} are replaced; a name that is taken gets a number"));
+    mKeepSpaces = new QCheckBox(tr("Keep spaces"), this);
+    mKeepSpaces->setChecked(settings.value(QStringLiteral("export/keepSpaces"), false).toBool());
+    mKeepSpaces->setToolTip(tr("Keep spaces in file names; otherwise they become '_', which every tool and command line takes"));
     mPreview = new QLabel(this);
+    mPreview->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
     auto* sources = new QVBoxLayout;
     for (QRadioButton* b : {mSelection, mLibrary, mGeneration})
@@ -94,6 +106,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     form->addRow(tr("Folder"), folderRow);
     form->addRow(tr("Format"), mFormat);
     form->addRow(tr("File names"), mPattern);
+    form->addRow(QString(), mKeepSpaces);
     form->addRow(QString(), mPreview);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
@@ -108,6 +121,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     });
     connect(mFormat, &QComboBox::currentIndexChanged, this, &ExportDialog::updatePreview);
     connect(mPattern, &QLineEdit::textChanged, this, &ExportDialog::updatePreview);
+    connect(mKeepSpaces, &QCheckBox::toggled, this, &ExportDialog::updatePreview);
     for (QRadioButton* b : {mSelection, mLibrary, mGeneration})
         connect(b, &QRadioButton::toggled, this, &ExportDialog::updatePreview);
     connect(buttons, &QDialogButtonBox::accepted, this, [this] {
@@ -115,6 +129,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
         settings.setValue(QStringLiteral("export/folder"), mFolder->text());
         settings.setValue(QStringLiteral("export/format"), mFormat->currentData());
         settings.setValue(QStringLiteral("export/pattern"), mPattern->text());
+        settings.setValue(QStringLiteral("export/keepSpaces"), mKeepSpaces->isChecked());
         accept();
     });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -130,16 +145,34 @@ ExportRequest ExportDialog::request() const
     r.folder = mFolder->text().trimmed();
     r.extension = mFormat->currentData().toString();
     r.pattern = mPattern->text();
+    r.keepSpaces = mKeepSpaces->isChecked();
     return r;
+}
+
+QString ExportDialog::preview() const
+{
+    return mPreview->text();
 }
 
 void ExportDialog::updatePreview()
 {
-    ExportItem example;
-    example.generation = mLibrary->isChecked() ? -1 : 3;
-    example.index = 7;
-    example.name = mLibrary->isChecked() ? tr("Proud walk") : QString();
-    mPreview->setText(tr("For example: %1").arg(exportFileName(mPattern->text(), mProject, example, mFormat->currentData().toString())));
+    const ExportRequest r = request();
+    const QString extension = mFormat->currentData().toString();
+    if (!mFirstItem) {
+        ExportItem example;
+        example.generation = r.source == ExportRequest::Source::Library ? -1 : 3;
+        example.index = 7;
+        example.name = r.source == ExportRequest::Source::Library ? tr("Proud walk") : QString();
+        mPreview->setText(tr("For example: %1").arg(exportFileName(r.pattern, mProject, example, extension, r.keepSpaces)));
+        return;
+    }
+    const int count = mCounts[r.source == ExportRequest::Source::Selection ? 0 : r.source == ExportRequest::Source::Library ? 1 : 2];
+    if (count <= 0) {
+        mPreview->setText(tr("Nothing to export from here"));
+        return;
+    }
+    const QString first = exportFileName(r.pattern, mProject, mFirstItem(r.source), extension, r.keepSpaces);
+    mPreview->setText(count == 1 ? tr("File: %1").arg(first) : tr("First file: %1 (and %2 more)").arg(first).arg(count - 1));
 }
 
 } // namespace evo

@@ -4,6 +4,9 @@
 
 #include <QDialog>
 
+#include <functional>
+
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -21,6 +24,9 @@ struct ExportRequest {
     // (the individual's place in its generation, or the entry's in the library), {name} (the
     // library entry's name; for individuals "g<generation>-<index>").
     QString pattern = QStringLiteral("{project}_g{generation}_{index}");
+    // Spaces in names are kept only when asked: by default they become '_' like the
+    // characters no file system takes.
+    bool keepSpaces = false;
 };
 
 // One motion to write.
@@ -31,28 +37,43 @@ struct ExportItem {
     Clip clip;
 };
 
-// The file name (no folder) for an item: the pattern with its tokens replaced, characters no
-// file system takes (/ \ : * ? " < > | and control characters) replaced by '_', and the
-// extension added. An empty result becomes "motion".
-QString exportFileName(const QString& pattern, const QString& project, const ExportItem& item, const QString& extension);
+// The file name (no folder) for an item: the pattern with its tokens replaced, leading and
+// trailing spaces removed, characters no file system takes (/ \ : * ? " < > | and control
+// characters) replaced by '_', and spaces too unless `keepSpaces`; leading dots are dropped
+// and the extension added. An empty result becomes "motion".
+QString exportFileName(const QString& pattern, const QString& project, const ExportItem& item, const QString& extension,
+                       bool keepSpaces = false);
 
-// File names for all items, made unique (a clash gets " 2", " 3", … before the extension).
+// File names for all items, made unique case-insensitively (a clash gets "_2", "_3", … before
+// the extension; " 2", " 3" when `keepSpaces`).
 QStringList exportFileNames(const QString& pattern, const QString& project, const std::vector<ExportItem>& items,
-                            const QString& extension);
+                            const QString& extension, bool keepSpaces = false);
 
 // Asks what to export (with how many motions each source has; empty sources are disabled),
-// where, in which format and under which names, with a preview of the first file name. The
-// last choices are remembered.
+// where, in which format and under which names (spaces kept or not), with a preview of the
+// real first file name of the chosen source. The last choices are remembered.
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
+    // The first item a source would export, without its clip (name, generation, index: what
+    // the file name is made of). Asked only for sources with motions.
+    using FirstItem = std::function<ExportItem(ExportRequest::Source)>;
+    ExportDialog(int selected, int library, int generation, const QString& project, FirstItem firstItem,
+                 QWidget* parent = nullptr);
+    // Without the first items: the preview shows a made-up example. Kept for callers not yet
+    // passing them.
     ExportDialog(int selected, int library, int generation, const QString& project, QWidget* parent = nullptr);
     ExportRequest request() const;
+    // The preview line as shown: "First file: walk_g8_0.fbx (and 24 more)".
+    QString preview() const;
 
 private:
     void updatePreview();
 
     QString mProject;
+    FirstItem mFirstItem;
+    int mCounts[3] = {0, 0, 0}; // selection, library, generation
+    QCheckBox* mKeepSpaces;
     QRadioButton* mSelection;
     QRadioButton* mLibrary;
     QRadioButton* mGeneration;

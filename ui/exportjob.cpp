@@ -11,7 +11,7 @@ ExportPlan planExport(std::vector<ExportItem> items, const ExportRequest& reques
 {
     ExportPlan plan;
     const QDir folder(request.folder);
-    for (const QString& name : exportFileNames(request.pattern, project, items, request.extension)) {
+    for (const QString& name : exportFileNames(request.pattern, project, items, request.extension, request.keepSpaces)) {
         const QString path = folder.filePath(name);
         plan.paths << path;
         if (QFileInfo::exists(path))

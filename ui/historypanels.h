@@ -66,8 +66,8 @@ public:
     QListWidget* list() const { return mList; }
     void setSort(Sort sort);
     Sort sort() const;
-    // The line under an entry's name: "generation 4 · #7 · balance 1.2 cm · collision 0 cm³ ·
-    // skate 3 cm/s", or "origin unknown" for entries saved before origins were kept.
+    // The line under an entry's name: "generation 4 · #7 · balance 1.2 cm · self-collision 0 cm³ ·
+    // foot skate 3 cm/s", or "origin unknown" for entries saved before origins were kept.
     static QString describe(const LibraryEntry& entry);
 
 signals:

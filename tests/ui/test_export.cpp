@@ -5,6 +5,13 @@
 #include "tests/support/testdata.h"
 
 #include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSettings>
 #include <QFile>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -35,18 +42,25 @@ TEST(Export, FileNamesFollowThePattern)
     ExportItem entry;
     entry.name = QStringLiteral("Proud: v2/final?");
     entry.index = 1;
+    // Spaces become '_' too, unless kept.
     EXPECT_EQ(exportFileName(QStringLiteral("{project} {name}"), QStringLiteral("walk"), entry, QStringLiteral("glb")),
+              QStringLiteral("walk_Proud__v2_final_.glb"));
+    EXPECT_EQ(exportFileName(QStringLiteral("{project} {name}"), QStringLiteral("walk"), entry, QStringLiteral("glb"), true),
               QStringLiteral("walk Proud_ v2_final_.glb"));
+    EXPECT_EQ(exportFileName(QStringLiteral("  {name}\t"), QString(), entry, QStringLiteral("bvh")),
+              QStringLiteral("Proud__v2_final_.bvh")); // trimmed first: no '_' for the outer spaces
     EXPECT_EQ(exportFileName(QStringLiteral("{project}_{generation}"), QStringLiteral("walk"), entry, QStringLiteral("bvh")),
               QStringLiteral("walk_library.bvh"));
     // Nothing hidden, nothing empty, no way out of the folder.
     EXPECT_EQ(exportFileName(QStringLiteral("../{name}"), QString(), entry, QStringLiteral("bvh")),
-              QStringLiteral("_Proud_ v2_final_.bvh"));
+              QStringLiteral("_Proud__v2_final_.bvh"));
     EXPECT_EQ(exportFileName(QString(), QString(), ind, QStringLiteral("bvh")), QStringLiteral("motion.bvh"));
 
     // A pattern that names several items alike: numbered, case-insensitively unique.
     std::vector<ExportItem> items(3, ind);
     EXPECT_EQ(exportFileNames(QStringLiteral("Walk"), QString(), items, QStringLiteral("bvh")),
+              (QStringList{QStringLiteral("Walk.bvh"), QStringLiteral("Walk_2.bvh"), QStringLiteral("Walk_3.bvh")}));
+    EXPECT_EQ(exportFileNames(QStringLiteral("Walk"), QString(), items, QStringLiteral("bvh"), true),
               (QStringList{QStringLiteral("Walk.bvh"), QStringLiteral("Walk 2.bvh"), QStringLiteral("Walk 3.bvh")}));
 }
 
@@ -125,6 +139,67 @@ TEST(Export, AnUnwritableFolderIsReported)
     EXPECT_EQ(outcome.written, 0);
     ASSERT_EQ(outcome.errors.size(), 1);
     EXPECT_TRUE(outcome.errors[0].endsWith(QStringLiteral(": cannot create the folder"))) << outcome.errors[0].toStdString();
+}
+
+// The dialog's preview names the real first file of the chosen source, and the "Keep spaces"
+// choice is remembered.
+TEST(Export, TheDialogPreviewsTheRealFirstFileName)
+{
+    QSettings().remove(QStringLiteral("export"));
+    auto firstItem = [](ExportRequest::Source source) {
+        ExportItem item;
+        if (source == ExportRequest::Source::Library) {
+            item.name = QStringLiteral("Proud walk");
+            item.index = 0;
+        } else {
+            item.generation = 8;
+            item.index = source == ExportRequest::Source::Selection ? 4 : 0;
+            item.name = QStringLiteral("g8-%1").arg(item.index);
+        }
+        return item;
+    };
+    auto radio = [](QDialog& dialog, const QString& start) -> QRadioButton* {
+        for (QRadioButton* b : dialog.findChildren<QRadioButton*>())
+            if (b->text().startsWith(start))
+                return b;
+        return nullptr;
+    };
+    {
+        ExportDialog dialog(2, 3, 25, QStringLiteral("walk"), firstItem);
+        auto* format = dialog.findChild<QComboBox*>();
+        ASSERT_NE(format, nullptr);
+        format->setCurrentIndex(format->findData(QStringLiteral("fbx")));
+        // The selection is chosen first: its first individual is #4.
+        EXPECT_EQ(dialog.preview(), QStringLiteral("First file: walk_g8_4.fbx (and 1 more)"));
+        radio(dialog, QStringLiteral("The whole generation"))->setChecked(true);
+        EXPECT_EQ(dialog.preview(), QStringLiteral("First file: walk_g8_0.fbx (and 24 more)"));
+        auto* pattern = dialog.findChildren<QLineEdit*>().at(1); // after the folder
+        pattern->setText(QStringLiteral("{name}"));
+        radio(dialog, QStringLiteral("The library"))->setChecked(true);
+        EXPECT_EQ(dialog.preview(), QStringLiteral("First file: Proud_walk.fbx (and 2 more)"));
+        auto* keep = dialog.findChild<QCheckBox*>();
+        ASSERT_NE(keep, nullptr);
+        EXPECT_EQ(keep->text(), QStringLiteral("Keep spaces"));
+        keep->setChecked(true);
+        EXPECT_EQ(dialog.preview(), QStringLiteral("First file: Proud walk.fbx (and 2 more)"));
+        EXPECT_TRUE(dialog.request().keepSpaces);
+        EXPECT_EQ(dialog.request().source, ExportRequest::Source::Library);
+        dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        EXPECT_EQ(dialog.result(), QDialog::Accepted);
+    }
+    // Remembered: the next dialog keeps spaces, with the last pattern and format.
+    ExportDialog again(0, 1, 0, QStringLiteral("walk"), firstItem);
+    EXPECT_TRUE(again.request().keepSpaces);
+    EXPECT_EQ(again.request().extension, QStringLiteral("fbx"));
+    EXPECT_EQ(again.preview(), QStringLiteral("File: Proud walk.fbx"));
+    // And a plan made from the request keeps them in its paths.
+    ExportRequest request = again.request();
+    request.folder = QStringLiteral("/tmp/out");
+    ExportItem entry = firstItem(ExportRequest::Source::Library);
+    EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk")).paths, QStringList{QStringLiteral("/tmp/out/Proud walk.fbx")});
+    request.keepSpaces = false;
+    EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk")).paths, QStringList{QStringLiteral("/tmp/out/Proud_walk.fbx")});
+    QSettings().remove(QStringLiteral("export"));
 }
 
 int main(int argc, char** argv)
