@@ -39,7 +39,6 @@ QString tooLongToEvolve(const Clip& clip)
 BreedReport reportOf(const Generation& g)
 {
     BreedReport r;
-    r.generation = g.id;
     r.bred = int(g.individuals.size());
     for (const Individual& ind : g.individuals) {
         r.kept += ind.elite ? 1 : 0;
@@ -242,7 +241,7 @@ Status EvolutionController::breed()
 {
     if (!mSession)
         return refusal(mProblem);
-    if (mWatcher.isRunning())
+    if (mBreedPending)
         return refusal(tr("A breed is running: wait for it or cancel it (Esc)."));
     if (mSession->current() >= 0 && mSelected.empty() && mLibraryParents.isEmpty())
         return refusal(tr("Select one or more parents first: click the characters you like (or press Space on one)."));
@@ -250,6 +249,7 @@ Status EvolutionController::breed()
     if (!job)
         return job.error();
     mCancel->store(false);
+    mBreedPending = true;
     const int next = int(mSession->generations().size());
     emit breedingStarted(next);
     std::shared_ptr<const EvolutionSession> session = mSession;
@@ -278,12 +278,13 @@ Status EvolutionController::breed()
 
 void EvolutionController::finishBreed()
 {
+    mBreedPending = false;
     const bool cancelled = mCancel->load();
     Outcome outcome = mWatcher.result();
     BreedReport report;
     if (!cancelled && outcome.generation && mSession) {
         report = reportOf(*outcome.generation);
-        mSession->commit(outcome.job, std::move(*outcome.generation));
+        report.generation = mSession->commit(outcome.job, std::move(*outcome.generation)); // the id is given here
         mSelected.clear();
         mCurrentIndividual = -1;
         mShownGeneration = mSession->current();
@@ -299,16 +300,19 @@ void EvolutionController::finishBreed()
 
 void EvolutionController::cancel()
 {
-    if (mWatcher.isRunning())
+    if (mBreedPending)
         mCancel->store(true);
 }
 
 void EvolutionController::waitForBreed()
 {
-    if (!mWatcher.isRunning())
+    if (!mBreedPending)
         return;
     mWatcher.waitForFinished();
-    QCoreApplication::sendPostedEvents(&mWatcher); // the finished signal, now
+    // The watcher's finished signal comes as an event posted by the worker, maybe a moment
+    // after the future reports finished.
+    while (mBreedPending)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
 }
 
 Status EvolutionController::back()
@@ -325,7 +329,7 @@ Status EvolutionController::backstep(int generation)
 {
     if (!mSession)
         return refusal(tr("there is no evolution in this project"));
-    if (mWatcher.isRunning())
+    if (mBreedPending)
         return refusal(tr("wait for the breeding to finish, or cancel it"));
     if (generation == mSession->current())
         return Ok{};

@@ -87,7 +87,7 @@ public:
     // screen.
     Status breed();
     void cancel();
-    bool isBreeding() const { return mWatcher.isRunning(); }
+    bool isBreeding() const { return mBreedPending; }
     // Waits for a running breed to end and applies its result (tests; closing).
     void waitForBreed();
     const BreedReport& lastBreed() const { return mLastBreed; }
@@ -156,6 +156,7 @@ private:
     int mShownGeneration = -1;
     bool mApplying = false; // our own setEvolution(): the session already has it
     bool mActive = true;
+    bool mBreedPending = false; // started, its result not applied yet
     bool mStale = false;    // the search space changed while inactive
     QTimer mSpaceTimer;
     BreedReport mLastBreed;

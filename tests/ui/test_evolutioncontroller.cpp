@@ -127,20 +127,22 @@ TEST(EvolutionController, NothingToBreedFromIsRefusedWithAReason)
 TEST(EvolutionController, SettingsStepsMergeIntoOneUndoStep)
 {
     Fixture f;
-    const int before = f.doc.undoStack()->count();
+    const int steps = f.doc.undoStack()->count();
     GaSettings ga = f.evo->session()->ga;
-    for (double rate : {0.2, 0.25, 0.3}) {
+    ASSERT_NE(ga.mutationProbability, 0.43);
+    const double before = ga.mutationProbability;
+    for (double rate : {0.41, 0.42, 0.43}) {
         ga.mutationProbability = rate;
         f.evo->setGaSettings(ga, 101);
     }
-    EXPECT_EQ(f.doc.undoStack()->count(), before + 1);
-    EXPECT_EQ(f.evo->session()->ga.mutationProbability, 0.3);
+    EXPECT_EQ(f.doc.undoStack()->count(), steps + 1);
+    EXPECT_EQ(f.evo->session()->ga.mutationProbability, 0.43);
     ASSERT_TRUE(f.doc.project().evolution.settings.has_value());
-    EXPECT_EQ(f.doc.project().evolution.settings->ga.mutationProbability, 0.3);
+    EXPECT_EQ(f.doc.project().evolution.settings->ga.mutationProbability, 0.43);
     f.evo->setGaSettings(ga, 101); // no change, no step
-    EXPECT_EQ(f.doc.undoStack()->count(), before + 1);
+    EXPECT_EQ(f.doc.undoStack()->count(), steps + 1);
     f.doc.undoStack()->undo();
-    EXPECT_NE(f.evo->session()->ga.mutationProbability, 0.3);
+    EXPECT_EQ(f.evo->session()->ga.mutationProbability, before);
 }
 
 TEST(EvolutionController, LibraryKeepsOriginAndScoresThroughSaveAndReopen)
@@ -187,18 +189,17 @@ TEST(EvolutionController, LibraryKeepsOriginAndScoresThroughSaveAndReopen)
 TEST(EvolutionController, MaskingAJointNoGeneMovesSaysSo)
 {
     Fixture f;
-    const Skeleton& skeleton = f.doc.input().skeleton;
-    QString idle, moved;
-    for (const Joint& j : skeleton.joints()) {
-        if (f.evo->jointHasGenes(j.name)) {
-            if (moved.isEmpty())
-                moved = j.name;
-        } else if (idle.isEmpty()) {
-            idle = j.name;
-        }
-    }
-    ASSERT_FALSE(idle.isEmpty()) << "the sample's starter space moves every joint";
-    ASSERT_FALSE(moved.isEmpty());
+    // The sample's starter space moves every joint: unbind every gene that moves the head.
+    const QString idle = QStringLiteral("Head");
+    const std::vector<bool> moving = frozenGenes(f.doc.space(), {idle});
+    ASSERT_TRUE(std::find(moving.begin(), moving.end(), true) != moving.end());
+    for (int g = int(moving.size()) - 1; g >= 0; --g)
+        if (moving[size_t(g)])
+            f.doc.removeGene(g);
+    f.evo->reload();
+    EXPECT_FALSE(f.evo->jointHasGenes(idle));
+    const QString moved = QStringLiteral("LeftForeArm");
+    ASSERT_TRUE(f.evo->jointHasGenes(moved));
     EXPECT_TRUE(f.evo->toggleJointMutation(moved).isEmpty());
     EXPECT_TRUE(f.evo->session()->ga.frozenJoints.contains(moved));
     EXPECT_TRUE(f.evo->toggleJointMutation(moved).isEmpty());
