@@ -144,6 +144,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
         progress->setRange(0, 0);
         mBusy->setVisible(busy);
     });
+    // "Open in Editor": the individual's genome in the preview, its curves in the graph editor.
+    connect(mPopulation, &PopulationView::openInEditorRequested, this, [this](int individual) {
+        const EvolutionSession* session = mPopulation->session();
+        if (!session || session->current() < 0 || individual < 0
+            || individual >= int(session->currentGeneration().individuals.size()))
+            return;
+        mDocument->setPreviewGenome(session->currentGeneration().individuals[size_t(individual)].genome);
+        setView(View::Editor);
+        mStatus->setText(tr("Previewing #%1 of generation %2 in the editor: the gene sliders show its values")
+                             .arg(individual)
+                             .arg(session->current()));
+    });
     connect(mPopulation, &PopulationView::progress, this, [progress](int done, int total) {
         progress->setRange(0, total);
         progress->setValue(done);
@@ -260,6 +272,7 @@ void MainWindow::createMenus()
 
     QMenu* playback = menuBar()->addMenu(tr("&Playback"));
     QAction* play = playback->addAction(tr("&Play / Pause"), mPlayback, &PlaybackController::toggle);
+    mPlayAction = play;
     play->setShortcut(QKeySequence(Qt::Key_Space));
     play->setShortcutContext(Qt::ApplicationShortcut); // also while the 3D view has focus
     playback->addAction(tr("&Rewind"), this, [this] { mPlayback->setFrame(0); })->setShortcut(QKeySequence(Qt::Key_Home | Qt::ShiftModifier));
@@ -300,6 +313,8 @@ void MainWindow::setView(View view)
     }
     mViews->setCurrentIndex(view == View::Editor ? 0 : 1);
     (view == View::Editor ? mEditorAction : mPopulationAction)->setChecked(true);
+    // In the grid Space picks the individual under the keyboard: playback moves to P there.
+    mPlayAction->setShortcut(view == View::Editor ? QKeySequence(Qt::Key_Space) : QKeySequence(Qt::Key_P));
 }
 
 MainWindow::View MainWindow::view() const

@@ -167,7 +167,7 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
         mLibrary->setParents(mController->libraryParents());
     });
     connect(mController, &EvolutionController::currentIndividualChanged, this, [this](int i) {
-        if (i >= 0 && i < mList->count()) {
+        if (i >= 0 && i < mList->count() && mList->currentRow() != i) {
             const QSignalBlocker blocker(mList);
             mList->setCurrentRow(i);
         }
@@ -217,6 +217,8 @@ void PopulationView::createDocks()
     // Individuals: the selection as a list too (keyboard, screen readers), with their marks.
     auto* individuals = new QWidget(this);
     mList = new QListWidget(individuals);
+    mList->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // long marks are elided; the tooltip has them all
+    mList->setTextElideMode(Qt::ElideRight);
     mList->setToolTip(tr("Check the individuals to breed from — or click them in the grid: one to mutate, two or more to mate"));
     mBreed = new QPushButton(tr("Breed (N)"), individuals);
     mBreed->setToolTip(tr("Make the next generation from the selected individuals and the library entries checked as parents"));
@@ -264,6 +266,9 @@ void PopulationView::createDocks()
         if (Status s = mController->backstep(g); !s)
             warn(s.error().message);
     });
+    // Enter in a dock field hands the keys back to the grid (N, Space, arrows).
+    connect(mGa, &GaPanel::editingDone, this, [this] { mScene->widget()->setFocus(); });
+    connect(mFilters, &FilterPanel::editingDone, this, [this] { mScene->widget()->setFocus(); });
     connect(mInspector, &InspectorPanel::openInEditorRequested, this, &PopulationView::openInEditorRequested);
     connect(mLibrary, &LibraryPanel::saveRequested, this, [this] {
         const std::vector<int>& selected = mController->selection();
@@ -341,6 +346,15 @@ void PopulationView::createActions()
     mSketchAction->setCheckable(true);
     // The keyboard's way through the grid: arrows move the current individual (a dotted frame),
     // Space picks it, Return enlarges it, C compares the two picked side by side.
+    // These keys mean something in the docks' fields and lists too: they act only while the grid
+    // (or the Individuals list) has the focus.
+    auto gridKey = [this](QAction* a) {
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        removeAction(a); // not the whole view: its docks have fields
+        centralWidget()->addAction(a);
+        mList->addAction(a);
+        return a;
+    };
     auto step = [this](int dx, int dy) {
         const int n = mController->individualCount();
         if (n == 0)
@@ -350,19 +364,19 @@ void PopulationView::createActions()
         const int next = current < 0 ? 0 : std::clamp(current + dx + dy * columns, 0, n - 1);
         mController->setCurrentIndividual(next);
     };
-    action(tr("Next Individual"), QKeySequence(Qt::Key_Right), [step] { step(1, 0); });
-    action(tr("Previous Individual"), QKeySequence(Qt::Key_Left), [step] { step(-1, 0); });
-    action(tr("Individual Below"), QKeySequence(Qt::Key_Down), [step] { step(0, 1); });
-    action(tr("Individual Above"), QKeySequence(Qt::Key_Up), [step] { step(0, -1); });
-    action(tr("Pick"), QKeySequence(Qt::Key_Space), [this] {
+    gridKey(action(tr("Next Individual"), QKeySequence(Qt::Key_Right), [step] { step(1, 0); }));
+    gridKey(action(tr("Previous Individual"), QKeySequence(Qt::Key_Left), [step] { step(-1, 0); }));
+    gridKey(action(tr("Individual Below"), QKeySequence(Qt::Key_Down), [step] { step(0, 1); }));
+    gridKey(action(tr("Individual Above"), QKeySequence(Qt::Key_Up), [step] { step(0, -1); }));
+    gridKey(action(tr("Pick"), QKeySequence(Qt::Key_Space), [this] {
         if (mController->currentIndividual() < 0)
             mController->setCurrentIndividual(0);
         mController->toggleSelected(mController->currentIndividual());
-    });
-    action(tr("Enlarge"), QKeySequence(Qt::Key_Return), [this] {
+    }));
+    gridKey(action(tr("Enlarge"), QKeySequence(Qt::Key_Return), [this] {
         const int i = mController->currentIndividual();
         enlarge(mFocus >= 0 || i < 0 ? -1 : i);
-    });
+    }));
     action(tr("Compare Two"), QKeySequence(Qt::Key_C), [this] {
         const std::vector<int>& picked = mController->selection();
         if (mCompare.first >= 0)
@@ -371,12 +385,6 @@ void PopulationView::createActions()
             compare(picked[0], picked[1]);
         else
             warn(tr("Pick two individuals to compare them side by side (C)."));
-    });
-    action(tr("Play or Pause"), QKeySequence(Qt::Key_P), [this] {
-        if (mPlayback->isPlaying())
-            mPlayback->pause();
-        else
-            mPlayback->play();
     });
     action(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { mScene->frameAll(); });
 
@@ -600,7 +608,7 @@ void PopulationView::syncList()
         else
             item->setData(Qt::ForegroundRole, QVariant());
     }
-    if (mController->currentIndividual() >= 0)
+    if (mController->currentIndividual() >= 0 && mList->currentRow() != mController->currentIndividual())
         mList->setCurrentRow(mController->currentIndividual());
 }
 

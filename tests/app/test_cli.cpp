@@ -374,8 +374,8 @@ TEST(Cli, EvolveWritesEveryGenerationAndTheProjectWithItsHistory)
             EXPECT_TRUE(QFile::exists(QStringLiteral("%1/gen_%2/ind_%3.bvh").arg(out).arg(g, 2, 10, QLatin1Char('0')).arg(i, 2, 10, QLatin1Char('0'))));
     const auto project = loadProject(out + QStringLiteral("/walk.motionevo"));
     ASSERT_TRUE(project.ok()) << qPrintable(project.error().toString());
-    EXPECT_EQ(project->history[QStringLiteral("generations")].toArray().size(), 3);
-    EXPECT_EQ(project->history[QStringLiteral("current")].toInt(), 2);
+    EXPECT_EQ(project->evolution.generations.size(), 3u);
+    EXPECT_EQ(project->evolution.current, 2);
     // The same seed writes the same motions.
     const QString again = dir.filePath(QStringLiteral("again"));
     ASSERT_EQ(evolve(again).exitCode, 0);

@@ -205,7 +205,7 @@ TEST(ProjectFile, RoundTripIsExact)
     EXPECT_TRUE(back->space.genes == project.space.genes);
     EXPECT_TRUE(back->evolution == project.evolution);
     EXPECT_TRUE(back->unreadEvolution == project.unreadEvolution);
-    EXPECT_EQ(back->evolutionProblem, QStringLiteral("settings.ga: missing"));
+    EXPECT_EQ(back->evolutionProblem, QStringLiteral("settings.ga: missing; expected an object"));
     // Bit for bit, not just ==.
     EXPECT_EQ(std::bit_cast<quint64>(attribute(back->space.deformers[0], QStringLiteral("offset"))),
               std::bit_cast<quint64>(0.1234567890123));
@@ -364,7 +364,7 @@ TEST(ProjectFile, V1FixtureLoads)
     // Its early settings are no evolution state: kept as they are, with the reason.
     EXPECT_TRUE(p.evolution.empty());
     EXPECT_EQ(p.unreadEvolution.settings["population"].toInt(), 12);
-    EXPECT_EQ(p.evolutionProblem, QStringLiteral("settings.ga: missing"));
+    EXPECT_EQ(p.evolutionProblem, QStringLiteral("settings.ga: missing; expected an object"));
 }
 
 // A version 1 project with an evolution in it (tests/data/projects/v1_session.motionevo, written

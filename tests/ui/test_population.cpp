@@ -152,11 +152,12 @@ TEST(Population, BackstepFromTheHistoryAndBranch)
     ASSERT_TRUE(f.breed()); // generation 1, from g0:4
     ASSERT_EQ(f.view->session()->current(), 1);
 
-    // Click generation 0 in the history tree.
+    // Click generation 0 in the history: one flat row per generation, in id order.
     QTreeWidget* tree = f.view->historyPanel()->tree();
-    ASSERT_EQ(tree->topLevelItemCount(), 1);
+    ASSERT_EQ(tree->topLevelItemCount(), 2);
     QTreeWidgetItem* root = tree->topLevelItem(0);
-    ASSERT_EQ(root->childCount(), 1);
+    EXPECT_EQ(root->childCount(), 0);
+    EXPECT_EQ(root->data(0, Qt::UserRole).toInt(), 0);
     emit tree->itemClicked(root, 0);
     EXPECT_EQ(f.view->session()->current(), 0);
     EXPECT_EQ(f.doc->undoStack()->undoText(), QStringLiteral("Back to generation 0"));
@@ -167,9 +168,12 @@ TEST(Population, BackstepFromTheHistoryAndBranch)
     ASSERT_EQ(generations.size(), 3u);
     EXPECT_EQ(generations[2].parentGeneration, 0);
     EXPECT_EQ(generations[2].parents[0].source, QStringLiteral("g0:9"));
-    ASSERT_EQ(tree->topLevelItemCount(), 1);
-    EXPECT_EQ(tree->topLevelItem(0)->childCount(), 2);
+    ASSERT_EQ(tree->topLevelItemCount(), 3);
+    EXPECT_TRUE(tree->topLevelItem(2)->text(0).contains(QStringLiteral("from 0"))) << qPrintable(tree->topLevelItem(2)->text(0));
     EXPECT_FALSE(tree->topLevelItem(0)->icon(0).isNull()); // a thumbnail of the generation
+    // Generation 0's thumbnail is the individual its children were first bred from (#4), so it
+    // differs from generation 2's (a child of #9).
+    EXPECT_NE(tree->topLevelItem(0)->icon(0).pixmap(64).toImage(), tree->topLevelItem(2)->icon(0).pixmap(64).toImage());
 
     // Back (Alt+Left) steps to the parent generation; undo returns to generation 2.
     f.view->back();
@@ -380,6 +384,8 @@ TEST(Population, MinutesOfPlaybackNeitherLeakNorStall)
     auto* scene = dynamic_cast<Qt3DCharacterScene*>(f.view->scene());
     ASSERT_NE(scene, nullptr);
     PlaybackController* playback = f.window.playback();
+    EXPECT_TRUE(playback->isPlaying()); // the first breed starts playback
+    playback->pause();
     // Warm up, then play two minutes of frames (3,600 at 30 fps), letting the view draw after
     // every 4th (drawing each would take as long as the clip plays).
     for (int i = 0; i < 200; ++i) {
