@@ -40,6 +40,7 @@ evo_add_test(test_io SOURCES
   io/test_assimp_import.cpp
   io/test_assimp_scene.cpp
   io/test_projectfile.cpp
+  io/test_failingspans.cpp
   LIBS assimp::assimp)
 evo_add_test(test_deform SOURCES
   curves/test_channelcurve.cpp

@@ -193,4 +193,27 @@ QByteArray filterReportText(const FilterReport& r)
     return out;
 }
 
+std::vector<FailingSpan> failingSpans(const FilterReport& report, double frameTime)
+{
+    std::vector<FailingSpan> spans;
+    for (const FilterDescriptor& d : filterTable()) {
+        if (!d.enabled(report.settings) || !d.applicable(report.judgement.applicable))
+            continue;
+        const double tolerance = d.tolerance(report.settings);
+        const double perSecond = d.id == FilterId::Skate && frameTime > 0.0 ? 1.0 / frameTime : 1.0;
+        const std::vector<double>& terms = d.perFrame(report.judgement);
+        int start = -1;
+        for (int f = 0; f <= int(terms.size()); ++f) {
+            const bool over = f < int(terms.size()) && terms[size_t(f)] * perSecond > tolerance;
+            if (over && start < 0)
+                start = f;
+            if (!over && start >= 0) {
+                spans.push_back({d.id, start, f - 1});
+                start = -1;
+            }
+        }
+    }
+    return spans;
+}
+
 } // namespace evo

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "libevo/evolve/evaluation.h"
+#include "libevo/evolve/filtertable.h"
 
 #include <QByteArray>
 #include <QStringList>
@@ -38,6 +39,20 @@ constexpr int kReportedWorst = 5;
 //  added term, cm, cm³ or cm of slide; empty when the filter does not apply]}, "zmp": [[u, v] or null per frame],
 //  "support": [[[u, v], …] per frame]} — ground-plane coordinates in file units (Y up: x, z).
 QByteArray filterReportJson(const FilterReport& report);
+// A run of frames where one filter's added term is over its tolerance: what a timeline marks.
+struct FailingSpan {
+    FilterId filter = FilterId::Balance;
+    int first = 0; // frames of the report's clip, inclusive
+    int last = 0;
+    bool operator==(const FailingSpan&) const = default;
+};
+// Every such run, by filter (in filterTable() order), then by frame, for the filters that are
+// enabled and apply. Balance compares a frame's added distance (cm) and self-collision its added
+// volume (cm³) with the tolerance; foot skate a frame's added slide as a speed (cm over
+// `frameTime` seconds, cm/s). The scores are quantiles and averages of these terms, so a clip
+// can pass with a few frames marked, and fail with none only through skate's average.
+std::vector<FailingSpan> failingSpans(const FilterReport& report, double frameTime);
+
 // A few readable lines for a terminal.
 QByteArray filterReportText(const FilterReport& report);
 
