@@ -152,11 +152,11 @@ TEST(Population, BackstepFromTheHistoryAndBranch)
     ASSERT_TRUE(f.breed()); // generation 1, from g0:4
     ASSERT_EQ(f.view->session()->current(), 1);
 
-    // Click generation 0 in the history tree.
+    // Click generation 0 in the history (one flat row per generation).
     QTreeWidget* tree = f.view->historyPanel()->tree();
-    ASSERT_EQ(tree->topLevelItemCount(), 1);
+    ASSERT_EQ(tree->topLevelItemCount(), 2);
     QTreeWidgetItem* root = tree->topLevelItem(0);
-    ASSERT_EQ(root->childCount(), 1);
+    EXPECT_EQ(root->childCount(), 0);
     emit tree->itemClicked(root, 0);
     EXPECT_EQ(f.view->session()->current(), 0);
     EXPECT_EQ(f.doc->undoStack()->undoText(), QStringLiteral("Back to generation 0"));
@@ -167,8 +167,8 @@ TEST(Population, BackstepFromTheHistoryAndBranch)
     ASSERT_EQ(generations.size(), 3u);
     EXPECT_EQ(generations[2].parentGeneration, 0);
     EXPECT_EQ(generations[2].parents[0].source, QStringLiteral("g0:9"));
-    ASSERT_EQ(tree->topLevelItemCount(), 1);
-    EXPECT_EQ(tree->topLevelItem(0)->childCount(), 2);
+    ASSERT_EQ(tree->topLevelItemCount(), 3);
+    EXPECT_TRUE(tree->topLevelItem(2)->text(0).startsWith(QStringLiteral("↳ Generation 2 · from 0 · 1 parent · 25 bred")));
     EXPECT_FALSE(tree->topLevelItem(0)->icon(0).isNull()); // a thumbnail of the generation
 
     // Back (Alt+Left) steps to the parent generation; undo returns to generation 2.

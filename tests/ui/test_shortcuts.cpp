@@ -229,7 +229,7 @@ TEST(Shortcuts, F2RenamesInTheLibrary)
 {
     Fixture f;
     f.view->breed();
-    ASSERT_TRUE(QTest::qWaitFor([&f] { return !f.view->isBreeding(); }, 30000));
+    ASSERT_TRUE(QTest::qWaitFor([&f] { return !f.view->isBreeding() && f.view->session()->current() == 0; }, 30000));
     f.view->setSelection({4});
     ASSERT_TRUE(f.view->saveSelectionToLibrary(QStringLiteral("Four")).ok());
     QListWidget* list = f.view->libraryPanel()->list();
