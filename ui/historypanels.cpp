@@ -37,16 +37,27 @@ class TwoLineDelegate : public QStyledItemDelegate {
 public:
     using QStyledItemDelegate::QStyledItemDelegate;
 
-    void paint(QPainter* painter, const QStyleOptionViewItem& option, const QModelIndex& index) const override
-    {
-        QStyledItemDelegate::paint(painter, option, index); // initStyleOption adds the detail
-    }
     QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override
     {
-        QStyleOptionViewItem opt = withDetail(option, index);
+        QStyleOptionViewItem opt(option);
+        initStyleOption(&opt, index);
         const QWidget* widget = option.widget;
         QStyle* style = widget ? widget->style() : QApplication::style();
+        // Wrapped to the list's width (less the check box), so a narrow dock shows every word.
+        if (const auto* view = qobject_cast<const QAbstractItemView*>(widget)) {
+            const int check = style->pixelMetric(QStyle::PM_IndicatorWidth, &opt, widget) + 8;
+            opt.rect.setWidth(std::max(80, view->viewport()->width() - check));
+            opt.features |= QStyleOptionViewItem::WrapText;
+        }
         return style->sizeFromContents(QStyle::CT_ItemViewItem, &opt, QSize(), widget);
+    }
+    // The name's editor covers the name's line only, not the details under it.
+    void updateEditorGeometry(QWidget* editor, const QStyleOptionViewItem& option, const QModelIndex& index) const override
+    {
+        QStyledItemDelegate::updateEditorGeometry(editor, option, index);
+        QRect r = editor->geometry();
+        r.setHeight(std::min(r.height(), editor->sizeHint().height()));
+        editor->setGeometry(r);
     }
 
 protected:
@@ -55,15 +66,8 @@ protected:
         QStyledItemDelegate::initStyleOption(option, index);
         const QString detail = index.data(kDetailRole).toString();
         if (!detail.isEmpty())
-            option->text += QLatin1Char('\n') + detail;
-    }
-
-private:
-    QStyleOptionViewItem withDetail(const QStyleOptionViewItem& option, const QModelIndex& index) const
-    {
-        QStyleOptionViewItem opt(option);
-        initStyleOption(&opt, index);
-        return opt;
+            option->text += QChar(QChar::LineSeparator) + detail; // a break that wrapping keeps
+        option->features |= QStyleOptionViewItem::WrapText;
     }
 };
 
@@ -158,6 +162,8 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent)
     mList->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     mList->setIconSize(QSize(40, 40));
     mList->setItemDelegate(new TwoLineDelegate(mList));
+    mList->setWordWrap(true);
+    mList->setResizeMode(QListView::Adjust); // rows wrap again when the dock is resized
     mList->setMinimumHeight(140);
     mList->setToolTip(tr("Saved motions. Check one to breed from it with the next Breed; double-click or F2 to rename"));
     mList->installEventFilter(this);

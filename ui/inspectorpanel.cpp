@@ -232,7 +232,8 @@ void InspectorPanel::setIndividual(const EvolutionSession* session, int individu
     for (int p : ind.parents)
         if (p >= 0 && p < int(g.parents.size()))
             parents << parentName(g.parents[size_t(p)].source);
-    mParents->setText(parents.isEmpty() ? tr("Parents: none recorded")
+    mParents->setText(ind.elite            ? tr("Parent: itself, carried over from the selection")
+                      : parents.isEmpty() ? tr("Parents: none recorded")
                                         : (parents.size() == 1 ? tr("Parent: %1") : tr("Parents: %1"))
                                               .arg(parents.join(QStringLiteral(" × "))));
 }

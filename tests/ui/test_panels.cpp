@@ -8,6 +8,7 @@
 #include "ui/inspectorpanel.h"
 #include "tests/support/testdata.h"
 
+#include "libevo/deform/starterspace.h"
 #include "libevo/evolve/filtertable.h"
 #include "libevo/io/sessionfile.h"
 
@@ -382,6 +383,34 @@ TEST(Panels, TheInspectorSaysWhyAChildFailed)
     EXPECT_EQ(InspectorPanel::parentName(QStringLiteral("g3:7")), QStringLiteral("generation 3 · #7"));
     EXPECT_EQ(InspectorPanel::parentName(QStringLiteral("library:Proud walk")), QStringLiteral("library “Proud walk”"));
     EXPECT_EQ(InspectorPanel::parentName(QStringLiteral("default")), QStringLiteral("the input clip"));
+}
+
+// A clip the filters cannot judge (two bones, no feet): each filter says why, in words.
+TEST(Panels, TheInspectorSaysWhyAFilterDoesNotApply)
+{
+    const Clip bones = test::loadOrFail(QStringLiteral(EVO_TEST_DATA "/two_bones.dae")).clip;
+    auto space = starterSearchSpace(bones);
+    ASSERT_TRUE(space.ok()) << qPrintable(space.error().toString());
+    auto created = EvolutionSession::create(space.value(), bones, 3);
+    ASSERT_TRUE(created.ok()) << qPrintable(created.error().toString());
+    EvolutionSession& session = created.value();
+    session.ga.populationSize = 4;
+    ASSERT_TRUE(session.breed({}).ok());
+    const FilterApplicability& a = session.evaluator().applicability();
+    ASSERT_FALSE(a.balance);
+    ASSERT_FALSE(a.collision);
+    InspectorPanel panel;
+    panel.setIndividual(&session, 0);
+    EXPECT_EQ(panel.title(), QStringLiteral("#0 — passed on the first try"));
+    EXPECT_EQ(panel.parentsText(), QStringLiteral("Parent: the input clip"));
+    const QTreeWidgetItem* balance = panel.scoreTable()->topLevelItem(0);
+    EXPECT_EQ(balance->text(3), QStringLiteral("not applicable"));
+    EXPECT_EQ(balance->text(4), a.balanceNote);
+    EXPECT_FALSE(a.balanceNote.isEmpty());
+    EXPECT_TRUE(balance->text(1).isEmpty()); // no score that means nothing
+    const QTreeWidgetItem* collision = panel.scoreTable()->topLevelItem(1);
+    EXPECT_EQ(collision->text(3), QStringLiteral("not applicable"));
+    EXPECT_EQ(collision->text(4), a.collisionNote);
 }
 
 // The docks' fields: percentages and units, a tooltip on each, no paper references.

@@ -13,6 +13,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QListWidget>
@@ -233,9 +234,17 @@ TEST(Shortcuts, F2RenamesInTheLibrary)
     f.view->setSelection({4});
     ASSERT_TRUE(f.view->saveSelectionToLibrary(QStringLiteral("Four")).ok());
     QListWidget* list = f.view->libraryPanel()->list();
+    // The dock may have been closed or tabbed away by a remembered layout (tests share settings).
+    for (QDockWidget* dock : f.view->findChildren<QDockWidget*>())
+        if (dock->widget() == f.view->libraryPanel()) {
+            dock->show();
+            dock->raise();
+        }
+    f.window.activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(&f.window));
     list->setFocus();
     list->setCurrentRow(0);
-    ASSERT_TRUE(QTest::qWaitFor([list] { return list->hasFocus(); }, 2000));
+    ASSERT_TRUE(QTest::qWaitFor([list] { return list->hasFocus(); }, 2000)) << "the library list cannot take focus";
     QTest::keyClick(list, Qt::Key_F2);
     QApplication::processEvents();
     EXPECT_EQ(f.window.view(), MainWindow::View::Population);
