@@ -152,7 +152,7 @@ TEST(Population, BackstepFromTheHistoryAndBranch)
     ASSERT_TRUE(f.breed()); // generation 1, from g0:4
     ASSERT_EQ(f.view->session()->current(), 1);
 
-    // Click generation 0 in the history: one flat row per generation, in id order.
+    // Click generation 0 in the history (one flat row per generation).
     QTreeWidget* tree = f.view->historyPanel()->tree();
     ASSERT_EQ(tree->topLevelItemCount(), 2);
     QTreeWidgetItem* root = tree->topLevelItem(0);
@@ -169,7 +169,7 @@ TEST(Population, BackstepFromTheHistoryAndBranch)
     EXPECT_EQ(generations[2].parentGeneration, 0);
     EXPECT_EQ(generations[2].parents[0].source, QStringLiteral("g0:9"));
     ASSERT_EQ(tree->topLevelItemCount(), 3);
-    EXPECT_TRUE(tree->topLevelItem(2)->text(0).contains(QStringLiteral("from 0"))) << qPrintable(tree->topLevelItem(2)->text(0));
+    EXPECT_TRUE(tree->topLevelItem(2)->text(0).startsWith(QStringLiteral("↳ Generation 2 · from 0 · 1 parent · 25 bred")));
     EXPECT_FALSE(tree->topLevelItem(0)->icon(0).isNull()); // a thumbnail of the generation
     // Generation 0's thumbnail is the individual its children were first bred from (#4), so it
     // differs from generation 2's (a child of #9).
