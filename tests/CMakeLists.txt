@@ -92,6 +92,10 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_render ui/render/test_characterview.cpp)
 target_link_libraries(test_render PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+# The population's tile grid (OpenGL) and the timeline bar: its own main() too, drawn under X.
+add_executable(test_tileview ui/render/test_tileview.cpp)
+target_link_libraries(test_tileview PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_tileview DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # The designer's loop in the population view, under X (the grid draws).
 add_executable(test_population ui/test_population.cpp)

@@ -10,6 +10,7 @@ add_library(evo_ui STATIC
   historypanels.cpp historypanels.h
   mainwindow.cpp mainwindow.h
   populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp
+  timelinebar.cpp timelinebar.h
 )
 target_include_directories(evo_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(evo_ui PUBLIC evo Qt6::Widgets Qt6::Concurrent)
@@ -25,11 +26,14 @@ target_include_directories(evo_sketch PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(evo_sketch PUBLIC evo Qt6::Gui)
 target_link_libraries(evo_ui PUBLIC evo_sketch)
 
-# ui/render: the 3D character view (Qt3D behind the CharacterScene interface).
-find_package(Qt6 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras 3DInput 3DLogic)
+# ui/render: the 3D character view (Qt3D behind the CharacterScene interface) and the population's
+# tile grid (TileView, plain OpenGL).
+find_package(Qt6 REQUIRED COMPONENTS 3DCore 3DRender 3DExtras 3DInput 3DLogic OpenGL OpenGLWidgets)
 target_sources(evo_ui PRIVATE
   render/characterscene.h
   render/playback.cpp render/playback.h
   render/qt3dcharacterscene.cpp render/qt3dcharacterscene.h
+  render/tilelayout.cpp render/tilelayout.h
+  render/tileview.cpp render/tileview.h render/tileviewdecor.cpp
 )
-target_link_libraries(evo_ui PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic)
+target_link_libraries(evo_ui PUBLIC Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic Qt6::OpenGL Qt6::OpenGLWidgets)
