@@ -702,4 +702,31 @@ Eigen::AlignedBox3d CharacterMesh::bounds(const Poses& poses, const Eigen::Vecto
     return box;
 }
 
+double CharacterMesh::horizontalRadius(const Poses& poses, const Eigen::Vector3d& centre) const
+{
+    double most2 = 0.0;
+    bool any = false;
+    const bool endSites = poses.endSites.size() == poses.positions.size();
+    auto reach = [&](const Eigen::Vector3d& p) {
+        const Eigen::Vector3d q = mAxes * p - centre;
+        most2 = std::max(most2, q.x() * q.x() + q.z() * q.z());
+        any = true;
+    };
+    for (size_t k = 0; k < poses.positions.size(); ++k) {
+        const size_t joint = k % size_t(std::max(1, poses.jointCount));
+        if (joint < mHelper.size() && mHelper[joint])
+            continue;
+        reach(poses.positions[k]);
+        if (endSites && poses.endSites[k].allFinite()) {
+            const Eigen::Vector3d d = poses.endSites[k] - poses.positions[k];
+            const double length = d.norm(), most = kMaxEndSite * mBodyHeight;
+            reach(poses.positions[k] + (length > most ? Eigen::Vector3d(d * (most / length)) : d));
+        }
+    }
+    if (!any)
+        return 0.0;
+    const double grow = std::max({mMaxRadius * (1.0 + kCap), mHead.radius, mRingFirstVertex >= 0 ? 0.36 * mBodyHeight : 0.0});
+    return std::sqrt(most2) + grow;
+}
+
 } // namespace evo

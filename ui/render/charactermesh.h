@@ -167,6 +167,10 @@ public:
     // grown by the thickest bone radius, the head, the ring and the mark so the drawn surface is
     // inside it.
     Eigen::AlignedBox3d bounds(const Poses& poses, const Eigen::Vector3d& offset) const;
+    // The largest horizontal (scene XZ) distance of the drawn surface from the vertical line
+    // through `centre` (scene units, the poses unmoved) over all frames, grown as bounds() is:
+    // the radius of the cylinder the figure stays inside however it is turned about that line.
+    double horizontalRadius(const Poses& poses, const Eigen::Vector3d& centre) const;
 
     // The direction (scene axes, unit, horizontal) the character faces in its rest pose, from
     // its hips or shoulders; +Z when it cannot tell.

@@ -193,7 +193,7 @@ void TileView::rebuild()
         const Poses& drawn = mSketchbook ? *it.sketchPoses : *t.poses;
         const Eigen::AlignedBox3d box = it.mesh.bounds(drawn, Eigen::Vector3d::Zero());
         it.centre = box.center();
-        radius = std::max(radius, 0.5 * std::hypot(box.sizes().x(), box.sizes().z()));
+        radius = std::max(radius, it.mesh.horizontalRadius(drawn, it.centre));
         bottom = std::min(bottom, box.min().y());
         top = std::max(top, box.max().y());
         haveExtent = true;
@@ -354,18 +354,23 @@ void TileView::relayout()
             mShown.push_back(i);
     else
         mShown = mShownRequest;
-    const QFontMetrics fm(font());
     const int n = int(mShown.size());
     const QRect area = rect().adjusted(kMargin, kMargin, -kMargin, -kMargin);
     mGrid = tileGrid(n, area, extentAspect(mExtent, kGridPitch), kGap);
     const int cellH = mGrid.cell.height();
     const int labelPx = std::clamp(int(cellH * 0.1), 9, 18);
-    mTopBand = std::min(cellH / 5, labelPx + 4);
+    mTopBand = std::min(cellH / 8, labelPx / 2 + 2); // the number sits in the corner, beside the head
     const bool captions = std::any_of(mShown.begin(), mShown.end(), [&](int i) { return !mTiles[size_t(i)].caption.isEmpty(); });
     mBottomBand = captions ? std::min(cellH / 6, std::clamp(int(cellH * 0.08), 8, 15) + 3) : 2;
     mProjection = tileProjection(mCamera, mExtent, mGrid.cell, mTopBand, mBottomBand, mFrontYaw);
-    (void)fm;
+    mLayoutSize = size();
     update();
+}
+
+void TileView::ensureLayout() const
+{
+    if (size() != mLayoutSize)
+        const_cast<TileView*>(this)->relayout(); // the object itself is not const: only a cache is refreshed
 }
 
 int TileView::shownSlot(int tile) const
@@ -387,18 +392,21 @@ Eigen::Vector3d TileView::localOffset(int tile) const
 
 int TileView::tileAt(QPoint widgetPos) const
 {
+    ensureLayout();
     const int slot = mGrid.cellAt(widgetPos);
     return slot >= 0 && slot < int(mShown.size()) ? mShown[size_t(slot)] : -1;
 }
 
 QRect TileView::tileRect(int index) const
 {
+    ensureLayout();
     const int slot = shownSlot(index);
     return slot < 0 ? QRect() : mGrid.cellRect(slot);
 }
 
 QPointF TileView::project(int tile, const Eigen::Vector3d& scenePoint) const
 {
+    ensureLayout();
     const QRect cell = tileRect(tile);
     if (cell.isEmpty() || !mItems[size_t(tile)]->valid)
         return QPointF(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
@@ -515,6 +523,7 @@ void TileView::writeVertices()
 
 void TileView::paintGL()
 {
+    ensureLayout();
     ++mFramesDrawn;
     QOpenGLFunctions* f = context()->functions();
     const QColor bg = backgroundColour();

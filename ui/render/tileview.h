@@ -150,6 +150,7 @@ private:
 
     void rebuild();            // meshes, buffers' layout, extent (after setTiles / setSketchbook)
     void relayout();           // the grid and projection (after resize, shown, camera)
+    void ensureLayout() const; // relayout() when the size changed unseen (a hidden widget's resize)
     void uploadStatic();       // colours and indices
     void writeVertices();      // the animated vertices at mTime into mVertices
     void drawCells(class QPainter& painter, bool under);
@@ -169,6 +170,7 @@ private:
     double mFrontYaw = 0.0;  // the yaw that faces the characters (degrees)
     TileExtent mExtent;
     TileGrid mGrid;
+    QSize mLayoutSize; // the size mGrid was laid out for
     TileProjection mProjection;
     int mTopBand = 0;
     int mBottomBand = 0;

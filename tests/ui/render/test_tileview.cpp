@@ -473,8 +473,11 @@ TEST(TileView, MarksChangeWithoutNewTiles)
             && std::abs(qBlue(p) - accent.blue()) < 20;
     }
     EXPECT_GT(frame, r.width() - 100);
-    // The best-effort character is drawn in its new greyish colour: hardly any orange left.
-    EXPECT_LT(characterPixels(image, s.view.tileRect(1)), characterPixels(image, s.view.tileRect(4)) / 4);
+    // The best-effort character is drawn in its new greyish colour: hardly any orange left inside
+    // its (red) frame and above its caption.
+    auto figure = [&](int i) { return characterPixels(image, s.view.tileRect(i).adjusted(5, 5, -5, -25)); };
+    EXPECT_GT(figure(4), 150);
+    EXPECT_LT(figure(1), figure(4) / 4);
 }
 
 TEST(TileView, SketchbookFitsThePath)
