@@ -1,10 +1,15 @@
 #include "ui/render/tileview.h"
 
+#include <QCoreApplication>
 #include <QCursor>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLBuffer>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLPaintDevice>
+#include <QOpenGLWindow>
+#include <QVBoxLayout>
 #include <QOpenGLFunctions>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
@@ -112,25 +117,101 @@ struct TileView::Gl {
     bool ok = false;
 };
 
+// The OpenGL surface: draws through its view, hands its input to it.
+class TileWindow : public QOpenGLWindow {
+public:
+    explicit TileWindow(TileView* view) : mView(view) {}
+
+protected:
+    void initializeGL() override { mView->initializeGL(); }
+    void paintGL() override
+    {
+        ++mView->mFramesDrawn;
+        mView->render(*this, devicePixelRatio());
+    }
+    void mousePressEvent(QMouseEvent* e) override { mView->mousePressEvent(e); }
+    void mouseMoveEvent(QMouseEvent* e) override { mView->mouseMoveEvent(e); }
+    void mouseReleaseEvent(QMouseEvent* e) override { mView->mouseReleaseEvent(e); }
+    void mouseDoubleClickEvent(QMouseEvent* e) override { mView->mouseDoubleClickEvent(e); }
+    void wheelEvent(QWheelEvent* e) override { mView->wheelEvent(e); }
+    void keyPressEvent(QKeyEvent* e) override
+    {
+        mView->keyPressEvent(e);
+        if (!e->isAccepted()) // not ours: to the widgets around the view (shortcuts, the panel)
+            QCoreApplication::sendEvent(mView->parentWidget() ? mView->parentWidget() : mView, e);
+    }
+    bool event(QEvent* e) override
+    {
+        if (e->type() == QEvent::Leave)
+            mView->leaveEvent(e);
+        return QOpenGLWindow::event(e);
+    }
+
+private:
+    TileView* mView;
+};
+
 TileView::TileView(QWidget* parent, int samples)
-    : QOpenGLWidget(parent), mSamples(std::max(0, samples))
+    : QWidget(parent), mSamples(std::max(0, samples))
 {
     QSurfaceFormat format = QSurfaceFormat::defaultFormat();
     format.setSamples(mSamples);
     format.setDepthBufferSize(24);
-    setFormat(format);
+    mWindow = new TileWindow(this);
+    mWindow->setFormat(format);
+    mContainer = QWidget::createWindowContainer(mWindow, this);
+    mContainer->setFocusPolicy(Qt::StrongFocus);
+    mContainer->setMouseTracking(true);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(mContainer);
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
+    setFocusProxy(mContainer);
     setMinimumSize(120, 90);
 }
 
 TileView::~TileView()
 {
-    if (mGl && context()) {
-        makeCurrent();
+    if (mGl && mWindow->isValid()) {
+        mWindow->makeCurrent();
         mGl.reset();
-        doneCurrent();
+        mWindow->doneCurrent();
     }
+}
+
+QWindow* TileView::renderWindow() const
+{
+    return mWindow;
+}
+
+void TileView::scheduleFrame()
+{
+    mWindow->update();
+}
+
+QImage TileView::grabFramebuffer()
+{
+    if (!mWindow->isValid() || !mGl)
+        return {};
+    mWindow->makeCurrent();
+    const double dpr = mWindow->devicePixelRatio();
+    const QSize px(int(std::lround(width() * dpr)), int(std::lround(height() * dpr)));
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    format.setSamples(mSamples);
+    QOpenGLFramebufferObject fbo(px, format);
+    fbo.bind();
+    {
+        QOpenGLPaintDevice device(px);
+        device.setDevicePixelRatio(dpr);
+        render(device, dpr);
+    }
+    fbo.release();
+    QImage image = fbo.toImage();
+    image.setDevicePixelRatio(dpr);
+    mWindow->doneCurrent();
+    return image;
 }
 
 void TileView::setTiles(std::vector<Tile> tiles, BodyFrame body)
@@ -283,7 +364,7 @@ void TileView::updateMarks(int index, unsigned marks, QColor colour, QString cap
     }
     if (hadCaption != !t.caption.isEmpty())
         relayout();
-    update();
+    scheduleFrame();
 }
 
 void TileView::setTime(double frame)
@@ -293,7 +374,7 @@ void TileView::setTime(double frame)
     mTime = frame;
     if (!mSketchbook)
         mVerticesDirty = true;
-    update();
+    scheduleFrame();
 }
 
 void TileView::setShown(std::vector<int> indices)
@@ -364,7 +445,7 @@ void TileView::relayout()
     mBottomBand = captions ? std::min(cellH / 6, std::clamp(int(cellH * 0.08), 8, 15) + 3) : 2;
     mProjection = tileProjection(mCamera, mExtent, mGrid.cell, mTopBand, mBottomBand, mFrontYaw);
     mLayoutSize = size();
-    update();
+    scheduleFrame();
 }
 
 void TileView::ensureLayout() const
@@ -452,7 +533,7 @@ int TileView::jointAt(int tile, QPoint widgetPos) const
 void TileView::initializeGL()
 {
     mGl = std::make_unique<Gl>();
-    QOpenGLContext* ctx = context();
+    QOpenGLContext* ctx = QOpenGLContext::currentContext();
     const bool core = ctx->format().profile() == QSurfaceFormat::CoreProfile;
     Gl& g = *mGl;
     g.ok = g.program.addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(kVertexShader, core, true))
@@ -472,18 +553,16 @@ void TileView::initializeGL()
     mVerticesDirty = true;
 }
 
-void TileView::resizeGL(int, int) {}
-
 void TileView::resizeEvent(QResizeEvent* event)
 {
-    QOpenGLWidget::resizeEvent(event);
+    QWidget::resizeEvent(event);
     relayout(); // also while hidden, so that tileRect() follows resize()
 }
 
 void TileView::uploadStatic()
 {
     Gl& g = *mGl;
-    QOpenGLFunctions* f = context()->functions();
+    QOpenGLFunctions* f = QOpenGLContext::currentContext()->functions();
     QOpenGLVertexArrayObject::Binder vao(&g.vao);
     g.colours.bind();
     g.colours.allocate(mColours.data(), int(mColours.size() * sizeof(float)));
@@ -521,16 +600,15 @@ void TileView::writeVertices()
     }
 }
 
-void TileView::paintGL()
+void TileView::render(QPaintDevice& device, double dpr)
 {
     ensureLayout();
-    ++mFramesDrawn;
-    QOpenGLFunctions* f = context()->functions();
+    QOpenGLFunctions* f = QOpenGLContext::currentContext()->functions();
     const QColor bg = backgroundColour();
     f->glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
-    f->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    f->glClear(GL_COLOR_BUFFER_BIT); // depth: cleared before the characters, after the painter's first pass
 
-    QPainter painter(this);
+    QPainter painter(&device);
     painter.setRenderHint(QPainter::Antialiasing);
     drawCells(painter, true);
 
@@ -575,7 +653,6 @@ void TileView::paintGL()
         f->glClear(GL_DEPTH_BUFFER_BIT);
         g.program.bind();
         QOpenGLVertexArrayObject::Binder vao(&g.vao);
-        const double dpr = devicePixelRatioF();
         const int fbHeight = int(std::lround(height() * dpr));
         const TileProjection& p = mProjection;
         const double w = mGrid.cell.width();
@@ -714,7 +791,7 @@ void TileView::leaveEvent(QEvent* event)
         mHovered = -1;
         emit hovered(-1, QCursor::pos());
     }
-    QOpenGLWidget::leaveEvent(event);
+    QWidget::leaveEvent(event);
 }
 
 void TileView::keyPressEvent(QKeyEvent* event)
@@ -724,7 +801,7 @@ void TileView::keyPressEvent(QKeyEvent* event)
         event->accept();
         return;
     }
-    QOpenGLWidget::keyPressEvent(event);
+    event->ignore();
 }
 
 } // namespace evo

@@ -8,14 +8,16 @@
 
 #include <Eigen/Core>
 #include <QColor>
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <QString>
 
 #include <memory>
 #include <optional>
 #include <vector>
 
-class QOpenGLShaderProgram;
+class QPaintDevice;
+class QWindow;
 
 namespace evo {
 
@@ -62,11 +64,16 @@ struct Tile {
 // camera is orthographic and shared: a turntable about each character's own centre (left drag
 // turns, right or middle drag or Shift + left drag pans, the wheel zooms; Home or F frames all).
 // A whole cell is its click target. Times are in frames of the view's clock (not seconds).
-class TileView : public QOpenGLWidget {
+//
+// A QWidget hosting a QOpenGLWindow (QWidget::createWindowContainer), not a QOpenGLWidget: on
+// llvmpipe a QOpenGLWidget's composition alone costs ~13 ms of CPU a frame at 1280 x 800 (36 fps
+// drawing nothing, against 125 fps for the window). Mouse and key events reach the view whether
+// they are sent to the widget or to the window.
+class TileView : public QWidget {
     Q_OBJECT
 public:
-    // `samples`: multisampling of the widget's framebuffer (0 = none, 4 = MSAA 4x); fixed for the
-    // widget's lifetime.
+    // `samples`: multisampling of the window's framebuffer (0 = none, 4 = MSAA 4x); fixed for the
+    // view's lifetime. The window takes QSurfaceFormat::defaultFormat() otherwise (swap interval).
     explicit TileView(QWidget* parent = nullptr, int samples = 0);
     ~TileView() override;
 
@@ -117,7 +124,12 @@ public:
     // widget coordinates; NaN when the tile is not shown.
     QPointF project(int tile, const Eigen::Vector3d& scenePoint) const;
 
-    qint64 framesDrawn() const { return mFramesDrawn; } // paintGL() calls so far
+    qint64 framesDrawn() const { return mFramesDrawn; } // frames drawn on screen so far (not grabs)
+    // The view as it draws now (widget size, device pixels), rendered offscreen; null before the
+    // window has been shown once (no OpenGL context yet).
+    QImage grabFramebuffer();
+    // The OpenGL window inside (e.g. to wait for it to be exposed).
+    QWindow* renderWindow() const;
 
     // The colours the view paints with (for tests and for matching widgets around it).
     static QColor backgroundColour(); // between and around the cells
@@ -132,10 +144,7 @@ signals:
     void hovered(int tile, QPoint globalPos);                // the tile under the mouse changed; -1 on leaving
 
 protected:
-    void initializeGL() override;
-    void resizeGL(int w, int h) override;
     void resizeEvent(QResizeEvent* event) override;
-    void paintGL() override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
@@ -147,6 +156,12 @@ protected:
 private:
     struct Item;
     struct Gl;
+    friend class TileWindow;
+
+    void initializeGL();
+    // Draws every shown cell into the bound framebuffer (`device` is its QPainter target).
+    void render(QPaintDevice& device, double dpr);
+    void scheduleFrame();
 
     void rebuild();            // meshes, buffers' layout, extent (after setTiles / setSketchbook)
     void relayout();           // the grid and projection (after resize, shown, camera)
@@ -182,6 +197,8 @@ private:
     std::unique_ptr<Gl> mGl;
     qint64 mFramesDrawn = 0;
     int mSamples = 0;
+    class TileWindow* mWindow = nullptr; // owned by mContainer
+    QWidget* mContainer = nullptr;
 
     // mouse
     QPoint mPressPos;

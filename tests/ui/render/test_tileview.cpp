@@ -26,6 +26,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <sys/resource.h>
+
 using namespace evo;
 
 namespace {
@@ -173,6 +175,8 @@ struct Shown {
         view.setTime(20.0);
         view.show();
         EXPECT_TRUE(QTest::qWaitForWindowExposed(&view));
+        EXPECT_TRUE(QTest::qWaitForWindowExposed(view.renderWindow()));
+        QTest::qWait(50); // the first frame: the OpenGL context exists
     }
     QImage grab() { return view.grabFramebuffer().convertToFormat(QImage::Format_RGB32); }
 };
@@ -529,20 +533,33 @@ TEST(TileView, Pictures)
 
 namespace {
 
-double measureFps(const Source& src, int samples, double seconds)
+double cpuSeconds()
+{
+    rusage r{};
+    getrusage(RUSAGE_SELF, &r);
+    return double(r.ru_utime.tv_sec + r.ru_stime.tv_sec) + 1e-6 * double(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+
+struct Throughput {
+    double fps = 0.0;
+    double cpuMs = 0.0; // this process's CPU time (every thread, llvmpipe's too) per frame
+};
+
+Throughput measure(const Source& src, int samples, double seconds)
 {
     Shown s(QSize(1280, 800), tiles(src, 25), src.body, samples);
     QElapsedTimer clock;
     clock.start();
+    const double cpu = cpuSeconds();
     const qint64 first = s.view.framesDrawn();
     double frame = 0.0;
     while (clock.elapsed() < seconds * 1000.0) {
         frame += 0.5;
-        s.view.setTime(frame);
-        s.view.repaint(); // draws now (no vsync: the default format's swap interval is 0)
+        s.view.setTime(frame); // schedules a frame; no vsync: the default format's swap interval is 0
         QCoreApplication::processEvents();
     }
-    return double(s.view.framesDrawn() - first) / (clock.nsecsElapsed() * 1e-9);
+    const double frames = double(s.view.framesDrawn() - first);
+    return {frames / (clock.nsecsElapsed() * 1e-9), (cpuSeconds() - cpu) * 1e3 / std::max(1.0, frames)};
 }
 
 } // namespace
@@ -551,13 +568,14 @@ TEST(TileView, Throughput)
 {
     NEED_DISPLAY();
     for (int samples : {0, 4}) {
-        const double a = measureFps(sample(), samples, 3.0);
-        const double b = measureFps(mocap(), samples, 3.0);
-        std::printf("[ fps      ] 25 tiles 1280x800 MSAA %dx: sample %d joints %d frames %.1f fps; mocap %d joints %d frames %.1f fps\n",
-                    samples, sample().clip.skeleton.jointCount(), sample().poses->frameCount, a,
-                    mocap().clip.skeleton.jointCount(), mocap().poses->frameCount, b);
-        EXPECT_GT(a, 0.0);
-        EXPECT_GT(b, 0.0);
+        const Throughput a = measure(sample(), samples, 3.0);
+        const Throughput b = measure(mocap(), samples, 3.0);
+        std::printf("[ fps      ] 25 tiles 1280x800 MSAA %dx: sample (%d joints, %d frames) %.1f fps, %.1f ms CPU a frame; "
+                    "mocap (%d joints, %d frames) %.1f fps, %.1f ms CPU a frame\n",
+                    samples, sample().clip.skeleton.jointCount(), sample().poses->frameCount, a.fps, a.cpuMs,
+                    mocap().clip.skeleton.jointCount(), mocap().poses->frameCount, b.fps, b.cpuMs);
+        EXPECT_GT(a.fps, 0.0);
+        EXPECT_GT(b.fps, 0.0);
     }
 }
 
