@@ -32,7 +32,7 @@ constexpr double kJointPickPixels = 12.0;
 constexpr double kOrbitDegreesPerPixel = 0.4;
 constexpr int kGap = 4;                 // between cells, logical pixels
 constexpr int kMargin = 4;              // around the grid
-constexpr float kGhostFade = 0.6f;      // how far the ghost is washed towards the cell colour
+constexpr float kGhostFade = 0.7f;      // how far the ghost is washed out
 constexpr double kGridPitch = 15.0;     // the pitch the grid's shape is chosen for (stays put while orbiting)
 
 // Per-vertex lighting (cheap on llvmpipe, where fragments are the cost): colours are stored at
@@ -663,7 +663,9 @@ void TileView::render(QPaintDevice& device, double dpr)
                 view(r, c) = float(p.view(r, c));
         g.program.setUniformValue("uView", view);
         const QColor cell = cellColour();
-        g.program.setUniformValue("uFadeTo", QVector3D(cell.redF(), cell.greenF(), cell.blueF()));
+        // Washed towards a pale blue grey, lighter than the cells, so the ghost reads as a ghost.
+        const QColor ghost = cell.lighter(260);
+        g.program.setUniformValue("uFadeTo", QVector3D(ghost.redF(), ghost.greenF(), ghost.blueF()));
         // Cell pixels from tile-local scene coordinates: x = cx + s v.x, y = cy - s v.y, with
         // v = view (local - pivot); then to the cell's normalised device coordinates.
         Eigen::Matrix4d mvp = Eigen::Matrix4d::Zero();
@@ -690,14 +692,21 @@ void TileView::render(QPaintDevice& device, double dpr)
                 for (int c = 0; c < 4; ++c)
                     qm(rr, c) = float(m(rr, c));
             g.program.setUniformValue("uMvp", qm);
-            g.program.setUniformValue("uFade", 0.0f);
-            f->glDrawElements(GL_TRIANGLES, it.indexCount, GL_UNSIGNED_INT,
-                              reinterpret_cast<void*>(std::uintptr_t(it.firstIndex) * sizeof(std::uint32_t)));
             if (overlays && it.ghostIndexCount > 0) {
+                // The ghost first, then the character over it wherever they cross (its depth is
+                // cleared in the cell): the ghost reads as behind, see-through.
                 g.program.setUniformValue("uFade", kGhostFade);
                 f->glDrawElements(GL_TRIANGLES, it.ghostIndexCount, GL_UNSIGNED_INT,
                                   reinterpret_cast<void*>(std::uintptr_t(it.ghostFirstIndex) * sizeof(std::uint32_t)));
+                f->glEnable(GL_SCISSOR_TEST);
+                f->glScissor(int(std::lround(r.x() * dpr)), fbHeight - int(std::lround((r.y() + r.height()) * dpr)),
+                             int(std::lround(r.width() * dpr)), int(std::lround(r.height() * dpr)));
+                f->glClear(GL_DEPTH_BUFFER_BIT);
+                f->glDisable(GL_SCISSOR_TEST);
             }
+            g.program.setUniformValue("uFade", 0.0f);
+            f->glDrawElements(GL_TRIANGLES, it.indexCount, GL_UNSIGNED_INT,
+                              reinterpret_cast<void*>(std::uintptr_t(it.firstIndex) * sizeof(std::uint32_t)));
         }
         g.program.release();
         f->glViewport(0, 0, int(std::lround(width() * dpr)), fbHeight);

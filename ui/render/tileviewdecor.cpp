@@ -84,53 +84,57 @@ void TileView::drawCells(QPainter& painter, bool under)
             painter.setTransform(QTransform(rx, 0, 0, ry, c.x(), c.y()));
             painter.drawEllipse(QPointF(0, 0), 1.0, 1.0);
             painter.resetTransform();
-            if (overlays && t.poses) {
-                const FrameBlend blend = loopedFrame(t.poses->frameCount, mTime * t.speed);
-                const size_t frame = size_t(blend.weight < 0.5 ? blend.first : blend.second);
-                const TileOverlay& o = t.overlay;
-                if (frame < o.support.size() && o.support[frame].size() >= 2) {
-                    QPolygonF poly;
-                    for (const Eigen::Vector3d& p : o.support[frame])
-                        poly << project(i, p);
-                    painter.setPen(QPen(kSupportColour, 1.6));
-                    QColor fill = kSupportColour;
-                    fill.setAlpha(40);
-                    painter.setBrush(fill);
-                    painter.drawPolygon(poly);
-                }
-                QPainterPath trace;
-                bool open = false;
-                for (const auto& z : o.zmp) {
-                    if (!z) {
-                        open = false;
-                        continue;
-                    }
-                    const QPointF q = project(i, *z);
-                    if (open)
-                        trace.lineTo(q);
-                    else
-                        trace.moveTo(q);
-                    open = true;
-                }
-                QColor traceColour = kZmpColour;
-                traceColour.setAlpha(150);
-                painter.setPen(QPen(traceColour, 1.2));
-                painter.setBrush(Qt::NoBrush);
-                painter.drawPath(trace);
-                painter.setPen(Qt::NoPen);
-                if (frame < o.contacts.size()) {
-                    painter.setBrush(kContactColour);
-                    for (const Eigen::Vector3d& p : o.contacts[frame])
-                        painter.drawEllipse(project(i, p), 3.0, 3.0);
-                }
-                if (frame < o.zmp.size() && o.zmp[frame]) {
-                    painter.setBrush(kZmpColour);
-                    painter.setPen(QPen(QColor(10, 30, 40), 1.0));
-                    painter.drawEllipse(project(i, *o.zmp[frame]), 4.5, 4.5);
-                }
-            }
             painter.restore();
             continue;
+        }
+
+    if (overlays && t.poses && isDrawn(i)) { // over the characters, see-through
+        painter.save();
+        painter.setClipRect(cell);
+            const FrameBlend blend = loopedFrame(t.poses->frameCount, mTime * t.speed);
+            const size_t frame = size_t(blend.weight < 0.5 ? blend.first : blend.second);
+            const TileOverlay& o = t.overlay;
+            if (frame < o.support.size() && o.support[frame].size() >= 2) {
+                QPolygonF poly;
+                for (const Eigen::Vector3d& p : o.support[frame])
+                    poly << project(i, p);
+                painter.setPen(QPen(kSupportColour, 1.6));
+                QColor fill = kSupportColour;
+                fill.setAlpha(40);
+                painter.setBrush(fill);
+                painter.drawPolygon(poly);
+            }
+            QPainterPath trace;
+            bool open = false;
+            for (const auto& z : o.zmp) {
+                if (!z) {
+                    open = false;
+                    continue;
+                }
+                const QPointF q = project(i, *z);
+                if (open)
+                    trace.lineTo(q);
+                else
+                    trace.moveTo(q);
+                open = true;
+            }
+            QColor traceColour = kZmpColour;
+            traceColour.setAlpha(200);
+            painter.setPen(QPen(traceColour, 1.6));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawPath(trace);
+            painter.setPen(Qt::NoPen);
+            if (frame < o.contacts.size()) {
+                painter.setBrush(kContactColour);
+                for (const Eigen::Vector3d& p : o.contacts[frame])
+                    painter.drawEllipse(project(i, p), 3.0, 3.0);
+            }
+            if (frame < o.zmp.size() && o.zmp[frame]) {
+                painter.setBrush(kZmpColour);
+                painter.setPen(QPen(QColor(10, 30, 40), 1.0));
+                painter.drawEllipse(project(i, *o.zmp[frame]), 4.5, 4.5);
+            }
+            painter.restore();
         }
 
         // Frame: the mark's colour, bold for a selection.
