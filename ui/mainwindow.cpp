@@ -7,6 +7,7 @@
 #include "ui/document.h"
 #include "ui/genepanel.h"
 #include "ui/populationview.h"
+#include "ui/render/tileview.h"
 #include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
 
@@ -337,8 +338,7 @@ void MainWindow::updatePreviewCharacters()
 void MainWindow::captureWindow(std::function<void(QImage)> done)
 {
     // Each visible 3D view renders its own picture; they are painted over the window's grab.
-    auto paste = [this](QImage& window, CharacterScene* scene, const QImage& view) {
-        QWidget* w = scene->widget();
+    auto paste = [this](QImage& window, QWidget* w, const QImage& view) {
         if (view.isNull() || !w->isVisible())
             return;
         QPainter painter(&window);
@@ -347,17 +347,12 @@ void MainWindow::captureWindow(std::function<void(QImage)> done)
     };
     // Only visible views render (Qt3D draws nothing for a hidden window), so only they are asked.
     auto withGrid = [this, done, paste](QImage preview) {
-        CharacterScene* grid = mPopulation->scene();
-        auto finish = [this, done, paste, preview, grid](QImage population) {
-            QImage window = grab().toImage();
-            paste(window, mScene.get(), preview);
-            paste(window, grid, population);
-            done(window);
-        };
-        if (grid->widget()->isVisible())
-            grid->captureImage(finish);
-        else
-            finish(QImage());
+        QImage window = grab().toImage();
+        paste(window, mScene->widget(), preview);
+        TileView* grid = mPopulation->tiles();
+        if (grid->isVisible())
+            paste(window, grid, grid->grabFramebuffer());
+        done(window);
     };
     if (mScene->widget()->isVisible())
         mScene->captureImage(withGrid);

@@ -4,7 +4,7 @@
 #include "ui/populationview.h"
 
 #include "ui/historypanels.h"
-#include "ui/render/characterscene.h"
+#include "ui/render/tileview.h"
 
 namespace evo {
 
@@ -44,7 +44,7 @@ void PopulationView::playLibraryEntry(const QString& name)
     mFocus = -1; // one motion alone, then the whole grid again
     mCompare = {-1, -1};
     refresh(false);
-    mScene->frameAll();
+    mTiles->frameAll();
 }
 
 } // namespace evo

@@ -5,13 +5,14 @@
 #include "ui/historypanels.h"
 #include "ui/inspectorpanel.h"
 #include "ui/render/charactermesh.h"
-#include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
 #include "ui/render/posesketch.h"
 
 #include "libevo/core/limits.h"
 #include "libevo/evolve/filtertable.h"
+#include "libevo/io/filterreport.h"
 #include "libevo/io/sessionfile.h"
+#include "libevo/filters/contacts.h"
 #include "libevo/motion/bodyparts.h"
 
 #include <QAction>
@@ -30,6 +31,7 @@
 #include <QToolBar>
 #include <QToolTip>
 #include <QVBoxLayout>
+#include <QCursor>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
@@ -59,22 +61,31 @@ Eigen::AlignedBox3d sceneBounds(const Poses& poses, const Eigen::Matrix3d& axes,
     return box;
 }
 
-// The poses with the root's travel over the ground taken out (the up axis kept), so a clip that
-// walks away stays in its cell of the grid; the poses themselves when it travels less than
-// half a body height.
-std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, int up, double bodyHeight)
+// The root's travel over the ground at each frame (the up axis kept), to take out so a clip
+// that walks away stays in its cell of the grid; empty when it travels less than half a body
+// height (it stays in place as it is).
+std::vector<Eigen::Vector3d> groundTravel(const Poses& poses, int up, double bodyHeight)
 {
-    if (poses->frameCount == 0 || poses->jointCount == 0)
-        return poses;
-    std::vector<Eigen::Vector3d> travel(size_t(poses->frameCount));
+    if (poses.frameCount == 0 || poses.jointCount == 0)
+        return {};
+    std::vector<Eigen::Vector3d> travel(size_t(poses.frameCount));
     double farthest = 0.0;
-    for (int f = 0; f < poses->frameCount; ++f) {
-        Eigen::Vector3d d = poses->position(f, 0) - poses->position(0, 0);
+    for (int f = 0; f < poses.frameCount; ++f) {
+        Eigen::Vector3d d = poses.position(f, 0) - poses.position(0, 0);
         d[up] = 0.0;
         travel[size_t(f)] = d;
         farthest = std::max(farthest, d.norm());
     }
     if (farthest < 0.5 * bodyHeight)
+        return {};
+    return travel;
+}
+
+// The poses with groundTravel() taken out; the poses themselves when there is none.
+std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, int up, double bodyHeight)
+{
+    const std::vector<Eigen::Vector3d> travel = groundTravel(*poses, up, bodyHeight);
+    if (travel.empty())
         return poses;
     auto out = std::make_shared<Poses>(*poses);
     for (int f = 0; f < out->frameCount; ++f) {
@@ -88,6 +99,9 @@ std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, 
     return out;
 }
 
+// A tile's colours by state: a designer reads these at a glance (the frame and badges add more).
+const QColor kKeptColour(190, 160, 120);
+
 } // namespace
 
 PopulationView::PopulationView(Document* document, PlaybackController* playback, QWidget* parent)
@@ -96,44 +110,43 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
 {
     setWindowFlags(Qt::Widget); // a view inside the main window, with docks of its own
     setDockOptions(AnimatedDocks | AllowTabbedDocks);
-    mScene = createCharacterScene(this);
     auto* centre = new QWidget(this);
     auto* centreLayout = new QVBoxLayout(centre);
     centreLayout->setContentsMargins(0, 0, 0, 0);
-    centreLayout->addWidget(mScene->widget(), 1);
-    mTimeline = new QSlider(Qt::Horizontal, centre);
-    mTimeline->setToolTip(tr("Scrub through the motions (P plays and pauses)"));
+    centreLayout->setSpacing(0);
+    mTiles = new TileView(centre);
+    mTiles->setFocusPolicy(Qt::StrongFocus);
+    mTiles->setToolTip(QString()); // the hover text is per tile (describe())
+    centreLayout->addWidget(mTiles, 1);
+    mTimeline = new TimelineBar(centre);
+    mTimeline->setToolTip(tr("Frames of the motions: click or drag to scrub (P plays and pauses); coloured spans are "
+                             "where the enlarged or current individual fails a filter"));
     centreLayout->addWidget(mTimeline);
     setCentralWidget(centre);
-    connect(mTimeline, &QSlider::valueChanged, this, [this](int frame) {
-        if (std::lround(mPlayback->frame()) != frame)
-            mPlayback->setFrame(frame);
-    });
+    connect(mTimeline, &TimelineBar::scrubbed, this, [this](double frame) { mPlayback->setFrame(frame); });
 
-    SceneInteraction interaction;
-    interaction.clicked = [this](SceneHit hit, Qt::KeyboardModifiers modifiers) { onClicked(hit, modifiers); };
-    interaction.doubleClicked = [this](SceneHit hit) {
+    connect(mTiles, &TileView::clicked, this, &PopulationView::onClicked);
+    connect(mTiles, &TileView::doubleClicked, this, [this](int tile) {
         if (!mPlayingLibrary.isEmpty())
             playLibraryEntry({});
         else
-            enlarge(mFocus >= 0 || hit.character < 0 ? -1 : hit.character);
-    };
-    interaction.contextMenu = [this](SceneHit hit, QPoint globalPos) { onContextMenu(hit, globalPos); };
-    interaction.hovered = [this](SceneHit hit, QPoint globalPos) {
-        if (hit.character >= 0 && mPlayingLibrary.isEmpty())
-            QToolTip::showText(globalPos, describe(hit.character), mScene->widget());
+            enlarge(mFocus >= 0 || tile < 0 ? -1 : tile);
+    });
+    connect(mTiles, &TileView::contextMenuRequested, this, &PopulationView::onContextMenu);
+    connect(mTiles, &TileView::hovered, this, [this](int tile, QPoint globalPos) {
+        if (tile >= 0 && mPlayingLibrary.isEmpty())
+            QToolTip::showText(globalPos, describe(tile), mTiles);
         else
             QToolTip::hideText();
-    };
-    mScene->setInteraction(std::move(interaction));
+    });
+    connect(&mAnalysisWatcher, &QFutureWatcherBase::finished, this, &PopulationView::applyAnalysis);
 
     createDocks();
     createActions();
 
     connect(mPlayback, &PlaybackController::frameChanged, this, [this](double f) {
-        mScene->setTime(f);
-        const QSignalBlocker blocker(mTimeline);
-        mTimeline->setValue(int(std::lround(f)));
+        mTiles->setTime(f);
+        mTimeline->setFrame(f);
     });
     connect(document, &Document::projectReset, this, [this] {
         mFocus = -1;
@@ -162,7 +175,7 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
     connect(mController, &EvolutionController::selectionChanged, this, [this] {
         syncList();
         updateInfo();
-        updateCharacters();
+        updateMarks();
         updateInspector();
         mLibrary->setParents(mController->libraryParents());
     });
@@ -171,13 +184,16 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
             const QSignalBlocker blocker(mList);
             mList->setCurrentRow(i);
         }
-        updateCharacters();
+        updateMarks();
         updateInspector();
+        analyse();
     });
     connect(mController, &EvolutionController::libraryChanged, this, [this] {
         mLibrary->setLibrary(mController->session(), [this](int k) { return libraryThumbnail(k); });
         mLibrary->setParents(mController->libraryParents());
         updateInfo();
+        updateMarks(); // the library badge
+        syncList();
         showStatus();
     });
     connect(mController, &EvolutionController::settingsChanged, this, [this] {
@@ -185,7 +201,7 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
             mGa->setSettings(session->ga);
             mFilters->setSettings(session->filters, mController->defaultFilters(), session->evaluator().phenotyper().input());
         }
-        updateCharacters(); // frozen joints are drawn in their own colour
+        rebuildTiles(); // frozen joints are drawn in their own colour
         updateInspector();
     });
     connect(mController, &EvolutionController::breedingStarted, this, [this](int generation) {
@@ -226,6 +242,9 @@ void PopulationView::createDocks()
     mBack->setToolTip(tr("Step back to the generation these were bred from; breeding then branches from it (Alt+Left)"));
     mInfo = new QLabel(individuals);
     mInfo->setWordWrap(true);
+    // Room for the usual four lines, so the list below does not jump as the text changes.
+    mInfo->setMinimumHeight(4 * mInfo->fontMetrics().lineSpacing());
+    mInfo->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(mBreed);
     buttons->addWidget(mBack);
@@ -267,8 +286,8 @@ void PopulationView::createDocks()
             warn(s.error().message);
     });
     // Enter in a dock field hands the keys back to the grid (N, Space, arrows).
-    connect(mGa, &GaPanel::editingDone, this, [this] { mScene->widget()->setFocus(); });
-    connect(mFilters, &FilterPanel::editingDone, this, [this] { mScene->widget()->setFocus(); });
+    connect(mGa, &GaPanel::editingDone, this, [this] { mTiles->setFocus(); });
+    connect(mFilters, &FilterPanel::editingDone, this, [this] { mTiles->setFocus(); });
     connect(mInspector, &InspectorPanel::openInEditorRequested, this, &PopulationView::openInEditorRequested);
     connect(mLibrary, &LibraryPanel::saveRequested, this, [this] {
         const std::vector<int>& selected = mController->selection();
@@ -386,14 +405,20 @@ void PopulationView::createActions()
         else
             warn(tr("Pick two individuals to compare them side by side (C)."));
     });
-    action(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { mScene->frameAll(); });
+    gridKey(action(tr("Frame All"), QKeySequence(Qt::Key_Home), [this] { mTiles->frameAll(); },
+                   tr("Fit every shown character in its cell again (Home or F)")));
+    gridKey(action(tr("Front View"), QKeySequence(Qt::Key_1), [this] { mTiles->setViewPreset(TileView::ViewPreset::Front); }));
+    gridKey(action(tr("Side View"), QKeySequence(Qt::Key_3), [this] { mTiles->setViewPreset(TileView::ViewPreset::Side); }));
+    gridKey(action(tr("Top View"), QKeySequence(Qt::Key_7), [this] { mTiles->setViewPreset(TileView::ViewPreset::Top); }));
+    gridKey(action(tr("Three-Quarter View"), QKeySequence(Qt::Key_9),
+                   [this] { mTiles->setViewPreset(TileView::ViewPreset::ThreeQuarter); }));
 
     auto* tools = addToolBar(tr("Population"));
     tools->setObjectName(QStringLiteral("populationTools"));
     tools->addAction(mSketchAction);
     for (QAction* a : mViewActions)
         if (a->text() == tr("Select All") || a->text() == tr("Select None") || a->text() == tr("Invert Selection")
-            || a->text() == tr("Compare Two"))
+            || a->text() == tr("Compare Two") || a->text() == tr("Frame All") || a->text().endsWith(tr(" View")))
             tools->addAction(a);
 }
 
@@ -496,17 +521,20 @@ void PopulationView::onBreedFinished(const BreedReport& report)
     }
     emit busyChanged(false, statusText());
     if (report.mostlyBestEffort()) {
-        QMessageBox box(QMessageBox::Warning, tr("Most Children Failed the Filters"),
-                        tr("%1 of the %2 children of generation %3 failed a filter on every try: they are shown as the "
-                           "least bad (red marks).")
-                            .arg(report.bestEffort)
-                            .arg(report.bred - report.kept)
-                            .arg(report.generation),
-                        QMessageBox::Ok, this);
-        box.setInformativeText(tr("Widen the failing filter's tolerance or switch it off (Filters dock), or vary fewer "
-                                  "genes (switch joints off with Shift+click); the Inspector shows which filter fails."));
-        if (!qEnvironmentVariableIsSet("MOTIONEVO_NO_DIALOGS"))
-            box.exec();
+        // Not modal: the grid keeps playing and the designer can look before answering.
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("Most Children Failed the Filters"),
+                                    tr("%1 of the %2 children of generation %3 failed a filter on every try: they are "
+                                       "shown as the least bad (red marks).")
+                                        .arg(report.bestEffort)
+                                        .arg(report.bred - report.kept)
+                                        .arg(report.generation),
+                                    QMessageBox::Ok, this);
+        box->setObjectName(QStringLiteral("bestEffortWarning"));
+        box->setInformativeText(tr("Widen the failing filter's tolerance or switch it off (Filters dock), or vary fewer "
+                                   "genes (switch joints off with Shift+click); the Inspector shows which filter fails."));
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->setModal(false);
+        box->show();
     }
 }
 
@@ -523,7 +551,7 @@ void PopulationView::refresh(bool force)
     mLibrary->setLibrary(session, [this](int k) { return libraryThumbnail(k); });
     mLibrary->setParents(mController->libraryParents());
     const Clip& input = mDocument->project().input;
-    mTimeline->setRange(0, std::max(0, input.motion.frameCount() - 1));
+    mTimeline->setRange(std::max(1, input.motion.frameCount()));
 
     std::vector<Genome> genomes;
     if (session && session->current() >= 0)
@@ -550,6 +578,7 @@ void PopulationView::refresh(bool force)
             const BodyFrame& body = mController->body();
             for (const auto& poses : mPoses)
                 mGridPoses.push_back(inPlace(poses, body.upAxis, body.height));
+            mInputPoses = inPlace(std::make_shared<const Poses>(computePoses(input, true)), body.upAxis, body.height);
         }
         mShownGenomes = std::move(genomes);
         mShownGeneration = current;
@@ -561,10 +590,12 @@ void PopulationView::refresh(bool force)
                 mLibraryPoses = std::make_shared<const Poses>(computePoses(mController->clipWith(e.motion), true));
     syncList();
     updateInfo();
-    updateCharacters();
+    rebuildTiles();
     updateInspector();
-    if (changed && mFocus < 0)
-        mScene->frameAll();
+    if (changed) {
+        mAnalysis = {};
+        analyse();
+    }
     showStatus();
 }
 
@@ -651,75 +682,231 @@ void PopulationView::updateInspector()
     mInspector->setIndividual(mController->session(), shown);
 }
 
-void PopulationView::updateCharacters()
+unsigned PopulationView::marksOf(int individual) const
 {
-    mScene->setCharacters(gridCharacters());
-    mScene->setTime(mPlayback->frame());
+    const EvolutionSession* session = mController->session();
+    if (!session || session->current() < 0 || individual < 0 || individual >= mController->individualCount())
+        return 0;
+    const Generation& g = session->currentGeneration();
+    const Individual& ind = g.individuals[size_t(individual)];
+    unsigned marks = 0;
+    if (mController->isSelected(individual))
+        marks |= unsigned(TileMark::Selected);
+    if (ind.elite)
+        marks |= unsigned(TileMark::Kept);
+    else if (ind.bestEffort)
+        marks |= unsigned(TileMark::BestEffort);
+    else if (ind.tries > 1)
+        marks |= unsigned(TileMark::Replaced);
+    if (individual == mController->currentIndividual())
+        marks |= unsigned(TileMark::Current);
+    for (const LibraryEntry& e : session->library())
+        if (e.generation == g.id && e.individual == individual)
+            marks |= unsigned(TileMark::InLibrary);
+    return marks;
 }
 
-std::vector<CharacterInstance> PopulationView::gridCharacters() const
+namespace {
+QColor bodyColourFor(unsigned marks)
 {
-    std::vector<CharacterInstance> characters;
-    const EvolutionSession* session = mController->session();
-    if (!session)
-        return characters;
-    const Skeleton& skeleton = session->evaluator().phenotyper().input().skeleton;
-    const BodyFrame& body = mController->body();
-    std::vector<QColor> jointColours;
-    if (!session->ga.frozenJoints.isEmpty()) {
-        jointColours.resize(size_t(skeleton.jointCount()));
-        for (int j = 0; j < skeleton.jointCount(); ++j)
-            if (session->ga.frozenJoints.contains(skeleton.joint(j).name))
-                jointColours[size_t(j)] = kFrozenJointColour;
-    }
-    if (mLibraryPoses) {
-        CharacterInstance c;
-        c.skeleton = &skeleton;
-        c.poses = mLibraryPoses;
-        c.body = body;
-        characters.push_back(c);
-        return characters;
-    }
-    if (session->current() < 0 || mPoses.empty())
-        return characters;
+    if (hasMark(marks, TileMark::Selected))
+        return kSelectedColour;
+    if (hasMark(marks, TileMark::BestEffort))
+        return kBestEffortColour;
+    if (hasMark(marks, TileMark::Kept))
+        return kKeptColour;
+    return kBodyColour;
+}
 
-    // Animated, characters walk in place (a clip that travels far would otherwise make every
-    // cell, and so every character, small); the sketchbook draws the path. Cells are as large
-    // as the largest character over all its frames, so neighbours never overlap.
-    const auto& shown = mScene->sketchbook() ? mPoses : mGridPoses;
-    const Eigen::Matrix3d axes = sceneAxes(body.upAxis);
-    const double h = body.height;
-    std::vector<Eigen::AlignedBox3d> boxes;
-    Eigen::Vector3d cell(0.8 * h, 0, 0.8 * h);
-    const std::vector<bool> helper = rigHelperJoints(skeleton);
-    for (const auto& poses : shown) {
-        boxes.push_back(sceneBounds(*poses, axes, helper));
-        cell = cell.cwiseMax(boxes.back().sizes());
+QString captionFor(unsigned marks)
+{
+    if (hasMark(marks, TileMark::BestEffort))
+        return PopulationView::tr("best effort");
+    if (hasMark(marks, TileMark::Kept))
+        return PopulationView::tr("kept");
+    if (hasMark(marks, TileMark::Replaced))
+        return PopulationView::tr("replaced");
+    return {};
+}
+} // namespace
+
+void PopulationView::rebuildTiles()
+{
+    std::vector<Tile> tiles;
+    const EvolutionSession* session = mController->session();
+    if (session) {
+        const Skeleton& skeleton = session->evaluator().phenotyper().input().skeleton;
+        std::vector<QColor> jointColours;
+        if (!session->ga.frozenJoints.isEmpty()) {
+            jointColours.resize(size_t(skeleton.jointCount()));
+            for (int j = 0; j < skeleton.jointCount(); ++j)
+                if (session->ga.frozenJoints.contains(skeleton.joint(j).name))
+                    jointColours[size_t(j)] = kFrozenJointColour;
+        }
+        if (mLibraryPoses) {
+            Tile t;
+            t.skeleton = &skeleton;
+            t.poses = inPlace(mLibraryPoses, mController->body().upAxis, mController->body().height);
+            t.sketchPoses = mLibraryPoses;
+            t.label = mPlayingLibrary;
+            t.colour = kBodyColour;
+            tiles.push_back(std::move(t));
+        } else if (session->current() >= 0) {
+            for (int i = 0; i < int(mGridPoses.size()); ++i) {
+                Tile t;
+                t.skeleton = &skeleton;
+                t.poses = mGridPoses[size_t(i)];
+                t.sketchPoses = mPoses[size_t(i)];
+                t.jointColours = jointColours;
+                t.speed = size_t(i) < mSpeeds.size() ? mSpeeds[size_t(i)] : 1.0;
+                t.label = QString::number(i);
+                t.marks = marksOf(i);
+                t.colour = bodyColourFor(t.marks);
+                t.caption = captionFor(t.marks);
+                if (i == mAnalysis.individual && mAnalysis.generation == session->current())
+                    t.overlay = mAnalysis.overlay;
+                tiles.push_back(std::move(t));
+            }
+        }
     }
-    cell += Eigen::Vector3d(0.45 * h, 0, 0.45 * h);
-    const int n = int(mPoses.size());
-    const int columns = std::max(1, int(std::ceil(std::sqrt(double(n)))));
-    const int rows = (n + columns - 1) / columns;
-    const Generation& g = session->currentGeneration();
-    for (int i = 0; i < n; ++i) {
-        const Individual& ind = g.individuals[size_t(i)];
-        CharacterInstance c;
-        c.skeleton = &skeleton;
-        c.poses = shown[size_t(i)];
-        c.body = body;
-        c.highlighted = mController->isSelected(i);
-        c.colour = c.highlighted ? kSelectedColour : ind.bestEffort ? kBestEffortColour : kBodyColour;
-        c.jointColours = jointColours;
-        c.mark = ind.bestEffort ? CharacterMark::BestEffort : ind.tries > 1 ? CharacterMark::Replaced : CharacterMark::None;
-        c.speed = size_t(i) < mSpeeds.size() ? mSpeeds[size_t(i)] : 1.0;
-        const Eigen::Vector3d corner((i % columns - 0.5 * columns) * cell.x(), 0, (i / columns - 0.5 * rows) * cell.z());
-        const Eigen::AlignedBox3d& box = boxes[size_t(i)];
-        // Centred in its cell horizontally; the feet stay where the clip puts them vertically.
-        c.offset = corner + 0.5 * cell - Eigen::Vector3d(box.center().x(), 0.5 * cell.y(), box.center().z());
-        c.offset.y() = 0;
-        characters.push_back(c);
+    mTiles->setTiles(std::move(tiles), mController->body());
+    mTiles->setSketchbook(mSketchbook);
+    showTiles();
+    mTiles->setTime(mPlayback->frame());
+}
+
+void PopulationView::updateMarks()
+{
+    if (!mPlayingLibrary.isEmpty())
+        return;
+    for (int i = 0; i < mTiles->tileCount() && i < mController->individualCount(); ++i) {
+        const unsigned marks = marksOf(i);
+        mTiles->updateMarks(i, marks, bodyColourFor(marks), captionFor(marks));
     }
-    return characters;
+}
+
+void PopulationView::showTiles()
+{
+    if (!mPlayingLibrary.isEmpty())
+        mTiles->setShown({});
+    else if (mFocus >= 0)
+        mTiles->setShown({mFocus});
+    else if (mCompare.first >= 0)
+        mTiles->setShown({mCompare.first, mCompare.second});
+    else
+        mTiles->setShown({});
+}
+
+int PopulationView::analysedIndividual() const
+{
+    if (!mPlayingLibrary.isEmpty())
+        return -1;
+    if (mFocus >= 0)
+        return mFocus;
+    if (mCompare.first >= 0)
+        return mCompare.first;
+    return mController->currentIndividual();
+}
+
+void PopulationView::analyse()
+{
+    const EvolutionSession* session = mController->session();
+    const int individual = analysedIndividual();
+    mAnalysisWanted = individual;
+    if (!session || individual < 0 || individual >= int(mPoses.size())) {
+        mTimeline->setMarks({});
+        return;
+    }
+    if (mAnalysis.individual == individual && mAnalysis.generation == session->current()) {
+        return; // already judged
+    }
+    if (mAnalysisWatcher.isRunning())
+        return; // applyAnalysis() starts the one wanted now
+    // Everything the job needs, copied: it runs while the designer goes on.
+    const int generation = session->current();
+    const Clip input = mDocument->project().input;
+    const Clip child = mController->clipWith(mController->motionOf(individual));
+    const FilterSettings settings = session->currentGeneration().filters;
+    const std::shared_ptr<const Poses> poses = mPoses[size_t(individual)];
+    const double speed = size_t(individual) < mSpeeds.size() ? mSpeeds[size_t(individual)] : 1.0;
+    const BodyFrame body = mController->body();
+    mAnalysisWatcher.setFuture(QtConcurrent::run([=] {
+        Analysis a;
+        a.individual = individual;
+        a.generation = generation;
+        auto report = filterReport(child, settings, child.motion.frameCount() == input.motion.frameCount() ? &input : nullptr);
+        if (!report)
+            return a;
+        const Eigen::Matrix3d axes = sceneAxes(body.upAxis);
+        const std::vector<Eigen::Vector3d> travel = groundTravel(*poses, body.upAxis, body.height);
+        const BalanceResult& balance = report->judgement.balance;
+        // Ground-plane (u, v) back to a point of the file at the ground's level, then the scene's
+        // axes, less the travel the in-place grid takes out.
+        const int u = body.upAxis == 0 ? 1 : 0, v = body.upAxis == 2 ? 1 : 2;
+        auto onGround = [&](const Eigen::Vector2d& p, int f) {
+            Eigen::Vector3d file = Eigen::Vector3d::Zero();
+            file[u] = p.x();
+            file[v] = p.y();
+            file[body.upAxis] = balance.groundLevel;
+            if (!travel.empty())
+                file -= travel[size_t(std::clamp(f, 0, int(travel.size()) - 1))];
+            return Eigen::Vector3d(axes * file);
+        };
+        for (int f = 0; f < int(balance.zmp.size()); ++f)
+            a.overlay.zmp.push_back(balance.zmp[size_t(f)] ? std::optional<Eigen::Vector3d>(onGround(*balance.zmp[size_t(f)], f))
+                                                           : std::nullopt);
+        for (int f = 0; f < int(balance.support.size()); ++f) {
+            std::vector<Eigen::Vector3d> polygon;
+            for (const Eigen::Vector2d& p : balance.support[size_t(f)])
+                polygon.push_back(onGround(p, f));
+            a.overlay.support.push_back(std::move(polygon));
+        }
+        const FootPoints feet = footPoints(child.skeleton);
+        for (int f = 0; f < int(balance.contacts.size()) && f < poses->frameCount; ++f) {
+            std::vector<Eigen::Vector3d> points;
+            for (int id : balance.contacts[size_t(f)]) {
+                Eigen::Vector3d p = contactPointPosition(*poses, f, id);
+                if (!travel.empty())
+                    p -= travel[size_t(f)];
+                points.push_back(axes * p);
+            }
+            a.overlay.contacts.push_back(std::move(points));
+        }
+        // The failing frames, in the view's frames (a faster tempo plays its frames sooner).
+        for (const FailingSpan& span : failingSpans(report.value(), child.motion.frameTime())) {
+            const FilterDescriptor* d = nullptr;
+            for (const FilterDescriptor& x : filterTable())
+                if (x.id == span.filter)
+                    d = &x;
+            const QColor colour = span.filter == FilterId::Balance     ? QColor(220, 90, 60)
+                                  : span.filter == FilterId::Collision ? QColor(170, 80, 200)
+                                                                       : QColor(60, 140, 220);
+            const QString label = span.first == span.last
+                                      ? tr("#%1 fails %2 at frame %3").arg(individual).arg(tr(d->label).toLower()).arg(span.first)
+                                      : tr("#%1 fails %2 over frames %3–%4")
+                                            .arg(individual)
+                                            .arg(tr(d->label).toLower())
+                                            .arg(span.first)
+                                            .arg(span.last);
+            a.marks.push_back({int(std::floor(span.first / speed)), int(std::ceil(span.last / speed)), colour, label});
+        }
+        return a;
+    }));
+}
+
+void PopulationView::applyAnalysis()
+{
+    Analysis a = mAnalysisWatcher.result();
+    const EvolutionSession* session = mController->session();
+    if (session && a.generation == session->current() && a.individual >= 0) {
+        mAnalysis = std::move(a);
+        if (mAnalysis.individual == analysedIndividual()) {
+            mTimeline->setMarks(mAnalysis.marks);
+            rebuildTiles(); // its overlay
+        }
+    }
+    if (mAnalysisWanted != mAnalysis.individual || !session || mAnalysis.generation != session->current())
+        analyse();
 }
 
 QIcon PopulationView::thumbnail(int generation)
@@ -779,25 +966,31 @@ QIcon PopulationView::libraryThumbnail(int entry)
     return icon;
 }
 
-void PopulationView::onClicked(const SceneHit& hit, Qt::KeyboardModifiers modifiers)
+void PopulationView::onClicked(int tile, Qt::KeyboardModifiers modifiers)
 {
-    if (!mPlayingLibrary.isEmpty() || hit.character < 0)
+    mTiles->setFocus(); // the grid's keys (arrows, Space) act from here on
+    if (!mPlayingLibrary.isEmpty() || tile < 0)
         return;
     const EvolutionSession* session = mController->session();
-    if ((modifiers & Qt::ShiftModifier) && hit.joint >= 0 && session) {
-        toggleJointMutation(session->evaluator().phenotyper().input().skeleton.joint(hit.joint).name);
+    if ((modifiers & Qt::ShiftModifier) && session) {
+        const int joint = mTiles->jointAt(tile, mTiles->mapFromGlobal(QCursor::pos()));
+        if (joint >= 0)
+            toggleJointMutation(session->evaluator().phenotyper().input().skeleton.joint(joint).name);
+        else
+            warn(tr("Shift+click a joint of a character to switch its mutation off or on."));
         return;
     }
-    mController->setCurrentIndividual(hit.character);
-    mController->toggleSelected(hit.character);
+    mController->setCurrentIndividual(tile);
+    mController->toggleSelected(tile);
 }
 
-void PopulationView::onContextMenu(const SceneHit& hit, const QPoint& globalPos)
+void PopulationView::onContextMenu(int tile, const QPoint& globalPos)
 {
     const EvolutionSession* session = mController->session();
-    if (!session || hit.character < 0 || !mPlayingLibrary.isEmpty())
+    if (!session || tile < 0 || !mPlayingLibrary.isEmpty())
         return;
-    const int i = hit.character;
+    const int i = tile;
+    const int hitJoint = mTiles->jointAt(tile, mTiles->mapFromGlobal(globalPos));
     const bool selected = mController->isSelected(i);
     QMenu menu;
     menu.addAction(selected ? tr("Unpick #%1").arg(i) : tr("Pick #%1").arg(i), this, [this, i] { mController->toggleSelected(i); });
@@ -819,8 +1012,8 @@ void PopulationView::onContextMenu(const SceneHit& hit, const QPoint& globalPos)
         emit mLibrary->saveRequested();
     });
     menu.addAction(tr("Open #%1 in the Editor").arg(i), this, [this, i] { emit openInEditorRequested(i); });
-    if (hit.joint >= 0) {
-        const QString joint = session->evaluator().phenotyper().input().skeleton.joint(hit.joint).name;
+    if (hitJoint >= 0) {
+        const QString joint = session->evaluator().phenotyper().input().skeleton.joint(hitJoint).name;
         const bool frozen = session->ga.frozenJoints.contains(joint);
         menu.addSection(joint);
         menu.addAction(frozen ? tr("Switch Mutation of %1 On").arg(joint) : tr("Switch Mutation of %1 Off").arg(joint), this,
@@ -888,11 +1081,13 @@ void PopulationView::enlarge(int individual)
         return;
     mFocus = individual;
     mCompare = {-1, -1};
-    if (mFocus >= 0)
-        mScene->frameCharacter(mFocus);
-    else
-        mScene->frameAll();
+    if (individual >= 0)
+        mController->setCurrentIndividual(individual);
+    showTiles();
     updateInspector();
+    analyse();
+    if (individual < 0 && mAnalysis.individual != analysedIndividual())
+        mTimeline->setMarks({});
     showStatus();
 }
 
@@ -904,25 +1099,21 @@ void PopulationView::compare(int a, int b)
     else
         mCompare = {a, b};
     mFocus = -1;
-    updateCharacters();
-    mScene->frameAll();
+    showTiles();
+    analyse();
     showStatus();
 }
 
 void PopulationView::setSketchbook(bool on)
 {
     mSketchAction->setChecked(on);
-    mScene->setSketchbook(on);
-    updateCharacters(); // the sketch follows the path; the animated grid walks in place
-    if (mFocus >= 0)
-        mScene->frameCharacter(mFocus);
-    else
-        mScene->frameAll();
+    mSketchbook = on;
+    mTiles->setSketchbook(on); // the sketch follows the path; the animated grid walks in place
 }
 
 bool PopulationView::sketchbook() const
 {
-    return mScene->sketchbook();
+    return mSketchbook;
 }
 
 QString PopulationView::describe(int individual) const

@@ -3,6 +3,8 @@
 #include "libevo/evolve/session.h"
 #include "ui/evolutioncontroller.h"
 #include "ui/exportjob.h"
+#include "ui/render/tileview.h"
+#include "ui/timelinebar.h"
 
 #include <QFutureWatcher>
 #include <QHash>
@@ -22,10 +24,10 @@ class QSlider;
 
 namespace evo {
 
-class CharacterScene;
-struct CharacterInstance;
-struct SceneHit;
 class Document;
+class TileView;
+class TimelineBar;
+struct Tile;
 class FilterPanel;
 class GaPanel;
 class HistoryPanel;
@@ -60,8 +62,9 @@ public:
     bool isBreeding() const { return mController->isBreeding(); }
     bool isExporting() const { return mExportWatcher.isRunning(); }
     bool isBusy() const { return isBreeding() || isExporting(); }
-    // The grid's 3D view, for pictures of the window (QWidget::grab() cannot see it).
-    CharacterScene* scene() const { return mScene.get(); }
+    // The grid of tiles (for pictures of the window: QWidget::grab() cannot see its OpenGL).
+    TileView* tiles() const { return mTiles; }
+    TimelineBar* timeline() const { return mTimeline; }
 
     // Breeds from the selection and the library entries checked as parents (the first
     // generation when there is none yet); the grid keeps playing meanwhile. cancel() stops it
@@ -158,11 +161,22 @@ private:
     void updateInspector();
     void showStatus();
     void onBreedFinished(const BreedReport& report);
-    std::vector<CharacterInstance> gridCharacters() const;
+    // The tiles from the poses (geometry: after a new generation, the sketchbook, a mask), and
+    // their marks alone (the selection, the keyboard's individual).
+    void rebuildTiles();
+    void updateMarks();
+    unsigned marksOf(int individual) const;
+    // The individual the overlays and the timeline's marks are about: the enlarged one, the
+    // first of an A/B pair, else the keyboard's; -1 for none.
+    int analysedIndividual() const;
+    // Starts judging it in the background (filter report: ZMP, support, contacts, failing frames).
+    void analyse();
+    void applyAnalysis();
+    void showTiles();
     QIcon thumbnail(int generation);
     QIcon libraryThumbnail(int entry);
-    void onClicked(const SceneHit& hit, Qt::KeyboardModifiers modifiers);
-    void onContextMenu(const SceneHit& hit, const QPoint& globalPos);
+    void onClicked(int tile, Qt::KeyboardModifiers modifiers);
+    void onContextMenu(int tile, const QPoint& globalPos);
     void stepCurrent(int delta);
     void syncList();
     void warn(const QString& message);
@@ -172,7 +186,7 @@ private:
     Document* mDocument;
     PlaybackController* mPlayback;
     EvolutionController* mController;
-    std::unique_ptr<CharacterScene> mScene;
+    TileView* mTiles = nullptr;
     GaPanel* mGa = nullptr;
     FilterPanel* mFilters = nullptr;
     InspectorPanel* mInspector = nullptr;
@@ -182,7 +196,7 @@ private:
     QPushButton* mBreed = nullptr;
     QPushButton* mBack = nullptr;
     QLabel* mInfo = nullptr;
-    QSlider* mTimeline = nullptr;
+    TimelineBar* mTimeline = nullptr;
     QAction* mSketchAction = nullptr;
     QList<QAction*> mViewActions; // shortcuts live only while the view is shown
     QList<QDockWidget*> mFloatingDocks; // hidden with the view
@@ -197,6 +211,18 @@ private:
     std::vector<std::shared_ptr<const Poses>> mGridPoses; // walking in place, unless sketching
     std::vector<double> mSpeeds; // per individual: the input's frame time / its own (its tempo)
     std::shared_ptr<const Poses> mLibraryPoses;
+    std::shared_ptr<const Poses> mInputPoses; // the ghost: the input, in place
+    bool mSketchbook = false;
+    // The analysed individual's filter report, made in the background.
+    struct Analysis {
+        int individual = -1;
+        int generation = -1;
+        TileOverlay overlay;                  // in the grid's in-place scene units
+        std::vector<TimelineMark> marks;      // in view frames
+    };
+    QFutureWatcher<Analysis> mAnalysisWatcher;
+    Analysis mAnalysis;
+    int mAnalysisWanted = -1;
     QHash<QByteArray, QIcon> mThumbnails;
     bool mLayoutRestored = false; // the docks' layout came from the settings, or was set once
     bool mPlayedOnce = false;     // playback started with the first breed

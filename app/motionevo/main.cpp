@@ -3,7 +3,7 @@
 #include "ui/mainwindow.h"
 #include "ui/populationview.h"
 #include "ui/render/playback.h"
-#include "ui/render/qt3dcharacterscene.h"
+#include "ui/render/tileview.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -100,24 +100,24 @@ int main(int argc, char* argv[])
 
     if (benching) {
         evo::PopulationView* population = window.populationView();
-        auto* scene = dynamic_cast<evo::Qt3DCharacterScene*>(population->scene());
-        if (!population->session() || !scene) {
+        evo::TileView* scene = population->tiles();
+        if (!population->session()) {
             std::fprintf(stderr, "motionevo: --bench-render: this project cannot be evolved\n");
             return 1;
         }
-        // Plays for one second to warm up (shaders, buffers), then counts the frames Qt3D draws.
+        // Plays for one second to warm up (shaders, buffers), then counts the frames the grid draws.
         auto measure = [&window, scene, benchSeconds] {
             window.playback()->play();
             QTimer::singleShot(1000, &window, [scene, benchSeconds] {
-                const qint64 start = scene->frameCount();
+                const qint64 start = scene->framesDrawn();
                 auto* clock = new QElapsedTimer;
                 clock->start();
-                QTimer::singleShot(int(benchSeconds * 1000.0), scene->widget(), [scene, start, clock] {
+                QTimer::singleShot(int(benchSeconds * 1000.0), scene, [scene, start, clock] {
                     const double seconds = double(clock->nsecsElapsed()) * 1e-9;
                     delete clock;
-                    const qint64 frames = scene->frameCount() - start;
+                    const qint64 frames = scene->framesDrawn() - start;
                     std::printf("{\"fps\": %.1f, \"characters\": %d, \"frames\": %lld}\n", double(frames) / seconds,
-                                scene->characterCount(), static_cast<long long>(frames));
+                                scene->tileCount(), static_cast<long long>(frames));
                     std::fflush(stdout);
                     QApplication::exit(0);
                 });

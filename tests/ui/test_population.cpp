@@ -9,7 +9,7 @@
 #include "ui/mainwindow.h"
 #include "ui/populationview.h"
 #include "ui/render/playback.h"
-#include "ui/render/qt3dcharacterscene.h"
+#include "ui/render/tileview.h"
 #include "tests/support/testdata.h"
 
 #include "libevo/evolve/reproduction.h"
@@ -17,6 +17,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QGroupBox>
 #include <QListWidget>
@@ -113,7 +114,7 @@ TEST(Population, ChildrenOfThreeSelectedParentsComeFromThem)
     // The selection is cleared for the new generation; the list shows its 25.
     EXPECT_TRUE(f.view->selection().empty());
     EXPECT_EQ(f.view->findChild<QListWidget*>()->count(), 25);
-    EXPECT_EQ(f.view->scene()->widget()->isVisible(), true);
+    EXPECT_EQ(f.view->tiles()->isVisible(), true);
 }
 
 TEST(Population, ABreedIsOneUndoStep)
@@ -209,9 +210,9 @@ TEST(Population, TheLibraryIsSavedWithTheProjectAndBreedsAgain)
 
     f.view->playLibraryEntry(QStringLiteral("Proud"));
     EXPECT_EQ(f.view->playingLibraryEntry(), QStringLiteral("Proud"));
-    EXPECT_EQ(dynamic_cast<Qt3DCharacterScene*>(f.view->scene())->characterCount(), 1);
+    EXPECT_EQ(f.view->tiles()->tileCount(), 1);
     f.view->playLibraryEntry({});
-    EXPECT_EQ(dynamic_cast<Qt3DCharacterScene*>(f.view->scene())->characterCount(), 25);
+    EXPECT_EQ(f.view->tiles()->tileCount(), 25);
 
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("library.motionevo"));
@@ -255,7 +256,7 @@ TEST(Population, TheDocksSettingsAreUndoableAndBreedWith)
     EXPECT_EQ(g.individuals.size(), 9u);
     EXPECT_FALSE(g.filters.balance.enabled);
     EXPECT_EQ(g.ga.populationSize, 9);
-    EXPECT_EQ(dynamic_cast<Qt3DCharacterScene*>(f.view->scene())->characterCount(), 9);
+    EXPECT_EQ(f.view->tiles()->tileCount(), 9);
 
     f.doc->undoStack()->undo(); // the breed
     f.doc->undoStack()->undo(); // balance
@@ -381,8 +382,7 @@ TEST(Population, MinutesOfPlaybackNeitherLeakNorStall)
 {
     Fixture f;
     ASSERT_TRUE(f.breed());
-    auto* scene = dynamic_cast<Qt3DCharacterScene*>(f.view->scene());
-    ASSERT_NE(scene, nullptr);
+    TileView* scene = f.view->tiles();
     PlaybackController* playback = f.window.playback();
     EXPECT_TRUE(playback->isPlaying()); // the first breed starts playback
     playback->pause();
@@ -393,7 +393,9 @@ TEST(Population, MinutesOfPlaybackNeitherLeakNorStall)
         QApplication::processEvents();
     }
     const long before = residentKb();
-    const qint64 framesBefore = scene->frameCount();
+    const qint64 framesBefore = scene->framesDrawn();
+    QElapsedTimer clock;
+    clock.start();
     for (int i = 0; i < 3600; ++i) {
         playback->setFrame(i * 0.5);
         if (i % 4 == 3)
@@ -403,7 +405,9 @@ TEST(Population, MinutesOfPlaybackNeitherLeakNorStall)
     const long after = residentKb();
     ASSERT_GT(before, 0);
     EXPECT_LT(after - before, 40 * 1024) << before << " kB before, " << after << " kB after";
-    EXPECT_GT(scene->frameCount() - framesBefore, 100) << "Qt3D stopped drawing";
+    // The grid draws at its own pace (at most once per screen refresh), never stopping.
+    const double seconds = double(clock.elapsed()) / 1000.0;
+    EXPECT_GT(double(scene->framesDrawn() - framesBefore), 10.0 * seconds) << "the grid stopped drawing";
     EXPECT_EQ(scene->time(), playback->frame()); // the last frame set is the one shown
     EXPECT_NEAR(playback->frame(), std::fmod(3599 * 0.5, f.doc->input().motion.frameCount()), 1e-9);
 }
