@@ -16,6 +16,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -460,6 +461,42 @@ TEST(Panels, DockFieldsSpeakToDesigners)
             }
         }
     }
+}
+
+// Which keys a dock's field gives up to the window: the window's commands, not what a number
+// is typed with.
+TEST(Panels, FieldsGiveTheWindowItsKeys)
+{
+    GaPanel panel;
+    QSpinBox* size = panel.findChild<QSpinBox*>();
+    ASSERT_NE(size, nullptr);
+    auto claimed = [size](int key, Qt::KeyboardModifiers mods, const QString& text = {}) {
+        QKeyEvent e(QEvent::ShortcutOverride, key, mods, text);
+        e.ignore();
+        QApplication::sendEvent(size, &e);
+        return e.isAccepted();
+    };
+    EXPECT_FALSE(claimed(Qt::Key_N, Qt::NoModifier, QStringLiteral("n")));
+    EXPECT_FALSE(claimed(Qt::Key_Space, Qt::NoModifier, QStringLiteral(" ")));
+    EXPECT_FALSE(claimed(Qt::Key_Z, Qt::ControlModifier));
+    EXPECT_FALSE(claimed(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier));
+    EXPECT_FALSE(claimed(Qt::Key_Y, Qt::ControlModifier));
+    EXPECT_FALSE(claimed(Qt::Key_1, Qt::ControlModifier));
+    // Typing and editing the number stay with the field.
+    EXPECT_TRUE(claimed(Qt::Key_7, Qt::NoModifier, QStringLiteral("7")));
+    EXPECT_TRUE(claimed(Qt::Key_A, Qt::ControlModifier)); // select the field's text
+    EXPECT_TRUE(claimed(Qt::Key_Backspace, Qt::NoModifier));
+
+    // Enter hands focus back: editingDone() once the field has its value.
+    QSignalSpy done(&panel, &GaPanel::editingDone);
+    QSignalSpy edited(&panel, &GaPanel::edited);
+    size->selectAll();
+    QTest::keyClicks(size, QStringLiteral("12"));
+    QTest::keyClick(size, Qt::Key_Return);
+    EXPECT_TRUE(QTest::qWaitFor([&done] { return done.count() == 1; }, 1000));
+    EXPECT_EQ(panel.settings().populationSize, 12);
+    EXPECT_GE(edited.count(), 1);
+    EXPECT_EQ(edited.last().at(0).toInt(), 0); // the population field
 }
 
 int main(int argc, char** argv)
