@@ -68,8 +68,24 @@ void PopulationView::exportMotions()
     const EvolutionSession* session = mController->session();
     if (!session || isBusy())
         return;
+    // The preview names the real first file: what exportItems() would give first, without its clip.
+    auto first = [this, session](ExportRequest::Source source) {
+        ExportItem item;
+        const std::vector<int>& picked = mController->selection();
+        if (source == ExportRequest::Source::Library) {
+            if (!session->library().empty()) {
+                item.index = 0;
+                item.name = session->library().front().name;
+            }
+        } else {
+            item.generation = session->current();
+            item.index = source == ExportRequest::Source::Selection && !picked.empty() ? picked.front() : 0;
+            item.name = tr("g%1-%2").arg(item.generation).arg(item.index);
+        }
+        return item;
+    };
     ExportDialog dialog(int(mController->selection().size()), int(session->library().size()), mController->individualCount(),
-                        projectName(), this);
+                        projectName(), first, this);
     if (dialog.exec() != QDialog::Accepted)
         return;
     if (Status s = startExport(dialog.request()); !s)

@@ -387,11 +387,12 @@ void PopulationView::createActions()
     gridKey(action(tr("Previous Individual"), QKeySequence(Qt::Key_Left), [step] { step(-1, 0); }));
     gridKey(action(tr("Individual Below"), QKeySequence(Qt::Key_Down), [step] { step(0, 1); }));
     gridKey(action(tr("Individual Above"), QKeySequence(Qt::Key_Up), [step] { step(0, -1); }));
-    gridKey(action(tr("Pick"), QKeySequence(Qt::Key_Space), [this] {
+    // Space picks from anywhere in the view (a dock field gives it back, see FieldKeys).
+    action(tr("Pick"), QKeySequence(Qt::Key_Space), [this] {
         if (mController->currentIndividual() < 0)
             mController->setCurrentIndividual(0);
         mController->toggleSelected(mController->currentIndividual());
-    }));
+    });
     gridKey(action(tr("Enlarge"), QKeySequence(Qt::Key_Return), [this] {
         const int i = mController->currentIndividual();
         enlarge(mFocus >= 0 || i < 0 ? -1 : i);

@@ -168,7 +168,8 @@ TEST(Shortcuts, RedoByCtrlShiftZAndByCtrlY)
 }
 
 // Typed into the Breeding dock's spin box, then the window's keys: Ctrl+Z undoes the document's
-// step (not the field's text), the redo keys redo it, Enter hands focus back, Space plays, N breeds.
+// step (not the field's text), the redo keys redo it, Enter hands focus back, P plays, N breeds,
+// Space picks.
 TEST(Shortcuts, KeysReachTheWindowFromADockField)
 {
     Fixture f;
@@ -213,16 +214,21 @@ TEST(Shortcuts, KeysReachTheWindowFromADockField)
     QTest::keyClick(tolerance, Qt::Key_Z, Qt::ControlModifier);
     EXPECT_DOUBLE_EQ(f.view->session()->filters.balance.tolerance, before);
 
-    // Space plays (or pauses), N breeds: neither goes into the field.
+    // In the population view P plays (or pauses), N breeds and Space picks the keyboard's
+    // individual: none of them goes into the field.
     const bool playing = f.window.playback()->isPlaying();
-    QTest::keyClick(size, Qt::Key_Space);
+    QTest::keyClick(size, Qt::Key_P);
     EXPECT_NE(f.window.playback()->isPlaying(), playing);
-    EXPECT_EQ(size->value(), 9);
     const size_t generations = f.view->session()->generations().size();
     QTest::keyClick(size, Qt::Key_N);
     EXPECT_TRUE(QTest::qWaitFor([&] { return !f.view->isBreeding() && f.view->session()->generations().size() == generations + 1; },
                                 30000));
     EXPECT_EQ(f.view->session()->currentGeneration().individuals.size(), 9u);
+    ASSERT_TRUE(f.view->selection().empty());
+    size->setFocus();
+    QTest::keyClick(size, Qt::Key_Space);
+    EXPECT_EQ(f.view->selection(), std::vector<int>{0});
+    EXPECT_EQ(size->value(), 9);
 }
 
 // F2 in the library dock of the real window renames in place (it used to switch to the editor).
