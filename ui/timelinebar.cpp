@@ -107,26 +107,31 @@ void TimelineBar::paintEvent(QPaintEvent*)
             p.drawLine(QPointF(xOf(fr), barTop + barHeight), QPointF(xOf(fr), barTop + barHeight + 3));
     }
     const double textTop = barTop + barHeight + 2;
-    for (int fr = 0; fr < mFrames; fr += step) {
-        const double x = xOf(fr);
-        p.setPen(QColor(140, 144, 150));
-        p.drawLine(QPointF(x, barTop + barHeight), QPointF(x, barTop + barHeight + 6));
-        p.setPen(QColor(175, 178, 184));
-        p.drawText(QRectF(x - 30, textTop, 60, height() - textTop), Qt::AlignHCenter | Qt::AlignTop, QString::number(fr));
-    }
-    // The playhead and its number.
+    // The playhead's number, where tick numbers give way to it.
     const double x = xOf(mFrame);
-    const QColor head(255, 196, 80);
-    p.setPen(QPen(head, 2));
-    p.drawLine(QPointF(x, 0), QPointF(x, barTop + barHeight + 2));
     const QString n = QString::number(int(std::lround(mFrame)));
     QFont bold = f;
     bold.setBold(true);
-    p.setFont(bold);
     const QFontMetrics fm(bold);
     const double w = fm.horizontalAdvance(n) + 8;
     const double left = std::clamp(x - w / 2, 0.0, width() - w);
     const QRectF tag(left, textTop, w, fm.height() + 1);
+    const QFontMetrics tickMetrics(f);
+    for (int fr = 0; fr < mFrames; fr += step) {
+        const double tx = xOf(fr);
+        p.setPen(QColor(140, 144, 150));
+        p.drawLine(QPointF(tx, barTop + barHeight), QPointF(tx, barTop + barHeight + 6));
+        const QString label = QString::number(fr);
+        const double half = 0.5 * tickMetrics.horizontalAdvance(label) + 2;
+        if (tx + half > tag.left() && tx - half < tag.right())
+            continue;
+        p.setPen(QColor(175, 178, 184));
+        p.drawText(QRectF(tx - 30, textTop, 60, height() - textTop), Qt::AlignHCenter | Qt::AlignTop, label);
+    }
+    const QColor head(255, 196, 80);
+    p.setPen(QPen(head, 2));
+    p.drawLine(QPointF(x, 0), QPointF(x, barTop + barHeight + 2));
+    p.setFont(bold);
     p.setPen(Qt::NoPen);
     p.setBrush(head);
     p.drawRoundedRect(tag, 3, 3);

@@ -20,6 +20,8 @@
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTimer>
+#include <QToolTip>
+#include <QHelpEvent>
 #include <QWheelEvent>
 #include <gtest/gtest.h>
 
@@ -637,6 +639,10 @@ TEST(TimelineBar, MarksAreDrawnInTheirColour)
     const QRgb out = image.pixel(int(bar.xOf(400)), 8);
     EXPECT_NE(QColor(out), QColor(220, 60, 60));
     EXPECT_EQ(bar.marks().size(), 2u);
+    // The tooltip over a span names it.
+    QHelpEvent over(QEvent::ToolTip, QPoint(int(bar.xOf(150)), 8), bar.mapToGlobal(QPoint(int(bar.xOf(150)), 8)));
+    QApplication::sendEvent(&bar, &over);
+    EXPECT_EQ(QToolTip::text(), QStringLiteral("self collision"));
 }
 
 int main(int argc, char** argv)
