@@ -606,10 +606,27 @@ void TileView::render(QPaintDevice& device, double dpr)
     QOpenGLFunctions* f = QOpenGLContext::currentContext()->functions();
     const QColor bg = backgroundColour();
     f->glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
+    f->glDisable(GL_SCISSOR_TEST);
     f->glClear(GL_COLOR_BUFFER_BIT); // depth: cleared before the characters, after the painter's first pass
+    // Cell backgrounds as scissored clears: llvmpipe clears whole tiles without shading them, where
+    // a painted rectangle costs a shaded fragment per pixel.
+    const int fbHeight = int(std::lround(height() * dpr));
+    f->glEnable(GL_SCISSOR_TEST);
+    for (size_t slot = 0; slot < mShown.size(); ++slot) {
+        const QRect r = mGrid.cellRect(int(slot));
+        const QColor c = hasMark(mTiles[size_t(mShown[slot])].marks, TileMark::Selected) ? cellColour().lighter(118) : cellColour();
+        f->glScissor(int(std::lround(r.x() * dpr)), fbHeight - int(std::lround((r.y() + r.height()) * dpr)),
+                     int(std::lround(r.width() * dpr)), int(std::lround(r.height() * dpr)));
+        f->glClearColor(c.redF(), c.greenF(), c.blueF(), 1.0f);
+        f->glClear(GL_COLOR_BUFFER_BIT);
+    }
+    f->glDisable(GL_SCISSOR_TEST);
 
     QPainter painter(&device);
-    painter.setRenderHint(QPainter::Antialiasing);
+    // No antialiasing for the shapes of every cell (rectangles, soft shadows): without
+    // multisampling the OpenGL paint engine's antialiased fills cost a quarter of a frame on
+    // llvmpipe. Text stays antialiased; badges and overlays turn it on for themselves.
+    painter.setRenderHint(QPainter::Antialiasing, false);
     drawCells(painter, true);
 
     painter.beginNativePainting();
@@ -653,7 +670,6 @@ void TileView::render(QPaintDevice& device, double dpr)
         f->glClear(GL_DEPTH_BUFFER_BIT);
         g.program.bind();
         QOpenGLVertexArrayObject::Binder vao(&g.vao);
-        const int fbHeight = int(std::lround(height() * dpr));
         const TileProjection& p = mProjection;
         const double w = mGrid.cell.width();
         const double h = mGrid.cell.height();

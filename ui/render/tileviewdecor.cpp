@@ -41,10 +41,13 @@ QPainterPath star(QPointF centre, double outer)
 // A round badge with a letter, or a star for the library.
 void drawBadge(QPainter& painter, QPointF centre, double radius, QColor colour, const QString& text, bool isStar)
 {
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
     painter.setPen(Qt::NoPen);
     if (isStar) {
         painter.setBrush(colour);
         painter.drawPath(star(centre, radius * 1.1));
+        painter.restore();
         return;
     }
     painter.setBrush(colour);
@@ -52,6 +55,7 @@ void drawBadge(QPainter& painter, QPointF centre, double radius, QColor colour, 
     painter.setPen(QColor(20, 20, 20));
     const QRectF box(centre.x() - radius, centre.y() - radius, 2 * radius, 2 * radius);
     painter.drawText(box, Qt::AlignCenter, text);
+    painter.restore();
 }
 
 } // namespace
@@ -66,9 +70,8 @@ void TileView::drawCells(QPainter& painter, bool under)
         const QRect cell = mGrid.cellRect(int(slot));
         const bool selected = hasMark(t.marks, TileMark::Selected);
         if (under) {
+            // The cell's background is cleared by render().
             painter.setPen(Qt::NoPen);
-            painter.setBrush(selected ? cellColour().lighter(118) : cellColour());
-            painter.drawRect(cell);
             if (!isDrawn(i))
                 continue;
             painter.save();

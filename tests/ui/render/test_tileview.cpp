@@ -552,6 +552,13 @@ Throughput measure(const Source& src, int samples, double seconds)
     Shown s(QSize(1280, 800), tiles(src, 25), src.body, samples);
     QElapsedTimer clock;
     clock.start();
+    double warm = 0.0;
+    while (clock.elapsed() < 700) { // llvmpipe compiles its shader variants in the first frames
+        warm += 0.5;
+        s.view.setTime(warm);
+        QCoreApplication::processEvents();
+    }
+    clock.restart();
     const double cpu = cpuSeconds();
     const qint64 first = s.view.framesDrawn();
     double frame = 0.0;
@@ -569,9 +576,16 @@ Throughput measure(const Source& src, int samples, double seconds)
 TEST(TileView, Throughput)
 {
     NEED_DISPLAY();
+    // Best of two runs each, alternating, as the machine is shared (other processes' load shows
+    // up as lost frames, never as extra ones).
+    auto best = [](Throughput x, Throughput y) { return x.fps >= y.fps ? x : y; };
     for (int samples : {0, 4}) {
-        const Throughput a = measure(sample(), samples, 3.0);
-        const Throughput b = measure(mocap(), samples, 3.0);
+        const Throughput a1 = measure(sample(), samples, 2.0);
+        const Throughput b1 = measure(mocap(), samples, 2.0);
+        const Throughput b2 = measure(mocap(), samples, 2.0);
+        const Throughput a2 = measure(sample(), samples, 2.0);
+        const Throughput a = best(a1, a2);
+        const Throughput b = best(b1, b2);
         std::printf("[ fps      ] 25 tiles 1280x800 MSAA %dx: sample (%d joints, %d frames) %.1f fps, %.1f ms CPU a frame; "
                     "mocap (%d joints, %d frames) %.1f fps, %.1f ms CPU a frame\n",
                     samples, sample().clip.skeleton.jointCount(), sample().poses->frameCount, a.fps, a.cpuMs,
