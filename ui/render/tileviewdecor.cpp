@@ -172,14 +172,14 @@ void TileView::drawCells(QPainter& painter, bool under)
         font.setBold(true);
         painter.setFont(font);
         const QRect labelBox(cell.x() + 6, cell.y() + 3, cell.width() / 2, labelPx + 3);
-        if (selected) { // a filled tab so the selection reads from the number too
+        if (selected) { // a tab in the accent colour so the selection reads from the number too
             const QFontMetrics fm(font);
             const QRect tab(cell.x() + 2, cell.y() + 2, fm.horizontalAdvance(t.label) + 10, labelPx + 5);
             painter.setPen(Qt::NoPen);
-            painter.setBrush(selectedColour().darker(260));
+            painter.setBrush(selectedColour());
             painter.drawRect(tab);
         }
-        painter.setPen(labelColour());
+        painter.setPen(selected ? QColor(30, 30, 30) : labelColour());
         painter.drawText(labelBox, Qt::AlignLeft | Qt::AlignTop, t.label);
 
         // Badges, top right, from the right.
