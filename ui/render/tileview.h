@@ -104,7 +104,7 @@ public:
     bool sketchbook() const { return mSketchbook; }
 
     enum class ViewPreset { Front, Side, Top, ThreeQuarter };
-    // Front: facing the characters; Side: from their left; Top: from above (pitch 89);
+    // Front: facing the characters; Side: a quarter turn round from the front; Top: from above (pitch 89);
     // ThreeQuarter: 35 degrees round, 15 from above. Resets zoom and pan.
     void setViewPreset(ViewPreset preset);
     // Resets pan and zoom so every shown tile fits its cell; keeps yaw and pitch.

@@ -438,6 +438,36 @@ TEST(TileView, ClicksNameTheCellUnderTheMouse)
     QTest::mouseClick(&s.view, Qt::RightButton, Qt::NoModifier, s.view.tileRect(20).center());
     ASSERT_EQ(menu.count(), 1);
     EXPECT_EQ(menu[0][0].toInt(), 20);
+
+    // Hovering names the cell once per change; a left drag turns the camera and is no click.
+    // (Moves are sent to the view itself: QTest moves the pointer through the window system,
+    // where the OpenGL window, which forwards to the view, would get them.)
+    QSignalSpy hovered(&s.view, &TileView::hovered);
+    auto hover = [&](QPoint p) {
+        QMouseEvent e(QEvent::MouseMove, QPointF(p), QPointF(s.view.mapToGlobal(p)), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(&s.view, &e);
+    };
+    hover(s.view.tileRect(5).center());
+    hover(s.view.tileRect(5).center() + QPoint(3, 0));
+    ASSERT_EQ(hovered.count(), 1);
+    EXPECT_EQ(hovered[0][0].toInt(), 5);
+    clicked.clear();
+    const double yaw = s.view.camera().yaw;
+    const QPoint from = s.view.tileRect(6).center();
+    QTest::mousePress(&s.view, Qt::LeftButton, Qt::NoModifier, from);
+    QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(50, 0)), QPointF(s.view.mapToGlobal(from + QPoint(50, 0))),
+                     Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&s.view, &move);
+    QTest::mouseRelease(&s.view, Qt::LeftButton, Qt::NoModifier, from + QPoint(50, 0));
+    EXPECT_EQ(clicked.count(), 0);
+    EXPECT_NEAR(s.view.camera().yaw, yaw - 50 * 0.4, 1e-9);
+
+    // What the window system delivers goes to the OpenGL window: it reaches the view too.
+    QTest::qWait(QApplication::doubleClickInterval() + 50);
+    const QPoint p = s.view.tileRect(9).center();
+    QTest::mouseClick(s.view.renderWindow(), Qt::LeftButton, Qt::NoModifier, p);
+    ASSERT_EQ(clicked.count(), 1);
+    EXPECT_EQ(clicked[0][0].toInt(), 9);
 }
 
 TEST(TileView, JointUnderTheMouse)
