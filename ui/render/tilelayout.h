@@ -69,7 +69,8 @@ struct TileProjection {
 
 // The projection for a cell of `cell` size whose drawing area leaves `topBand` and `bottomBand`
 // pixels free (label, caption), for characters facing `frontYaw` (degrees about +Y, the yaw that
-// looks at their faces).
+// looks at their faces). At zoom 1 the extent fits the area at any yaw; the fit depends on the
+// pitch (from above, the figure is as tall as its radius is wide), never on the yaw.
 TileProjection tileProjection(const TileCamera& camera, const TileExtent& extent, QSize cell, int topBand,
                               int bottomBand, double frontYaw);
 

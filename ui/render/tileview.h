@@ -27,7 +27,9 @@ constexpr unsigned operator|(TileMark a, TileMark b) { return unsigned(a) | unsi
 constexpr unsigned operator|(unsigned a, TileMark b) { return a | unsigned(b); }
 constexpr bool hasMark(unsigned marks, TileMark m) { return (marks & unsigned(m)) != 0; }
 
-// Analysis drawn with a tile only when it is shown alone or in an A/B pair (TileView::setShown).
+// Analysis drawn with a tile only when it is shown alone or in an A/B pair (TileView::setShown),
+// and not in the sketchbook. The ghost is drawn first, pale, and the character over it wherever
+// they cross; the ground marks are drawn over both, see-through.
 // Per-frame vectors are indexed by the tile's own frame (the frame of `Tile::poses` shown at
 // the current time); they may be shorter than the clip (missing frames draw nothing). Points are
 // in scene units (file units after sceneAxes(), Y up), in the same place as the tile's poses
