@@ -33,6 +33,10 @@ constexpr double kOrbitDegreesPerPixel = 0.4;
 constexpr int kGap = 4;                 // between cells, logical pixels
 constexpr int kMargin = 4;              // around the grid
 constexpr float kGhostFade = 0.7f;      // how far the ghost is washed out
+constexpr int kShadowSegments = 20;     // a shadow disc's triangles
+constexpr int kShadowVertices = kShadowSegments + 1;
+constexpr int kShadowIndices = 3 * kShadowSegments;
+constexpr double kShadowRadius = 0.3;   // body heights
 constexpr double kGridPitch = 15.0;     // the pitch the grid's shape is chosen for (stays put while orbiting)
 
 // Per-vertex lighting (cheap on llvmpipe, where fragments are the cost): colours are stored at
@@ -105,6 +109,8 @@ struct TileView::Item {
     int ghostFirstVertex = 0;
     int ghostFirstIndex = 0;
     int ghostIndexCount = 0; // 0: no ghost
+    int shadowFirstVertex = 0; // two discs on the ground, kShadowVertices each
+    int shadowFirstIndex = 0;  // the outer disc's kShadowIndices, then the inner's
 };
 
 struct TileView::Gl {
@@ -283,6 +289,10 @@ void TileView::rebuild()
         it.indexCount = int(it.mesh.indices().size());
         vertices += it.mesh.vertexCount();
         indices += it.indexCount;
+        it.shadowFirstVertex = vertices; // right after the mesh: written and uploaded with it
+        it.shadowFirstIndex = indices;
+        vertices += 2 * kShadowVertices;
+        indices += 2 * kShadowIndices;
         it.ghostIndexCount = 0;
         if (t.overlay.ghost && !mSketchbook) {
             MeshStyle ghost;
@@ -325,6 +335,26 @@ void TileView::rebuild()
                 mIndices[size_t(firstIndex) + k] = mesh.indices()[k] + std::uint32_t(firstVertex);
         };
         copy(it.mesh, it.firstVertex, it.firstIndex);
+        // The shadow: two discs under the character's centre (tile-local for the animated
+        // vertices, which are written moved; at the centre for the sketchbook's, which are not).
+        const Eigen::Vector3d centre = mSketchbook ? Eigen::Vector3d(it.centre.x(), 0, it.centre.z()) : Eigen::Vector3d::Zero();
+        for (int disc = 0; disc < 2; ++disc) {
+            const double r = kShadowRadius * mBody.height * (disc == 0 ? 1.0 : 0.62);
+            const int first = it.shadowFirstVertex + disc * kShadowVertices;
+            for (int k = 0; k < kShadowVertices; ++k) {
+                float* v = mVertices.data() + std::ptrdiff_t(first + k) * CharacterMesh::kFloatsPerVertex;
+                const double a = 2.0 * std::numbers::pi * (k - 1) / kShadowSegments;
+                const Eigen::Vector3d p = k == 0 ? centre : Eigen::Vector3d(centre + r * Eigen::Vector3d(std::cos(a), 0, std::sin(a)));
+                v[0] = float(p.x()); v[1] = float(p.y()); v[2] = float(p.z());
+                v[3] = 0.0f; v[4] = 1.0f; v[5] = 0.0f;
+            }
+            for (int k = 0; k < kShadowSegments; ++k) {
+                std::uint32_t* tri = mIndices.data() + it.shadowFirstIndex + disc * kShadowIndices + 3 * k;
+                tri[0] = std::uint32_t(first);
+                tri[1] = std::uint32_t(first + 1 + k);
+                tri[2] = std::uint32_t(first + 1 + (k + 1) % kShadowSegments);
+            }
+        }
         if (it.ghostIndexCount > 0)
             copy(it.ghostMesh, it.ghostFirstVertex, it.ghostFirstIndex);
     }
@@ -627,8 +657,6 @@ void TileView::render(QPaintDevice& device, double dpr)
     // multisampling the OpenGL paint engine's antialiased fills cost a quarter of a frame on
     // llvmpipe. Text stays antialiased; badges and overlays turn it on for themselves.
     painter.setRenderHint(QPainter::Antialiasing, false);
-    drawCells(painter, true);
-
     painter.beginNativePainting();
     if (mGl && mGl->ok && !mIndices.empty()) {
         Gl& g = *mGl;
@@ -649,7 +677,7 @@ void TileView::render(QPaintDevice& device, double dpr)
                     if (!it.valid)
                         continue;
                     const int first = it.firstVertex * CharacterMesh::kFloatsPerVertex;
-                    const int count = it.mesh.vertexCount() * CharacterMesh::kFloatsPerVertex;
+                    const int count = (it.mesh.vertexCount() + 2 * kShadowVertices) * CharacterMesh::kFloatsPerVertex;
                     g.vertices.write(first * int(sizeof(float)), mVertices.data() + first, count * int(sizeof(float)));
                     if (overlays && it.ghostIndexCount > 0) {
                         const int gf = it.ghostFirstVertex * CharacterMesh::kFloatsPerVertex;
@@ -708,6 +736,18 @@ void TileView::render(QPaintDevice& device, double dpr)
                 for (int c = 0; c < 4; ++c)
                     qm(rr, c) = float(m(rr, c));
             g.program.setUniformValue("uMvp", qm);
+            // The shadow first, flat (uFade 1) and without depth, so the feet are drawn over it.
+            const QColor cellBg = hasMark(mTiles[size_t(i)].marks, TileMark::Selected) ? cellColour().lighter(118) : cellColour();
+            f->glDepthMask(GL_FALSE);
+            g.program.setUniformValue("uFade", 1.0f);
+            for (int disc = 0; disc < 2; ++disc) {
+                const QColor shade = cellBg.darker(disc == 0 ? 122 : 150);
+                g.program.setUniformValue("uFadeTo", QVector3D(shade.redF(), shade.greenF(), shade.blueF()));
+                f->glDrawElements(GL_TRIANGLES, kShadowIndices, GL_UNSIGNED_INT,
+                                  reinterpret_cast<void*>(std::uintptr_t(it.shadowFirstIndex + disc * kShadowIndices) * sizeof(std::uint32_t)));
+            }
+            f->glDepthMask(GL_TRUE);
+            g.program.setUniformValue("uFadeTo", QVector3D(ghost.redF(), ghost.greenF(), ghost.blueF()));
             if (overlays && it.ghostIndexCount > 0) {
                 // The ghost first, then the character over it wherever they cross (its depth is
                 // cleared in the cell): the ghost reads as behind, see-through.
@@ -729,7 +769,7 @@ void TileView::render(QPaintDevice& device, double dpr)
         f->glDisable(GL_DEPTH_TEST);
     }
     painter.endNativePainting();
-    drawCells(painter, false);
+    drawCells(painter);
 }
 
 } // namespace evo

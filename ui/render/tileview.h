@@ -170,7 +170,7 @@ private:
     void ensureLayout() const; // relayout() when the size changed unseen (a hidden widget's resize)
     void uploadStatic();       // colours and indices
     void writeVertices();      // the animated vertices at mTime into mVertices
-    void drawCells(class QPainter& painter, bool under);
+    void drawCells(class QPainter& painter); // overlays, frames, numbers, badges, captions
     Eigen::Vector3d localOffset(int tile) const; // scene offset that puts the tile's centre at x = z = 0
     int shownSlot(int tile) const;               // position in mShown, -1 none
     bool isDrawn(int tile) const;                // a valid tile (not an empty cell)

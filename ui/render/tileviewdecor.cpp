@@ -1,5 +1,4 @@
-// TileView's QPainter part: cell backgrounds, ground shadows and overlays under the characters;
-// frames, numbers, badges and captions over them.
+// TileView's QPainter part, over the characters: overlays, frames, numbers, badges and captions.
 
 #include "ui/render/tileview.h"
 
@@ -60,7 +59,7 @@ void drawBadge(QPainter& painter, QPointF centre, double radius, QColor colour, 
 
 } // namespace
 
-void TileView::drawCells(QPainter& painter, bool under)
+void TileView::drawCells(QPainter& painter)
 {
     const int labelPx = std::clamp(int(mGrid.cell.height() * 0.1), 9, 18);
     const bool overlays = !mShownRequest.empty() && !mSketchbook;
@@ -69,27 +68,6 @@ void TileView::drawCells(QPainter& painter, bool under)
         const Tile& t = mTiles[size_t(i)];
         const QRect cell = mGrid.cellRect(int(slot));
         const bool selected = hasMark(t.marks, TileMark::Selected);
-        if (under) {
-            // The cell's background is cleared by render().
-            painter.setPen(Qt::NoPen);
-            if (!isDrawn(i))
-                continue;
-            painter.save();
-            painter.setClipRect(cell);
-            // A soft shadow on the ground under the character's centre.
-            const QPointF c = project(i, -localOffset(i));
-            const double rx = std::max(4.0, 0.3 * mBody.height * mProjection.scale);
-            const double ry = std::max(1.5, rx * std::abs(std::sin(mCamera.pitch * std::numbers::pi / 180.0)));
-            QRadialGradient shade(QPointF(0, 0), 1.0);
-            shade.setColorAt(0.0, QColor(0, 0, 0, 90));
-            shade.setColorAt(1.0, QColor(0, 0, 0, 0));
-            painter.setBrush(shade);
-            painter.setTransform(QTransform(rx, 0, 0, ry, c.x(), c.y()));
-            painter.drawEllipse(QPointF(0, 0), 1.0, 1.0);
-            painter.resetTransform();
-            painter.restore();
-            continue;
-        }
 
     if (overlays && t.poses && isDrawn(i)) { // over the characters, see-through
         painter.save();
