@@ -623,6 +623,12 @@ TEST(TileView, Throughput)
         EXPECT_GT(a.fps, 0.0);
         EXPECT_GT(b.fps, 0.0);
     }
+    // The longest shared mocap (no shared clip has the 994 frames of the first brief): the cost
+    // a frame does not depend on the clip's length.
+    static const Source longClip = load(test::sharedMotion(QStringLiteral("cmu_01_01_long.bvh")));
+    const Throughput c = best(measure(longClip, 0, 2.0), measure(longClip, 0, 2.0));
+    std::printf("[ fps      ] 25 tiles 1280x800 MSAA 0x: cmu_01_01_long (%d joints, %d frames) %.1f fps, %.1f ms CPU a frame\n",
+                longClip.clip.skeleton.jointCount(), longClip.poses->frameCount, c.fps, c.cpuMs);
 }
 
 // ---- the timeline bar ----------------------------------------------------------------------------
