@@ -27,7 +27,9 @@ constexpr unsigned operator|(TileMark a, TileMark b) { return unsigned(a) | unsi
 constexpr unsigned operator|(unsigned a, TileMark b) { return a | unsigned(b); }
 constexpr bool hasMark(unsigned marks, TileMark m) { return (marks & unsigned(m)) != 0; }
 
-// Analysis drawn with a tile only when it is shown alone or in an A/B pair (TileView::setShown).
+// Analysis drawn with a tile only when it is shown alone or in an A/B pair (TileView::setShown),
+// and not in the sketchbook. The ghost is drawn first, pale, and the character over it wherever
+// they cross; the ground marks are drawn over both, see-through.
 // Per-frame vectors are indexed by the tile's own frame (the frame of `Tile::poses` shown at
 // the current time); they may be shorter than the clip (missing frames draw nothing). Points are
 // in scene units (file units after sceneAxes(), Y up), in the same place as the tile's poses
@@ -104,7 +106,7 @@ public:
     bool sketchbook() const { return mSketchbook; }
 
     enum class ViewPreset { Front, Side, Top, ThreeQuarter };
-    // Front: facing the characters; Side: from their left; Top: from above (pitch 89);
+    // Front: facing the characters; Side: a quarter turn round from the front; Top: from above (pitch 89);
     // ThreeQuarter: 35 degrees round, 15 from above. Resets zoom and pan.
     void setViewPreset(ViewPreset preset);
     // Resets pan and zoom so every shown tile fits its cell; keeps yaw and pitch.
@@ -168,7 +170,7 @@ private:
     void ensureLayout() const; // relayout() when the size changed unseen (a hidden widget's resize)
     void uploadStatic();       // colours and indices
     void writeVertices();      // the animated vertices at mTime into mVertices
-    void drawCells(class QPainter& painter, bool under);
+    void drawCells(class QPainter& painter); // overlays, frames, numbers, badges, captions
     Eigen::Vector3d localOffset(int tile) const; // scene offset that puts the tile's centre at x = z = 0
     int shownSlot(int tile) const;               // position in mShown, -1 none
     bool isDrawn(int tile) const;                // a valid tile (not an empty cell)

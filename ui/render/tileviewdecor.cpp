@@ -1,5 +1,4 @@
-// TileView's QPainter part: cell backgrounds, ground shadows and overlays under the characters;
-// frames, numbers, badges and captions over them.
+// TileView's QPainter part, over the characters: overlays, frames, numbers, badges and captions.
 
 #include "ui/render/tileview.h"
 
@@ -41,10 +40,13 @@ QPainterPath star(QPointF centre, double outer)
 // A round badge with a letter, or a star for the library.
 void drawBadge(QPainter& painter, QPointF centre, double radius, QColor colour, const QString& text, bool isStar)
 {
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
     painter.setPen(Qt::NoPen);
     if (isStar) {
         painter.setBrush(colour);
         painter.drawPath(star(centre, radius * 1.1));
+        painter.restore();
         return;
     }
     painter.setBrush(colour);
@@ -52,11 +54,12 @@ void drawBadge(QPainter& painter, QPointF centre, double radius, QColor colour, 
     painter.setPen(QColor(20, 20, 20));
     const QRectF box(centre.x() - radius, centre.y() - radius, 2 * radius, 2 * radius);
     painter.drawText(box, Qt::AlignCenter, text);
+    painter.restore();
 }
 
 } // namespace
 
-void TileView::drawCells(QPainter& painter, bool under)
+void TileView::drawCells(QPainter& painter)
 {
     const int labelPx = std::clamp(int(mGrid.cell.height() * 0.1), 9, 18);
     const bool overlays = !mShownRequest.empty() && !mSketchbook;
@@ -65,28 +68,6 @@ void TileView::drawCells(QPainter& painter, bool under)
         const Tile& t = mTiles[size_t(i)];
         const QRect cell = mGrid.cellRect(int(slot));
         const bool selected = hasMark(t.marks, TileMark::Selected);
-        if (under) {
-            painter.setPen(Qt::NoPen);
-            painter.setBrush(selected ? cellColour().lighter(118) : cellColour());
-            painter.drawRect(cell);
-            if (!isDrawn(i))
-                continue;
-            painter.save();
-            painter.setClipRect(cell);
-            // A soft shadow on the ground under the character's centre.
-            const QPointF c = project(i, -localOffset(i));
-            const double rx = std::max(4.0, 0.3 * mBody.height * mProjection.scale);
-            const double ry = std::max(1.5, rx * std::abs(std::sin(mCamera.pitch * std::numbers::pi / 180.0)));
-            QRadialGradient shade(QPointF(0, 0), 1.0);
-            shade.setColorAt(0.0, QColor(0, 0, 0, 90));
-            shade.setColorAt(1.0, QColor(0, 0, 0, 0));
-            painter.setBrush(shade);
-            painter.setTransform(QTransform(rx, 0, 0, ry, c.x(), c.y()));
-            painter.drawEllipse(QPointF(0, 0), 1.0, 1.0);
-            painter.resetTransform();
-            painter.restore();
-            continue;
-        }
 
     if (overlays && t.poses && isDrawn(i)) { // over the characters, see-through
         painter.save();
@@ -169,14 +150,14 @@ void TileView::drawCells(QPainter& painter, bool under)
         font.setBold(true);
         painter.setFont(font);
         const QRect labelBox(cell.x() + 6, cell.y() + 3, cell.width() / 2, labelPx + 3);
-        if (selected) { // a filled tab so the selection reads from the number too
+        if (selected) { // a tab in the accent colour so the selection reads from the number too
             const QFontMetrics fm(font);
             const QRect tab(cell.x() + 2, cell.y() + 2, fm.horizontalAdvance(t.label) + 10, labelPx + 5);
             painter.setPen(Qt::NoPen);
-            painter.setBrush(selectedColour().darker(260));
+            painter.setBrush(selectedColour());
             painter.drawRect(tab);
         }
-        painter.setPen(labelColour());
+        painter.setPen(selected ? QColor(30, 30, 30) : labelColour());
         painter.drawText(labelBox, Qt::AlignLeft | Qt::AlignTop, t.label);
 
         // Badges, top right, from the right.
