@@ -167,7 +167,8 @@ void InspectorPanel::setIndividual(const EvolutionSession* session, int individu
         detail = tr("All %1 tries failed a filter; the least bad one is shown.").arg(ind.tries);
     } else if (ind.tries > 1) {
         state = tr("replaced on try %1").arg(ind.tries);
-        detail = tr("%1 earlier children for this place failed a filter.").arg(ind.tries - 1);
+        detail = ind.tries == 2 ? tr("An earlier child for this place failed a filter.")
+                                : tr("%1 earlier children for this place failed a filter.").arg(ind.tries - 1);
     } else {
         state = tr("passed on the first try");
     }

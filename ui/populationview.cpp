@@ -20,6 +20,7 @@
 #include <QDockWidget>
 #include <QHBoxLayout>
 #include <QInputDialog>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
@@ -178,6 +179,7 @@ PopulationView::PopulationView(Document* document, PlaybackController* playback,
         updateMarks();
         updateInspector();
         mLibrary->setParents(mController->libraryParents());
+        showStatus();
     });
     connect(mController, &EvolutionController::currentIndividualChanged, this, [this](int i) {
         if (i >= 0 && i < mList->count() && mList->currentRow() != i) {
@@ -374,13 +376,18 @@ void PopulationView::createActions()
         mList->addAction(a);
         return a;
     };
+    // Left and Right step through the numbers; Up and Down go to the cell drawn above or below.
     auto step = [this](int dx, int dy) {
         const int n = mController->individualCount();
         if (n == 0)
             return;
-        const int columns = std::max(1, int(std::ceil(std::sqrt(double(n)))));
         const int current = mController->currentIndividual();
-        const int next = current < 0 ? 0 : std::clamp(current + dx + dy * columns, 0, n - 1);
+        int next = current < 0 ? 0 : std::clamp(current + dx, 0, n - 1);
+        if (current >= 0 && dy != 0) {
+            const QRect cell = mTiles->tileRect(current);
+            const int below = cell.isEmpty() ? -1 : mTiles->tileAt(cell.center() + QPoint(0, dy * cell.height()));
+            next = below >= 0 ? below : current;
+        }
         mController->setCurrentIndividual(next);
     };
     gridKey(action(tr("Next Individual"), QKeySequence(Qt::Key_Right), [step] { step(1, 0); }));
@@ -883,8 +890,8 @@ void PopulationView::analyse()
                                   : span.filter == FilterId::Collision ? QColor(170, 80, 200)
                                                                        : QColor(60, 140, 220);
             const QString label = span.first == span.last
-                                      ? tr("#%1 fails %2 at frame %3").arg(individual).arg(tr(d->label).toLower()).arg(span.first)
-                                      : tr("#%1 fails %2 over frames %3–%4")
+                                      ? tr("#%1: %2 over its tolerance at frame %3").arg(individual).arg(tr(d->label).toLower()).arg(span.first)
+                                      : tr("#%1: %2 over its tolerance at frames %3–%4")
                                             .arg(individual)
                                             .arg(tr(d->label).toLower())
                                             .arg(span.first)

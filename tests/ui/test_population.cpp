@@ -13,6 +13,7 @@
 #include "tests/support/testdata.h"
 
 #include "libevo/evolve/reproduction.h"
+#include "libevo/io/filterreport.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -618,6 +619,111 @@ TEST(Population, ExportTheSelectionAndAContactSheet)
     ASSERT_TRUE(f.view->exportContactSheet(sheet).ok());
     const QImage image(sheet);
     EXPECT_EQ(image.size(), QSize(640, 220));
+}
+
+// The grid is tiles: one per individual, equal, inside the view; a click anywhere in a cell picks
+// it (not only on its limbs); arrows step, Space picks, Return enlarges; the camera stays put.
+TEST(Population, TilesAreClickTargetsAndTheKeyboardWalksThem)
+{
+    Fixture f;
+    ASSERT_TRUE(f.breed());
+    TileView* tiles = f.view->tiles();
+    ASSERT_EQ(tiles->tileCount(), 25);
+    const QRect view = tiles->rect();
+    const QRect first = tiles->tileRect(0);
+    for (int i = 0; i < 25; ++i) {
+        const QRect r = tiles->tileRect(i);
+        EXPECT_EQ(r.size(), first.size()) << i;
+        EXPECT_TRUE(view.contains(r)) << i;
+        for (int j = 0; j < i; ++j)
+            EXPECT_FALSE(r.intersects(tiles->tileRect(j))) << i << " and " << j;
+    }
+    // A corner of cell 7, far from the character's limbs.
+    const QRect seven = tiles->tileRect(7);
+    QTest::mouseClick(tiles->renderWindow(), Qt::LeftButton, Qt::NoModifier, seven.topLeft() + QPoint(6, seven.height() - 6));
+    EXPECT_TRUE(QTest::qWaitFor([&] { return f.view->selection() == std::vector<int>{7}; }, 2000));
+    EXPECT_EQ(f.view->controller()->currentIndividual(), 7);
+
+    const TileCamera before = tiles->camera();
+    f.window.activateWindow();
+    tiles->setFocus(); // the grid widget keeps the focus (its OpenGL window takes none)
+    ASSERT_TRUE(QTest::qWaitFor([&] { return QApplication::focusWidget() == tiles; }, 2000))
+        << (QApplication::focusWidget() ? QApplication::focusWidget()->metaObject()->className() : "no focus widget");
+    QTest::keyClick(tiles, Qt::Key_Right);
+    EXPECT_EQ(f.view->controller()->currentIndividual(), 8);
+    QTest::keyClick(tiles, Qt::Key_Down); // the cell drawn below 8
+    const int below = f.view->controller()->currentIndividual();
+    EXPECT_EQ(tiles->tileRect(below).left(), tiles->tileRect(8).left());
+    EXPECT_GT(tiles->tileRect(below).top(), tiles->tileRect(8).top());
+    QTest::keyClick(tiles, Qt::Key_Space);
+    EXPECT_EQ(f.view->selection(), (std::vector<int>{7, below}));
+    QTest::keyClick(tiles, Qt::Key_Return);
+    EXPECT_EQ(f.view->enlarged(), below);
+    EXPECT_EQ(tiles->shown(), std::vector<int>{below});
+    QTest::keyClick(tiles, Qt::Key_Escape);
+    EXPECT_EQ(f.view->enlarged(), -1);
+    EXPECT_TRUE(tiles->shown().empty());
+
+    // Breeding keeps the camera where the designer left it.
+    ASSERT_TRUE(f.breed());
+    EXPECT_EQ(tiles->camera().yaw, before.yaw);
+    EXPECT_EQ(tiles->camera().zoom, before.zoom);
+}
+
+// The status bar says what is on screen, after a breed, a backstep, an undo and a redo; a breed
+// says what it did.
+TEST(Population, TheStatusSaysWhatIsShown)
+{
+    Fixture f;
+    ASSERT_TRUE(f.breed());
+    EXPECT_TRUE(f.view->statusText().startsWith(QStringLiteral("Generation 0 shown"))) << qPrintable(f.view->statusText());
+    const BreedReport& r = f.view->controller()->lastBreed();
+    EXPECT_TRUE(f.view->statusText().contains(QStringLiteral("%1 replaced, %2 best effort").arg(r.replaced).arg(r.bestEffort)))
+        << qPrintable(f.view->statusText());
+    f.view->setSelection({1, 2});
+    EXPECT_TRUE(f.view->statusText().contains(QStringLiteral("2 picked")));
+    ASSERT_TRUE(f.breed());
+    EXPECT_TRUE(f.view->statusText().startsWith(QStringLiteral("Generation 1 shown (bred from generation 0)")));
+    f.view->back();
+    EXPECT_TRUE(f.view->statusText().startsWith(QStringLiteral("Generation 0 shown"))) << qPrintable(f.view->statusText());
+    f.doc->undoStack()->undo(); // the backstep
+    EXPECT_TRUE(f.view->statusText().startsWith(QStringLiteral("Generation 1 shown"))) << qPrintable(f.view->statusText());
+    f.doc->undoStack()->undo(); // the breed
+    EXPECT_TRUE(f.view->statusText().startsWith(QStringLiteral("Generation 0 shown"))) << qPrintable(f.view->statusText());
+    f.doc->undoStack()->redo();
+    EXPECT_TRUE(f.view->statusText().startsWith(QStringLiteral("Generation 1 shown"))) << qPrintable(f.view->statusText());
+}
+
+// Enlarged, an individual is judged in the background: the timeline marks exactly the frames
+// where it is over a filter's tolerance, as the filter report of its motion says.
+TEST(Population, TheTimelineMarksWhereTheEnlargedOneFails)
+{
+    Fixture f;
+    ASSERT_TRUE(f.breed());
+    // The individual with the most frames over a tolerance, found from its own report.
+    const EvolutionSession* session = f.view->session();
+    const Clip& input = f.doc->input();
+    int worst = 0;
+    std::vector<FailingSpan> worstSpans;
+    for (int i = 0; i < 25; ++i) {
+        Clip child = input;
+        child.motion = session->motionOf(i);
+        auto report = filterReport(child, session->currentGeneration().filters, &input);
+        ASSERT_TRUE(report.ok());
+        std::vector<FailingSpan> spans = failingSpans(report.value(), child.motion.frameTime());
+        if (spans.size() > worstSpans.size()) {
+            worst = i;
+            worstSpans = spans;
+        }
+    }
+    f.view->enlarge(worst);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return f.view->timeline()->marks().size() == worstSpans.size(); }, 10000))
+        << f.view->timeline()->marks().size() << " marks, " << worstSpans.size() << " spans";
+    for (size_t k = 0; k < worstSpans.size(); ++k) {
+        EXPECT_EQ(f.view->timeline()->marks()[k].first, worstSpans[k].first);
+        EXPECT_EQ(f.view->timeline()->marks()[k].last, worstSpans[k].last);
+    }
+    f.view->enlarge(-1);
 }
 
 int main(int argc, char** argv)

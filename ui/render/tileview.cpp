@@ -52,10 +52,12 @@ uniform vec3 uFadeTo;
 uniform float uFade;
 VARYING_OUT vec3 vColour;
 void main() {
-    vec3 n = normalize(uView * aNormal);
+    // A zero normal marks a flat vertex (the ground shadow): its colour as it is, unlit.
+    bool lit = dot(aNormal, aNormal) > 0.25;
+    vec3 n = lit ? normalize(uView * aNormal) : vec3(0.0, 0.0, 1.0);
     vec3 key = normalize(vec3(-0.45, 0.75, 0.5));
     float diffuse = 0.45 * abs(n.z) + 0.55 * max(dot(n, key), 0.0);
-    vColour = mix(aColour * (1.0 + diffuse), uFadeTo, uFade);
+    vColour = mix(lit ? aColour * (1.0 + diffuse) : aColour, uFadeTo, uFade);
     gl_Position = uMvp * vec4(aPos, 1.0);
 }
 )";
@@ -165,15 +167,17 @@ TileView::TileView(QWidget* parent, int samples)
     format.setDepthBufferSize(24);
     mWindow = new TileWindow(this);
     mWindow->setFormat(format);
+    // The keyboard focus stays with this widget, never the OpenGL window inside: a focused inner
+    // window leaves no focus widget, and then no widget shortcut of the window can fire.
+    mWindow->setFlag(Qt::WindowDoesNotAcceptFocus);
     mContainer = QWidget::createWindowContainer(mWindow, this);
-    mContainer->setFocusPolicy(Qt::StrongFocus);
+    mContainer->setFocusPolicy(Qt::NoFocus);
     mContainer->setMouseTracking(true);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(mContainer);
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
-    setFocusProxy(mContainer);
     setMinimumSize(120, 90);
 }
 
@@ -338,15 +342,18 @@ void TileView::rebuild()
         // The shadow: two discs under the character's centre (tile-local for the animated
         // vertices, which are written moved; at the centre for the sketchbook's, which are not).
         const Eigen::Vector3d centre = mSketchbook ? Eigen::Vector3d(it.centre.x(), 0, it.centre.z()) : Eigen::Vector3d::Zero();
+        // They lie just under the ground (the inner one above the outer) with zero normals: flat
+        // colours, drawn in the character's own draw call, the feet above them by depth.
         for (int disc = 0; disc < 2; ++disc) {
             const double r = kShadowRadius * mBody.height * (disc == 0 ? 1.0 : 0.62);
+            const double below = (disc == 0 ? 0.004 : 0.002) * mBody.height;
             const int first = it.shadowFirstVertex + disc * kShadowVertices;
             for (int k = 0; k < kShadowVertices; ++k) {
                 float* v = mVertices.data() + std::ptrdiff_t(first + k) * CharacterMesh::kFloatsPerVertex;
                 const double a = 2.0 * std::numbers::pi * (k - 1) / kShadowSegments;
                 const Eigen::Vector3d p = k == 0 ? centre : Eigen::Vector3d(centre + r * Eigen::Vector3d(std::cos(a), 0, std::sin(a)));
-                v[0] = float(p.x()); v[1] = float(p.y()); v[2] = float(p.z());
-                v[3] = 0.0f; v[4] = 1.0f; v[5] = 0.0f;
+                v[0] = float(p.x()); v[1] = float(p.y() - below); v[2] = float(p.z());
+                v[3] = 0.0f; v[4] = 0.0f; v[5] = 0.0f;
             }
             for (int k = 0; k < kShadowSegments; ++k) {
                 std::uint32_t* tri = mIndices.data() + it.shadowFirstIndex + disc * kShadowIndices + 3 * k;
@@ -355,6 +362,7 @@ void TileView::rebuild()
                 tri[2] = std::uint32_t(first + 1 + (k + 1) % kShadowSegments);
             }
         }
+        writeShadowColours(int(&p - mItems.data()));
         if (it.ghostIndexCount > 0)
             copy(it.ghostMesh, it.ghostFirstVertex, it.ghostFirstIndex);
     }
@@ -366,20 +374,41 @@ void TileView::rebuild()
                                    mVertices.data() + std::ptrdiff_t(it.firstVertex) * CharacterMesh::kFloatsPerVertex);
         }
     }
-    mStaticDirty = true;
+    mStaticDirty = mDecorDirty = true;
     mVerticesDirty = true;
     relayout();
 }
 
+void TileView::writeShadowColours(int index)
+{
+    const Item& it = *mItems[size_t(index)];
+    if (!it.valid)
+        return;
+    const QColor cellBg = hasMark(mTiles[size_t(index)].marks, TileMark::Selected) ? cellColour().lighter(118) : cellColour();
+    for (int disc = 0; disc < 2; ++disc) {
+        const QColor shade = cellBg.darker(disc == 0 ? 112 : 130);
+        const float rgb[3] = {float(shade.redF()), float(shade.greenF()), float(shade.blueF())};
+        float* c = mColours.data() + std::ptrdiff_t(it.shadowFirstVertex + disc * kShadowVertices) * CharacterMesh::kFloatsPerColour;
+        for (int k = 0; k < kShadowVertices; ++k)
+            std::copy(rgb, rgb + 3, c + k * CharacterMesh::kFloatsPerColour);
+    }
+}
+
 void TileView::updateMarks(int index, unsigned marks, QColor colour, QString caption)
 {
+    mDecorDirty = true;
     if (index < 0 || index >= int(mTiles.size()))
         return;
     Tile& t = mTiles[size_t(index)];
     const bool hadCaption = !t.caption.isEmpty();
+    const bool wasSelected = hasMark(t.marks, TileMark::Selected);
     t.marks = marks;
     t.caption = std::move(caption);
     Item& it = *mItems[size_t(index)];
+    if (it.valid && wasSelected != hasMark(marks, TileMark::Selected)) {
+        writeShadowColours(index); // a picked cell is lighter, and so is its shadow
+        mStaticDirty = true;
+    }
     if (it.valid && colour != t.colour) {
         t.colour = colour;
         MeshStyle style;
@@ -390,7 +419,7 @@ void TileView::updateMarks(int index, unsigned marks, QColor colour, QString cap
         const CharacterMesh recoloured(it.skeleton, style); // same topology: only its colours are used
         std::copy(recoloured.colours().begin(), recoloured.colours().end(),
                   mColours.begin() + std::ptrdiff_t(it.firstVertex) * CharacterMesh::kFloatsPerColour);
-        mStaticDirty = true;
+        mStaticDirty = mDecorDirty = true;
     }
     if (hadCaption != !t.caption.isEmpty())
         relayout();
@@ -459,6 +488,7 @@ void TileView::setCamera(const TileCamera& camera)
 
 void TileView::relayout()
 {
+    mDecorDirty = true;
     mShown.clear();
     if (mShownRequest.empty())
         for (int i = 0; i < int(mTiles.size()); ++i)
@@ -579,7 +609,7 @@ void TileView::initializeGL()
     g.vertices.setUsagePattern(QOpenGLBuffer::StreamDraw);
     g.colours.create();
     g.indices.create();
-    mStaticDirty = true;
+    mStaticDirty = mDecorDirty = true;
     mVerticesDirty = true;
 }
 
@@ -719,11 +749,8 @@ void TileView::render(QPaintDevice& device, double dpr)
                 mvp(r, c) = a[r] * p.view(r, c);
         const Eigen::Vector3d b(2.0 * p.centre.x() / w - 1.0, 1.0 - 2.0 * p.centre.y() / h, 0.0);
         mvp(3, 3) = 1.0;
-        for (size_t slot = 0; slot < mShown.size(); ++slot) {
-            const int i = mShown[slot];
-            const Item& it = *mItems[size_t(i)];
-            if (!it.valid)
-                continue;
+        // Each cell's viewport and transform (tile-local scene to its normalised device coordinates).
+        auto placeCell = [&](size_t slot, int i) {
             const QRect r = mGrid.cellRect(int(slot));
             f->glViewport(int(std::lround(r.x() * dpr)), fbHeight - int(std::lround((r.y() + r.height()) * dpr)),
                           int(std::lround(r.width() * dpr)), int(std::lround(r.height() * dpr)));
@@ -736,18 +763,18 @@ void TileView::render(QPaintDevice& device, double dpr)
                 for (int c = 0; c < 4; ++c)
                     qm(rr, c) = float(m(rr, c));
             g.program.setUniformValue("uMvp", qm);
-            // The shadow first, flat (uFade 1) and without depth, so the feet are drawn over it.
-            const QColor cellBg = hasMark(mTiles[size_t(i)].marks, TileMark::Selected) ? cellColour().lighter(118) : cellColour();
-            f->glDepthMask(GL_FALSE);
-            g.program.setUniformValue("uFade", 1.0f);
-            for (int disc = 0; disc < 2; ++disc) {
-                const QColor shade = cellBg.darker(disc == 0 ? 122 : 150);
-                g.program.setUniformValue("uFadeTo", QVector3D(shade.redF(), shade.greenF(), shade.blueF()));
-                f->glDrawElements(GL_TRIANGLES, kShadowIndices, GL_UNSIGNED_INT,
-                                  reinterpret_cast<void*>(std::uintptr_t(it.shadowFirstIndex + disc * kShadowIndices) * sizeof(std::uint32_t)));
-            }
-            f->glDepthMask(GL_TRUE);
-            g.program.setUniformValue("uFadeTo", QVector3D(ghost.redF(), ghost.greenF(), ghost.blueF()));
+            return r;
+        };
+        // One draw call a cell: on llvmpipe each draw with a state change between costs more than
+        // its pixels (separate shadow draws took 62 -> 49 fps on 25 CMU walkers).
+        g.program.setUniformValue("uFadeTo", QVector3D(ghost.redF(), ghost.greenF(), ghost.blueF()));
+        g.program.setUniformValue("uFade", 0.0f);
+        for (size_t slot = 0; slot < mShown.size(); ++slot) {
+            const int i = mShown[slot];
+            const Item& it = *mItems[size_t(i)];
+            if (!it.valid)
+                continue;
+            const QRect r = placeCell(slot, i);
             if (overlays && it.ghostIndexCount > 0) {
                 // The ghost first, then the character over it wherever they cross (its depth is
                 // cleared in the cell): the ghost reads as behind, see-through.
@@ -759,9 +786,10 @@ void TileView::render(QPaintDevice& device, double dpr)
                              int(std::lround(r.width() * dpr)), int(std::lround(r.height() * dpr)));
                 f->glClear(GL_DEPTH_BUFFER_BIT);
                 f->glDisable(GL_SCISSOR_TEST);
+                g.program.setUniformValue("uFade", 0.0f);
             }
-            g.program.setUniformValue("uFade", 0.0f);
-            f->glDrawElements(GL_TRIANGLES, it.indexCount, GL_UNSIGNED_INT,
+            // The character and, right after its indices, its two shadow discs.
+            f->glDrawElements(GL_TRIANGLES, it.indexCount + 2 * kShadowIndices, GL_UNSIGNED_INT,
                               reinterpret_cast<void*>(std::uintptr_t(it.firstIndex) * sizeof(std::uint32_t)));
         }
         g.program.release();
@@ -769,7 +797,19 @@ void TileView::render(QPaintDevice& device, double dpr)
         f->glDisable(GL_DEPTH_TEST);
     }
     painter.endNativePainting();
-    drawCells(painter);
+    drawOverlays(painter);
+    const QSize px(int(std::lround(width() * dpr)), int(std::lround(height() * dpr)));
+    if (mDecorDirty || mDecor.size() != px) {
+        mDecor = QImage(px, QImage::Format_ARGB32_Premultiplied);
+        mDecor.setDevicePixelRatio(dpr);
+        mDecor.fill(Qt::transparent);
+        QPainter decor(&mDecor);
+        decor.setRenderHint(QPainter::Antialiasing);
+        decor.setFont(painter.font());
+        drawDecor(decor);
+        mDecorDirty = false;
+    }
+    painter.drawImage(QPointF(0, 0), mDecor);
 }
 
 } // namespace evo
@@ -780,6 +820,7 @@ namespace evo {
 
 void TileView::mousePressEvent(QMouseEvent* event)
 {
+    setFocus(Qt::MouseFocusReason); // the inner window takes no focus (see the constructor)
     mPressPos = mLastPos = event->position().toPoint();
     mPressButton = event->button();
     mDragging = false;

@@ -169,8 +169,14 @@ private:
     void relayout();           // the grid and projection (after resize, shown, camera)
     void ensureLayout() const; // relayout() when the size changed unseen (a hidden widget's resize)
     void uploadStatic();       // colours and indices
+    void writeShadowColours(int index); // the shadow discs' flat colours, from the cell's (selected or not)
     void writeVertices();      // the animated vertices at mTime into mVertices
-    void drawCells(class QPainter& painter); // overlays, frames, numbers, badges, captions
+    // Over the characters: the overlays (per frame), then frames, numbers, badges and captions,
+    // which change only with the tiles, their marks or the layout: drawn once into mDecor and
+    // painted as one image (the OpenGL paint engine keeps its texture while it is unchanged;
+    // drawing them every frame cost llvmpipe a buffer allocation per rectangle).
+    void drawOverlays(class QPainter& painter);
+    void drawDecor(class QPainter& painter);
     Eigen::Vector3d localOffset(int tile) const; // scene offset that puts the tile's centre at x = z = 0
     int shownSlot(int tile) const;               // position in mShown, -1 none
     bool isDrawn(int tile) const;                // a valid tile (not an empty cell)
@@ -195,6 +201,8 @@ private:
     std::vector<float> mColours;    // kFloatsPerColour each
     std::vector<std::uint32_t> mIndices;
     bool mStaticDirty = true;
+    QImage mDecor;            // drawDecor() at the layout's size, device pixels
+    bool mDecorDirty = true;
     bool mVerticesDirty = true;
     std::unique_ptr<Gl> mGl;
     qint64 mFramesDrawn = 0;

@@ -59,15 +59,15 @@ void drawBadge(QPainter& painter, QPointF centre, double radius, QColor colour, 
 
 } // namespace
 
-void TileView::drawCells(QPainter& painter)
+void TileView::drawOverlays(QPainter& painter)
 {
-    const int labelPx = std::clamp(int(mGrid.cell.height() * 0.1), 9, 18);
     const bool overlays = !mShownRequest.empty() && !mSketchbook;
+    if (!overlays)
+        return;
     for (size_t slot = 0; slot < mShown.size(); ++slot) {
         const int i = mShown[slot];
         const Tile& t = mTiles[size_t(i)];
         const QRect cell = mGrid.cellRect(int(slot));
-        const bool selected = hasMark(t.marks, TileMark::Selected);
 
     if (overlays && t.poses && isDrawn(i)) { // over the characters, see-through
         painter.save();
@@ -117,6 +117,17 @@ void TileView::drawCells(QPainter& painter)
             }
             painter.restore();
         }
+    }
+}
+
+void TileView::drawDecor(QPainter& painter)
+{
+    const int labelPx = std::clamp(int(mGrid.cell.height() * 0.1), 9, 18);
+    for (size_t slot = 0; slot < mShown.size(); ++slot) {
+        const int i = mShown[slot];
+        const Tile& t = mTiles[size_t(i)];
+        const QRect cell = mGrid.cellRect(int(slot));
+        const bool selected = hasMark(t.marks, TileMark::Selected);
 
         // Frame: the mark's colour, bold for a selection.
         painter.setBrush(Qt::NoBrush);
