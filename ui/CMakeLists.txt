@@ -13,7 +13,7 @@ add_library(evo_ui STATIC
   historypanels.cpp historypanels.h
   inspectorpanel.cpp inspectorpanel.h
   mainwindow.cpp mainwindow.h
-  populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp
+  populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp populationtiles.cpp
   timelinebar.cpp timelinebar.h
 )
 target_include_directories(evo_ui PUBLIC "${PROJECT_SOURCE_DIR}")

@@ -276,7 +276,7 @@ void MainWindow::createMenus()
     mPlayAction = play;
     play->setShortcut(QKeySequence(Qt::Key_Space));
     play->setShortcutContext(Qt::ApplicationShortcut); // also while the 3D view has focus
-    playback->addAction(tr("&Rewind"), this, [this] { mPlayback->setFrame(0); })->setShortcut(QKeySequence(Qt::Key_Home | Qt::ShiftModifier));
+    playback->addAction(tr("&Rewind"), this, [this] { mPlayback->setFrame(0); })->setShortcut(QKeySequence(Qt::ShiftModifier | Qt::Key_Home));
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName(QStringLiteral("main"));

@@ -20,7 +20,6 @@ class QDockWidget;
 class QLabel;
 class QListWidget;
 class QPushButton;
-class QSlider;
 
 namespace evo {
 

@@ -729,4 +729,38 @@ double CharacterMesh::horizontalRadius(const Poses& poses, const Eigen::Vector3d
     return std::sqrt(most2) + grow;
 }
 
+std::vector<Eigen::Vector3d> groundTravel(const Poses& poses, int up, double bodyHeight)
+{
+    if (poses.frameCount == 0 || poses.jointCount == 0)
+        return {};
+    std::vector<Eigen::Vector3d> travel(size_t(poses.frameCount));
+    double farthest = 0.0;
+    for (int f = 0; f < poses.frameCount; ++f) {
+        Eigen::Vector3d d = poses.position(f, 0) - poses.position(0, 0);
+        d[up] = 0.0;
+        travel[size_t(f)] = d;
+        farthest = std::max(farthest, d.norm());
+    }
+    if (farthest < 0.5 * bodyHeight)
+        return {};
+    return travel;
+}
+
+std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, int up, double bodyHeight)
+{
+    const std::vector<Eigen::Vector3d> travel = groundTravel(*poses, up, bodyHeight);
+    if (travel.empty())
+        return poses;
+    auto out = std::make_shared<Poses>(*poses);
+    for (int f = 0; f < out->frameCount; ++f) {
+        for (int j = 0; j < out->jointCount; ++j) {
+            const size_t k = size_t(f) * size_t(out->jointCount) + size_t(j);
+            out->positions[k] -= travel[size_t(f)];
+            if (k < out->endSites.size())
+                out->endSites[k] -= travel[size_t(f)]; // NaN (no End Site) stays NaN
+        }
+    }
+    return out;
+}
+
 } // namespace evo

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -38,6 +39,14 @@ Eigen::Matrix3d sceneAxes(int upAxis);
 inline constexpr int kSketchStep = 4;
 inline constexpr int kMaxSketchPoses = 40;
 std::vector<double> sketchFrames(int frameCount);
+
+// The root's travel over the ground at each frame (its position less frame 0's, the up axis
+// kept), to take out so a clip that walks away stays in its cell of a grid; empty when it
+// travels less than half `bodyHeight` (the clip stays as it is).
+std::vector<Eigen::Vector3d> groundTravel(const Poses& poses, int up, double bodyHeight);
+// The poses with groundTravel() taken out of every joint and End Site; the poses themselves
+// when there is none.
+std::shared_ptr<const Poses> inPlace(const std::shared_ptr<const Poses>& poses, int up, double bodyHeight);
 
 // ---- picking geometry (scene units) ----------------------------------------------------------
 
