@@ -763,9 +763,20 @@ void PopulationView::compare(int a, int b)
 
 void PopulationView::setSketchbook(bool on)
 {
+    if (on == mSketchbook)
+        return;
     mSketchAction->setChecked(on);
     mSketchbook = on;
-    mTiles->setSketchbook(on); // the sketch follows the path; the animated grid walks in place
+    // The strobe reads along the path, so it is seen from the side; the camera the designer
+    // had comes back with the animated grid.
+    if (on) {
+        mCameraBeforeSketch = mTiles->camera();
+        mTiles->setSketchbook(true); // the sketch follows the path; the animated grid walks in place
+        mTiles->setViewPreset(TileView::ViewPreset::Side);
+    } else {
+        mTiles->setSketchbook(false);
+        mTiles->setCamera(mCameraBeforeSketch);
+    }
 }
 
 bool PopulationView::sketchbook() const

@@ -212,6 +212,7 @@ private:
     std::shared_ptr<const Poses> mLibraryPoses;
     std::shared_ptr<const Poses> mInputPoses; // the ghost: the input, in place
     bool mSketchbook = false;
+    TileCamera mCameraBeforeSketch; // restored when the sketchbook is switched off
     // The analysed individual's filter report, made in the background.
     struct Analysis {
         int individual = -1;

@@ -42,6 +42,20 @@ constexpr double kGridPitch = 15.0;     // the pitch the grid's shape is chosen 
 // Per-vertex lighting (cheap on llvmpipe, where fragments are the cost): colours are stored at
 // half strength (CharacterMesh), shaded c * (1 + diffuse) with a headlight and a key light from
 // the upper left whose weights sum to 1.
+// A cell is small: a strobe of every 4th frame (up to 40 poses) piles into one blob. At most
+// kTileSketchPoses of sketchFrames(), spread evenly from the first to the last.
+constexpr int kTileSketchPoses = 9;
+std::vector<double> tileSketchFrames(int frameCount)
+{
+    const std::vector<double> all = sketchFrames(frameCount);
+    if (int(all.size()) <= kTileSketchPoses)
+        return all;
+    std::vector<double> out;
+    for (int k = 0; k < kTileSketchPoses; ++k)
+        out.push_back(all[size_t(std::lround(double(k) * double(all.size() - 1) / (kTileSketchPoses - 1)))]);
+    return out;
+}
+
 const char* kVertexShader = R"(
 ATTRIBUTE vec3 aPos;
 ATTRIBUTE vec3 aNormal;
@@ -242,7 +256,7 @@ void TileView::setTiles(std::vector<Tile> tiles, BodyFrame body)
             item->skeleton = *t.skeleton;
             item->sketchPoses = t.sketchPoses && t.sketchPoses->jointCount == t.poses->jointCount
                     && t.sketchPoses->frameCount >= 1 ? t.sketchPoses : t.poses;
-            item->sketchFrames = sketchFrames(item->sketchPoses->frameCount);
+            item->sketchFrames = tileSketchFrames(item->sketchPoses->frameCount);
             if (!(std::isfinite(t.speed) && t.speed > 0))
                 t.speed = 1.0;
             if (t.overlay.ghost && (t.overlay.ghost->jointCount != t.poses->jointCount || t.overlay.ghost->frameCount < 1))
