@@ -99,6 +99,10 @@ target_link_libraries(test_tileview PRIVATE evo_testsupport evo_ui Qt6::Test GTe
 gtest_discover_tests(test_tileview DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # The designer's loop in the population view, under X (the grid draws).
+add_executable(test_outliner ui/test_outliner.cpp)
+target_link_libraries(test_outliner PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)
+gtest_discover_tests(test_outliner DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
 add_executable(test_evolutioncontroller ui/test_evolutioncontroller.cpp)
 target_link_libraries(test_evolutioncontroller PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)
 gtest_discover_tests(test_evolutioncontroller DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)

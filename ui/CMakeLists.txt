@@ -2,6 +2,7 @@
 add_library(evo_ui STATIC
   channeltree.cpp channeltree.h
   curveview.cpp curveview.h
+  deformeroutliner.cpp deformeroutliner.h
   document.cpp document.h
   evolutioncontroller.cpp evolutioncontroller.h
   evolutionpanels.cpp evolutionpanels.h

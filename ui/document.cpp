@@ -240,6 +240,78 @@ void Document::removeDeformer(int deformer)
     (void)pushSpace(after, tr("Remove %1").arg(name));
 }
 
+namespace {
+Error editRefused(const QString& message)
+{
+    return Error{QString(), 0, message};
+}
+} // namespace
+
+Status Document::renameDeformer(int deformer, const QString& name)
+{
+    SearchSpace after = mProject.space;
+    if (deformer < 0 || deformer >= int(after.deformers.size()))
+        return editRefused(tr("there is no deformer %1").arg(deformer));
+    const QString trimmed = name.trimmed();
+    const QString old = deformerName(after.deformers[size_t(deformer)]);
+    if (trimmed.isEmpty())
+        return editRefused(tr("a deformer needs a name"));
+    if (trimmed == old)
+        return Ok{};
+    for (const Deformer& d : after.deformers)
+        if (deformerName(d) == trimmed)
+            return editRefused(tr("there is a deformer “%1” already").arg(trimmed));
+    std::visit([&](auto& x) { x.name = trimmed; }, after.deformers[size_t(deformer)]);
+    return pushSpace(after, tr("Rename %1 to %2").arg(old, trimmed));
+}
+
+Status Document::setLatticeWindow(int deformer, double startFrame, double endFrame)
+{
+    SearchSpace after = mProject.space;
+    if (deformer < 0 || deformer >= int(after.deformers.size()) || !std::holds_alternative<LatticeDeformer>(after.deformers[size_t(deformer)]))
+        return editRefused(tr("deformer %1 is no lattice").arg(deformer));
+    auto& lattice = std::get<LatticeDeformer>(after.deformers[size_t(deformer)]);
+    const double last = std::max(0, mProject.input.motion.frameCount() - 1);
+    if (!(startFrame >= 0.0 && endFrame <= last && startFrame < endFrame))
+        return editRefused(tr("a window runs from frame 0 to %1, its start before its end (asked: %2 to %3)")
+                               .arg(last)
+                               .arg(startFrame)
+                               .arg(endFrame));
+    lattice.startFrame = startFrame;
+    lattice.endFrame = endFrame;
+    return pushSpace(after, tr("Window of %1: frames %2 to %3").arg(lattice.name).arg(startFrame).arg(endFrame));
+}
+
+Status Document::setLatticeGrid(int deformer, int columns, int rows)
+{
+    SearchSpace after = mProject.space;
+    if (deformer < 0 || deformer >= int(after.deformers.size()) || !std::holds_alternative<LatticeDeformer>(after.deformers[size_t(deformer)]))
+        return editRefused(tr("deformer %1 is no lattice").arg(deformer));
+    const auto& lattice = std::get<LatticeDeformer>(after.deformers[size_t(deformer)]);
+    if (columns < 3 || rows < 2 || columns > 64 || rows > 64)
+        return editRefused(tr("a lattice has 3 to 64 columns and 2 to 64 rows (asked: %1 × %2)").arg(columns).arg(rows));
+    if (columns == lattice.columns && rows == lattice.rows)
+        return Ok{};
+    // Column and point attributes are numbered by the grid: a gene on one would point elsewhere.
+    QStringList bound;
+    for (const Gene& g : after.genes)
+        for (const GeneLink& b : g.bindings())
+            if (b.deformer == deformer && b.attribute != QLatin1String("scale") && b.attribute != QLatin1String("offset")
+                && b.attribute != QLatin1String("shift"))
+                bound << g.name;
+    bound.removeDuplicates();
+    if (!bound.isEmpty())
+        return editRefused(tr("the genes %1 drive columns or points of %2: unbind them before changing its grid")
+                               .arg(bound.join(QStringLiteral(", ")), lattice.name));
+    LatticeDeformer changed = LatticeDeformer::create(lattice.name, lattice.channels, lattice.startFrame, lattice.endFrame, columns, rows);
+    // The whole-lattice attributes (scale, offset, shift) keep their values.
+    for (int k : {LatticeDeformer::kScale, LatticeDeformer::kOffset, LatticeDeformer::kShift})
+        changed.attributes[size_t(k)] = lattice.attributes[size_t(k)];
+    const QString name = lattice.name;
+    after.deformers[size_t(deformer)] = std::move(changed);
+    return pushSpace(after, tr("Grid of %1: %2 × %3").arg(name).arg(columns).arg(rows));
+}
+
 Status Document::bindGene(Gene gene)
 {
     SearchSpace after = mProject.space;

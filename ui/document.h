@@ -53,6 +53,13 @@ public:
     void setAttribute(int deformer, int attribute, double value, int mergeId = -1);
     void addDeformer(Deformer deformer, const QString& text);
     void removeDeformer(int deformer);
+    // The deformer outliner's edits, each one undo step. A name must be new and not empty. A
+    // lattice's window must lie inside the clip (0 ≤ start < end ≤ last frame); its grid (columns
+    // ≥ 3, rows ≥ 2) can change only while no gene drives its columns or points, and comes back
+    // at the identity. Errors say why and change nothing.
+    Status renameDeformer(int deformer, const QString& name);
+    Status setLatticeWindow(int deformer, double startFrame, double endFrame);
+    Status setLatticeGrid(int deformer, int columns, int rows);
     // Binds an attribute to a new gene; refused with a message for an invalid range or name.
     Status bindGene(Gene gene);
     Status editGene(int gene, const Gene& edited);

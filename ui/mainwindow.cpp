@@ -4,6 +4,7 @@
 
 #include "ui/channeltree.h"
 #include "ui/curveview.h"
+#include "ui/deformeroutliner.h"
 #include "ui/document.h"
 #include "ui/genepanel.h"
 #include "ui/populationview.h"
@@ -90,7 +91,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     previewDock->setWidget(previewPane);
     mScene->widget()->setMinimumSize(320, 260);
     addDockWidget(Qt::RightDockWidgetArea, previewDock);
-    mEditorDocks = {channelDock, geneDock, previewDock};
+    // The search space as a list: rename, delete, a lattice's window and grid.
+    mOutliner = new DeformerOutliner(mDocument, this);
+    auto* outlinerDock = new QDockWidget(tr("Deformers"), this);
+    outlinerDock->setObjectName(QStringLiteral("deformers"));
+    outlinerDock->setWidget(mOutliner);
+    addDockWidget(Qt::LeftDockWidgetArea, outlinerDock);
+    splitDockWidget(channelDock, outlinerDock, Qt::Vertical);
+    connect(mOutliner, &DeformerOutliner::refused, this, [this](const QString& message) { mStatus->setText(message); });
+    mEditorDocks = {channelDock, geneDock, previewDock, outlinerDock};
     mPlayback = new PlaybackController(this);
     mPopulation = new PopulationView(mDocument, mPlayback, this);
     mViews->addWidget(mPopulation);

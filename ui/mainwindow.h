@@ -96,7 +96,8 @@ private:
     QList<QDockWidget*> mEditorDocksVisible; // shown when the editor was left
     bool mViewShown = false;
     QAction* mEditorAction = nullptr;
-    QAction* mPlayAction = nullptr; // Space in the editor, P in the population view
+    QAction* mPlayAction = nullptr;
+    class DeformerOutliner* mOutliner = nullptr; // Space in the editor, P in the population view
     QAction* mPopulationAction = nullptr;
     std::unique_ptr<CharacterScene> mScene;
     PlaybackController* mPlayback = nullptr;
