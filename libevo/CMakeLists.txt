@@ -14,6 +14,7 @@ set(EVO_SOURCES
   deform/scaleoffset.cpp
   deform/displacement.cpp
   deform/searchspace.cpp
+  deform/genotypes.cpp
   deform/starterspace.cpp
   io/motionformat.cpp
   io/atomicsave.cpp

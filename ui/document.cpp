@@ -247,6 +247,11 @@ Error editRefused(const QString& message)
 }
 } // namespace
 
+Status Document::setSpace(const SearchSpace& space, const QString& text)
+{
+    return pushSpace(space, text);
+}
+
 Status Document::renameDeformer(int deformer, const QString& name)
 {
     SearchSpace after = mProject.space;

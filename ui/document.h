@@ -52,6 +52,9 @@ public:
     // range) so the default genome keeps reproducing the search space.
     void setAttribute(int deformer, int attribute, double value, int mergeId = -1);
     void addDeformer(Deformer deformer, const QString& text);
+    // A whole new search space (a genotype built in one step: its deformer and genes) as one
+    // undo step named `text`; refused with the reason when it does not fit the clip.
+    Status setSpace(const SearchSpace& space, const QString& text);
     void removeDeformer(int deformer);
     // The deformer outliner's edits, each one undo step. A name must be new and not empty. A
     // lattice's window must lie inside the clip (0 ≤ start < end ≤ last frame); its grid (columns

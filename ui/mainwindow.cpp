@@ -1,5 +1,7 @@
 #include "ui/mainwindow.h"
 
+#include "libevo/deform/genotypes.h"
+
 #include "libevo/motion/bodyroles.h"
 
 #include "ui/channeltree.h"
@@ -248,8 +250,11 @@ void MainWindow::createMenus()
     QMenu* deformers = menuBar()->addMenu(tr("&Deformers"));
     QAction* lattice = deformers->addAction(tr("Add &Lattice on Selected Channels…"), this, &MainWindow::addLattice);
     lattice->setShortcut(QKeySequence(QStringLiteral("Ctrl+L")));
-    deformers->addAction(tr("Add &Scale/Offset on Selected Channels"), this, &MainWindow::addScaleOffset);
-    deformers->addAction(tr("Add &Displacement on Selected Channels"), this, &MainWindow::addDisplacement);
+    deformers->addAction(tr("Add &Scale/Offset Genes on Selected Channels"), this, &MainWindow::addScaleOffset)
+        ->setToolTip(tr("A scale and an offset gene for each selected channel, made at once"));
+    deformers->addAction(tr("Add &Blueprint Genotype on Selected Joints"), this, &MainWindow::addDisplacement)
+        ->setToolTip(tr("A smooth displacement of every rotation of the selected channels' joints, its Fourier "
+                        "coefficients bound to genes in degrees, made at once"));
     deformers->addSeparator();
     QAction* bindValue = deformers->addAction(tr("&Bind Selected Point's Value to a Gene…"), this, [this] { bindSelectedPoint(false); });
     bindValue->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
@@ -600,33 +605,75 @@ void MainWindow::addLattice()
                            tr("Add %1").arg(name));
 }
 
+namespace {
+// A deformer name from what it covers ("LeftUpLeg blueprint", "Spine scale/offset 2"): new in
+// the space.
+QString freeName(const SearchSpace& space, const QString& base)
+{
+    auto taken = [&](const QString& name) {
+        return std::any_of(space.deformers.begin(), space.deformers.end(), [&](const Deformer& d) { return deformerName(d) == name; });
+    };
+    QString name = base;
+    for (int k = 2; taken(name); ++k)
+        name = QStringLiteral("%1 %2").arg(base).arg(k);
+    return name;
+}
+} // namespace
+
 void MainWindow::addScaleOffset()
 {
     const std::vector<int> channels = selectedChannelsOrExplain(tr("Add scale/offset"));
     if (channels.empty())
         return;
     const Clip& clip = mDocument->input();
-    std::vector<ScaleOffsetChannel> list;
-    for (int ch : channels) {
-        double mean = 0;
-        for (int f = 0; f < clip.motion.frameCount(); ++f)
-            mean += clip.motion.value(f, ch) / clip.motion.frameCount();
-        list.push_back({channelRefAt(clip.skeleton, ch), mean});
+    std::vector<ChannelRef> refs;
+    for (int ch : channels)
+        refs.push_back(channelRefAt(clip.skeleton, ch));
+    // Seed 3's genotype: an s gene (%) and an o gene (°) per channel, made at once.
+    const QString name = freeName(mDocument->space(), tr("%1 scale/offset").arg(refs.front().joint));
+    auto space = addScaleOffsetGenotype(mDocument->space(), clip, refs, name);
+    if (!space) {
+        showError(tr("Add Scale/Offset"), space.error().message);
+        return;
     }
-    const QString name = tr("scaleOffset%1").arg(mDocument->space().deformers.size() + 1);
-    mDocument->addDeformer(ScaleOffsetDeformer::create(name, std::move(list)), tr("Add %1").arg(name));
+    const size_t before = mDocument->space().genes.size();
+    if (Status s = mDocument->setSpace(space.value(), tr("Add %1 with %2 genes").arg(name).arg(space->genes.size() - before)); !s)
+        showError(tr("Add Scale/Offset"), s.error().message);
+    else
+        mStatus->setText(tr("Added %1: %2 genes (scale in %, offset in °), at the end of the Genes table")
+                             .arg(name)
+                             .arg(space->genes.size() - before));
 }
 
 void MainWindow::addDisplacement()
 {
-    const std::vector<int> channels = selectedChannelsOrExplain(tr("Add displacement"));
+    const std::vector<int> channels = selectedChannelsOrExplain(tr("Add blueprint genotype"));
     if (channels.empty())
         return;
-    std::vector<ChannelRef> refs;
-    for (int ch : channels)
-        refs.push_back(channelRefAt(mDocument->input().skeleton, ch));
-    const QString name = tr("displacement%1").arg(mDocument->space().deformers.size() + 1);
-    mDocument->addDeformer(DisplacementDeformer::create(name, std::move(refs)), tr("Add %1").arg(name));
+    const Clip& clip = mDocument->input();
+    QStringList joints;
+    for (int ch : channels) {
+        const QString joint = channelRefAt(clip.skeleton, ch).joint;
+        if (!joints.contains(joint))
+            joints << joint;
+    }
+    // Seed 2's blueprint: a displacement of every rotation channel of these joints, its Fourier
+    // coefficients bound to genes in degrees, made at once.
+    const QString name = freeName(mDocument->space(), joints.size() == 1 ? tr("%1 blueprint").arg(joints.front())
+                                                                        : tr("%1 + %2 blueprint").arg(joints.front()).arg(joints.size() - 1));
+    auto space = addBlueprintGenotype(mDocument->space(), clip, joints, name);
+    if (!space) {
+        showError(tr("Add Blueprint Genotype"), space.error().message);
+        return;
+    }
+    const size_t before = mDocument->space().genes.size();
+    if (Status s = mDocument->setSpace(space.value(), tr("Add %1 with %2 genes").arg(name).arg(space->genes.size() - before)); !s)
+        showError(tr("Add Blueprint Genotype"), s.error().message);
+    else
+        mStatus->setText(tr("Added %1: %2 genes (Fourier coefficients in °) on %3; each channel's curve mutates as one")
+                             .arg(name)
+                             .arg(space->genes.size() - before)
+                             .arg(joints.join(QStringLiteral(", "))));
 }
 
 void MainWindow::bindSelectedPoint(bool time)

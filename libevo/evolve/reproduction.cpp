@@ -90,23 +90,33 @@ double reflectIntoRange(double value, double lo, double hi)
 }
 
 Genome mutate(const SearchSpace& space, const Genome& genome, const GaSettings& settings, Rng& rng,
-              const std::vector<bool>* frozen)
+              const std::vector<bool>* frozen, const std::vector<std::vector<int>>* units)
 {
     std::vector<bool> computed;
     if (!frozen && !settings.frozenJoints.isEmpty()) {
         computed = frozenGenes(space, settings.frozenJoints);
         frozen = &computed;
     }
+    std::vector<std::vector<int>> ownUnits;
+    if (!units) {
+        ownUnits = crossoverUnits(space);
+        units = &ownUnits;
+    }
     Genome child = genome;
-    for (size_t g = 0; g < child.size(); ++g) {
-        const Gene& gene = space.genes[g];
+    // One draw of the mutation probability per unit: a gene alone, or a displacement channel's
+    // whole curve (seed 2 mutates curves, not coefficients); then every gene of a chosen unit
+    // moves. For a space of single genes this is the per-gene draw it always was.
+    for (const std::vector<int>& unit : *units) {
         if (!rng.chance(settings.mutationProbability))
             continue;
-        const double step = rng.uniform(-1.0, 1.0) * settings.mutationAmount * (gene.maximum - gene.minimum);
-        // A frozen gene's draws are made and discarded, so the other genes get the same numbers.
-        if (frozen && g < frozen->size() && (*frozen)[g])
-            continue;
-        child[g] = reflectIntoRange(child[g] + step, gene.minimum, gene.maximum);
+        for (int g : unit) {
+            const Gene& gene = space.genes[size_t(g)];
+            const double step = rng.uniform(-1.0, 1.0) * settings.mutationAmount * (gene.maximum - gene.minimum);
+            // A frozen gene's draws are made and discarded, so the other genes get the same numbers.
+            if (frozen && size_t(g) < frozen->size() && (*frozen)[size_t(g)])
+                continue;
+            child[size_t(g)] = reflectIntoRange(child[size_t(g)] + step, gene.minimum, gene.maximum);
+        }
     }
     return child;
 }
@@ -118,7 +128,7 @@ Genome makeChild(const SearchSpace& space, const std::vector<std::vector<int>>& 
     if (parents.size() == 1) {
         if (chosenParents)
             *chosenParents = {0};
-        return mutate(space, *parents.front(), settings, rng, frozen);
+        return mutate(space, *parents.front(), settings, rng, frozen, &units);
     }
     const int a = int(rng.below(parents.size()));
     int b = int(rng.below(parents.size() - 1));
@@ -135,7 +145,7 @@ Genome makeChild(const SearchSpace& space, const std::vector<std::vector<int>>& 
         for (int g : unit)
             child[size_t(g)] = (*from[current])[size_t(g)];
     }
-    return mutate(space, child, settings, rng, frozen);
+    return mutate(space, child, settings, rng, frozen, &units);
 }
 
 } // namespace evo

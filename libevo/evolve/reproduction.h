@@ -51,20 +51,23 @@ std::vector<bool> frozenGenes(const SearchSpace& space, const QStringList& froze
 
 // One child (seed 1 §3): with two or more parents, two distinct ones are drawn; genes are
 // copied from one, switching to the other with the crossover probability at each unit; then
-// each gene mutates with the mutation probability by U(−1, 1) × amount × (max − min), and is
-// reflected back into range. With one parent: mutation only. `parents` must not be empty.
+// it mutates (see mutate(): per unit, a displacement curve as a whole), each gene reflected
+// back into range. With one parent: mutation only. `parents` must not be empty.
 // Frozen genes (see mutate()) are crossed over like any other but never mutate.
 Genome makeChild(const SearchSpace& space, const std::vector<std::vector<int>>& units,
                  const std::vector<const Genome*>& parents, const GaSettings& settings, Rng& rng,
                  std::vector<int>* chosenParents = nullptr, const std::vector<bool>* frozen = nullptr);
 
-// Mutation only, of the given genome (generation 0 mutates the default genome). `frozen` is
+// Mutation only, of the given genome (generation 0 mutates the default genome): each unit of
+// crossoverUnits() (`units` when the caller has them, else computed) mutates with the mutation
+// probability — a displacement channel's coefficients as one curve, every other gene alone —
+// and each gene of a mutating unit moves by U(−1, 1) × amount × (max − min). `frozen` is
 // frozenGenes(space, settings.frozenJoints) computed once by the caller (one flag per gene),
 // or null to compute it here. A frozen gene keeps its value, but its random numbers are still
 // drawn and discarded: the draw pattern is the same whatever is frozen, so freezing joints
 // changes a child on its frozen genes only, and with no frozen joints the results are those
 // of a GA without the mask.
 Genome mutate(const SearchSpace& space, const Genome& genome, const GaSettings& settings, Rng& rng,
-              const std::vector<bool>* frozen = nullptr);
+              const std::vector<bool>* frozen = nullptr, const std::vector<std::vector<int>>* units = nullptr);
 
 } // namespace evo

@@ -207,6 +207,49 @@ TEST(Editor, AddingAndBindingALattice)
     EXPECT_EQ(doc->space().deformers.size(), deformers);
 }
 
+// Genotypes in one step from the Deformers menu: a blueprint on the selected channels' joints
+// and scale/offset genes on the selected channels each add their deformer and every gene as
+// one undo step.
+TEST(Editor, GenotypesAreMadeInOneStepFromTheMenu)
+{
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    Document* doc = window.document();
+    auto* channels = window.findChild<ChannelTree*>();
+    ASSERT_NE(channels, nullptr);
+    const Skeleton& skeleton = doc->input().skeleton;
+    const int knee = skeleton.findJoint(QStringLiteral("LeftLeg"));
+    ASSERT_GE(knee, 0);
+    const int first = skeleton.firstChannel(knee);
+    channels->selectChannels({first, first + 1});
+    auto trigger = [&](const QString& text) {
+        for (QAction* a : window.findChildren<QAction*>())
+            if (a->text().remove(QLatin1Char('&')) == text) {
+                a->trigger();
+                return true;
+            }
+        return false;
+    };
+    const SearchSpace before = doc->space();
+    const int steps = doc->undoStack()->count();
+    ASSERT_TRUE(trigger(QStringLiteral("Add Blueprint Genotype on Selected Joints")));
+    ASSERT_EQ(doc->space().deformers.size(), before.deformers.size() + 1);
+    const auto& blueprint = std::get<DisplacementDeformer>(doc->space().deformers.back());
+    EXPECT_EQ(blueprint.name, QStringLiteral("LeftLeg blueprint"));
+    EXPECT_EQ(blueprint.channels.size(), 3u); // every rotation of the knee, not only the two selected
+    EXPECT_EQ(doc->space().genes.size(), before.genes.size() + 3 * 7);
+    EXPECT_EQ(doc->undoStack()->count(), steps + 1);
+
+    ASSERT_TRUE(trigger(QStringLiteral("Add Scale/Offset Genes on Selected Channels")));
+    const auto& so = std::get<ScaleOffsetDeformer>(doc->space().deformers.back());
+    EXPECT_EQ(so.channels.size(), 2u);
+    EXPECT_EQ(doc->space().genes.size(), before.genes.size() + 3 * 7 + 2 * 2);
+    EXPECT_EQ(doc->space().genes.back().unit, QStringLiteral("°"));
+    doc->undoStack()->undo();
+    doc->undoStack()->undo();
+    EXPECT_TRUE(doc->space() == before);
+}
+
 int main(int argc, char** argv)
 {
     qputenv("QT_QPA_PLATFORM", "offscreen");
