@@ -6,6 +6,7 @@
 #include <QHeaderView>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollBar>
 #include <QSlider>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -64,6 +65,8 @@ void GenePanel::rebuild()
 {
     mRebuilding = true;
     const SearchSpace& space = mDocument->space();
+    const int before = mTable->rowCount();
+    const int scroll = mTable->verticalScrollBar()->value();
     mTable->setRowCount(int(space.genes.size()));
     for (int row = 0; row < int(space.genes.size()); ++row) {
         const Gene& g = space.genes[size_t(row)];
@@ -93,6 +96,17 @@ void GenePanel::rebuild()
             mDocument->setPreviewGene(row, gene.minimum + (gene.maximum - gene.minimum) * v / kSteps);
         });
         mTable->setCellWidget(row, Value, slider);
+    }
+    // Genes just bound (a gene, a genotype's many) are selected and shown; otherwise the table
+    // stays where it was.
+    const int count = int(space.genes.size());
+    if (count > before && before > 0) {
+        mTable->setRangeSelected(QTableWidgetSelectionRange(0, 0, count - 1, ColumnCount - 1), false);
+        mTable->setCurrentCell(before, Name);
+        mTable->setRangeSelected(QTableWidgetSelectionRange(before, 0, count - 1, ColumnCount - 1), true);
+        mTable->scrollToItem(mTable->item(before, Name), QAbstractItemView::PositionAtTop);
+    } else {
+        mTable->verticalScrollBar()->setValue(scroll);
     }
     mRebuilding = false;
 }

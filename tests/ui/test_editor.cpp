@@ -239,6 +239,11 @@ TEST(Editor, GenotypesAreMadeInOneStepFromTheMenu)
     EXPECT_EQ(blueprint.channels.size(), 3u); // every rotation of the knee, not only the two selected
     EXPECT_EQ(doc->space().genes.size(), before.genes.size() + 3 * 7);
     EXPECT_EQ(doc->undoStack()->count(), steps + 1);
+    // The new genes are selected in the Genes table, the first of them current.
+    QApplication::processEvents(); // the table rebuilds after the space changed
+    QTableWidget* genes = window.findChild<GenePanel*>()->table();
+    EXPECT_EQ(genes->currentRow(), int(before.genes.size()));
+    EXPECT_EQ(genes->selectionModel()->selectedRows().size(), 3 * 7);
 
     ASSERT_TRUE(trigger(QStringLiteral("Add Scale/Offset Genes on Selected Channels")));
     const auto& so = std::get<ScaleOffsetDeformer>(doc->space().deformers.back());
