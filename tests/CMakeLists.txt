@@ -88,6 +88,11 @@ target_link_libraries(test_editor PRIVATE evo_testsupport evo_ui Qt6::Test GTest
 target_compile_definitions(test_editor PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 gtest_discover_tests(test_editor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
+# The graph editor: channel colours, the curve view's axes, picking and lattices (offscreen).
+add_executable(test_grapheditor ui/test_grapheditor.cpp)
+target_link_libraries(test_grapheditor PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_grapheditor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
 # The 3D character view. Its own main() (a QApplication), so no gtest_main; Qt3D needs X (xcb).
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_render ui/render/test_characterview.cpp)

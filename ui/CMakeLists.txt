@@ -1,5 +1,6 @@
 # evo_ui: widgets and views. May use every Qt module; talks to libevo through its API.
 add_library(evo_ui STATIC
+  channelcolours.cpp channelcolours.h
   channeltree.cpp channeltree.h
   curveview.cpp curveview.h
   document.cpp document.h

@@ -1,5 +1,6 @@
 #include "ui/channeltree.h"
 
+#include "ui/channelcolours.h"
 #include "ui/document.h"
 
 #include "libevo/motion/bodyroles.h"
@@ -58,6 +59,9 @@ void ChannelTree::rebuild()
             const int index = skeleton.firstChannel(j) + int(c);
             auto* channel = new QTreeWidgetItem(item, {channelName(joint.channels[c]), by[size_t(index)].join(QStringLiteral(", "))});
             channel->setData(0, kChannelRole, index);
+            // The curve's colour in the graph editor: fixed by joint and axis, not by selection.
+            channel->setIcon(0, channelSwatch(channelColour(skeleton, index)));
+            channel->setToolTip(0, channelLabel(skeleton, index));
             channel->setForeground(0, palette().color(QPalette::PlaceholderText));
             if (std::find(keep.begin(), keep.end(), index) != keep.end())
                 channel->setSelected(true);

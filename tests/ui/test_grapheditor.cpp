@@ -1,0 +1,278 @@
+// The graph editor (CurveView and the channel tree's swatches) on the bundled sample and a
+// real clip, offscreen: fixed channel colours, the normalized mapping, picking a curve, the
+// time ruler, and every lattice on the selected channels drawn.
+
+#include "ui/channelcolours.h"
+#include "ui/channeltree.h"
+#include "ui/curveview.h"
+#include "ui/document.h"
+#include "tests/support/testdata.h"
+
+#include "libevo/deform/channelref.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTreeWidgetItemIterator>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace evo;
+
+namespace {
+
+int channelIndex(const Document& doc, const QString& label)
+{
+    const auto ref = parseChannelLabel(label);
+    if (!ref)
+        return -1;
+    const auto c = resolveChannel(doc.input().skeleton, ref.value());
+    return c ? c.value() : -1;
+}
+
+int deformerIndex(const Document& doc, const QString& name)
+{
+    for (int d = 0; d < int(doc.space().deformers.size()); ++d)
+        if (deformerName(doc.space().deformers[size_t(d)]) == name)
+            return d;
+    return -1;
+}
+
+// Saves the view when EVO_GRAPH_PNG names a folder (for looking at it), else nothing.
+void maybeSave(CurveView& view, const char* name)
+{
+    const QByteArray dir = qgetenv("EVO_GRAPH_PNG");
+    if (!dir.isEmpty())
+        view.grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/graph-%1.png").arg(QLatin1String(name)));
+}
+
+struct Fixture {
+    Document doc;
+    CurveView view{&doc};
+    explicit Fixture(const QString& path)
+    {
+        const Status opened = doc.open(path);
+        EXPECT_TRUE(opened.ok()) << opened.error().toString().toStdString();
+        view.resize(1000, 560);
+        view.show();
+        QApplication::processEvents();
+    }
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
+
+TEST(GraphEditor, AChannelsColourDependsOnItsJointAndAxisNotOnTheSelection)
+{
+    Fixture f(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")));
+    const Skeleton& skeleton = f.doc.input().skeleton;
+    const int z = channelIndex(f.doc, QStringLiteral("LeftForeArm.Zrotation"));
+    const int x = channelIndex(f.doc, QStringLiteral("LeftForeArm.Xrotation"));
+    const int y = channelIndex(f.doc, QStringLiteral("LeftForeArm.Yrotation"));
+    const int elbowZ = channelIndex(f.doc, QStringLiteral("RightForeArm.Zrotation"));
+    ASSERT_GE(z, 0);
+    ASSERT_GE(x, 0);
+    ASSERT_GE(elbowZ, 0);
+    EXPECT_EQ(channelLabel(skeleton, z), QStringLiteral("LeftForeArm.Zrotation"));
+    const QColor cz = channelColour(skeleton, z), cx = channelColour(skeleton, x), cy = channelColour(skeleton, y);
+    EXPECT_NE(cz, cx);
+    // The axis convention: X red-dominant, Y green-dominant, Z blue-dominant.
+    EXPECT_GT(cx.red(), std::max(cx.green(), cx.blue()));
+    EXPECT_GT(cy.green(), std::max(cy.red(), cy.blue()));
+    EXPECT_GT(cz.blue(), std::max(cz.red(), cz.green()));
+    // Another joint's Z is another blue.
+    EXPECT_NE(channelColour(skeleton, elbowZ), cz);
+    EXPECT_GT(channelColour(skeleton, elbowZ).blue(), channelColour(skeleton, elbowZ).red());
+    // A position channel is paler than a rotation one.
+    const int hipsX = channelIndex(f.doc, QStringLiteral("Hips.Xposition"));
+    ASSERT_GE(hipsX, 0);
+    EXPECT_LT(channelColour(skeleton, hipsX).hsvSaturationF(), channelColour(skeleton, hipsX + 3).hsvSaturationF());
+
+    // Drawn: the active curve's pixels are its colour, alone or with 8 others.
+    auto pixelOn = [&](const std::vector<int>& channels, int frame) {
+        f.view.setChannels(channels);
+        f.view.setActiveChannel(z);
+        const QImage image = f.view.grab().toImage();
+        return image.pixelColor(f.view.curvePoint(z, frame).toPoint());
+    };
+    const int frame = f.doc.input().motion.frameCount() * 2 / 3;
+    const QColor alone = pixelOn({z}, frame);
+    std::vector<int> many{z};
+    for (int c = x - 8; many.size() < 9; ++c)
+        if (c != z && c >= 0)
+            many.push_back(c);
+    std::sort(many.begin(), many.end());
+    const QColor withOthers = pixelOn(many, frame);
+    EXPECT_EQ(alone, withOthers);
+    EXPECT_NEAR(alone.red(), cz.red(), 12);
+    EXPECT_NEAR(alone.green(), cz.green(), 12);
+    EXPECT_NEAR(alone.blue(), cz.blue(), 12);
+    maybeSave(f.view, "cmu-many");
+
+    // The channel tree shows the same colour beside the channel.
+    ChannelTree tree(&f.doc);
+    bool found = false;
+    for (QTreeWidgetItemIterator it(&tree); *it; ++it) {
+        if ((*it)->toolTip(0) == QStringLiteral("LeftForeArm.Zrotation")) {
+            const QImage swatch = (*it)->icon(0).pixmap(12, 12).toImage();
+            EXPECT_EQ(swatch.pixelColor(6, 6).rgb(), cz.rgb());
+            found = true;
+        }
+    }
+    EXPECT_TRUE(found);
+}
+
+TEST(GraphEditor, NormalizeMapsEachCurvesMinAndMaxOntoTheSameBand)
+{
+    Fixture f(QStringLiteral(":/samples/walk.motionevo"));
+    const int shin = channelIndex(f.doc, QStringLiteral("LeftLeg.Xrotation"));    // ~140° of swing
+    const int clav = channelIndex(f.doc, QStringLiteral("LeftFoot.Yrotation")); // about a degree
+    ASSERT_GE(shin, 0);
+    ASSERT_GE(clav, 0);
+    f.view.setChannels({clav, shin});
+    EXPECT_FALSE(f.view.isNormalized());
+    f.view.normalizeAction()->trigger();
+    ASSERT_TRUE(f.view.isNormalized());
+    const QRectF area = f.view.plotArea();
+    // Framed with a margin of 6 % of the -1…1 band on each side.
+    const double bottom = area.bottom() - area.height() * 0.12 / 2.24, top = area.top() + area.height() * 0.12 / 2.24;
+    const int frames = f.doc.input().motion.frameCount();
+    for (int ch : {clav, shin}) {
+        double lowest = -1e9, highest = 1e9; // screen y grows downwards
+        for (int frame = 0; frame < frames; ++frame) {
+            lowest = std::max(lowest, f.view.curvePoint(ch, frame).y());
+            highest = std::min(highest, f.view.curvePoint(ch, frame).y());
+        }
+        EXPECT_NEAR(lowest, bottom, 1.0) << ch;
+        EXPECT_NEAR(highest, top, 1.0) << ch;
+    }
+    maybeSave(f.view, "normalized");
+    f.view.normalizeAction()->trigger();
+    EXPECT_FALSE(f.view.isNormalized());
+    // The shortcuts work while the view or a child has focus.
+    for (QAction* a : {f.view.frameAllAction(), f.view.frameSelectedAction(), f.view.normalizeAction()})
+        EXPECT_EQ(a->shortcutContext(), Qt::WidgetWithChildrenShortcut);
+    EXPECT_EQ(f.view.frameAllAction()->shortcut(), QKeySequence(Qt::Key_Home));
+    EXPECT_EQ(f.view.frameSelectedAction()->shortcut(), QKeySequence(Qt::Key_F));
+}
+
+TEST(GraphEditor, ClickingACurveMakesItActiveAndClickingEmptySpaceClearsIt)
+{
+    Fixture f(QStringLiteral(":/samples/walk.motionevo"));
+    const std::vector<int> channels{channelIndex(f.doc, QStringLiteral("LeftArm.Yrotation")),
+                                    channelIndex(f.doc, QStringLiteral("LeftLeg.Xrotation")),
+                                    channelIndex(f.doc, QStringLiteral("LeftFoot.Xrotation"))};
+    f.view.setChannels(channels);
+    const int target = channels[1];
+    // A frame where the target's drawn point is at least 12 px from every other curve's point
+    // and from every lattice point of the frames around it.
+    const int frames = f.doc.input().motion.frameCount();
+    int chosen = -1;
+    for (int frame = 2; frame + 2 < frames && chosen < 0; ++frame) {
+        const QPointF at = f.view.curvePoint(target, frame);
+        bool clear = f.view.plotArea().adjusted(200, 0, 0, 0).contains(at); // right of the legend
+        for (int other : channels)
+            for (int g = frame - 2; g <= frame + 2 && other != target; ++g)
+                clear = clear && QLineF(at, f.view.curvePoint(other, g)).length() > 12;
+        for (int d = 0; d < int(f.doc.space().deformers.size()); ++d)
+            for (int i = 0; i < 9; ++i)
+                for (int j = 0; j < 5; ++j)
+                    if (auto p = f.view.handlePosition({d, i, j}))
+                        clear = clear && QLineF(at, *p).length() > 12;
+        if (clear)
+            chosen = frame;
+    }
+    ASSERT_GE(chosen, 0);
+    QSignalSpy spy(&f.view, &CurveView::activeChannelChanged);
+    QTest::mouseClick(&f.view, Qt::LeftButton, {}, f.view.curvePoint(target, chosen).toPoint());
+    EXPECT_EQ(f.view.activeChannel(), target);
+    ASSERT_EQ(spy.count(), 1);
+    EXPECT_EQ(spy.at(0).at(0).toInt(), target);
+    maybeSave(f.view, "active");
+    // Frame Selected frames the active curve: its extremes fill the plot's height.
+    f.view.frameSelectedAction()->trigger();
+    double lowest = -1e9, highest = 1e9;
+    for (int frame = 0; frame < frames; ++frame) {
+        lowest = std::max(lowest, f.view.curvePoint(target, frame).y());
+        highest = std::min(highest, f.view.curvePoint(target, frame).y());
+    }
+    const QRectF area = f.view.plotArea();
+    EXPECT_NEAR(lowest, area.bottom() - area.height() * 0.06 / 1.12, 1.0);
+    EXPECT_NEAR(highest, area.top() + area.height() * 0.06 / 1.12, 1.0);
+    f.view.frameAllAction()->trigger();
+    // Empty space (the top right corner of the plot, above every curve) clears it.
+    QTest::mouseClick(&f.view, Qt::LeftButton, {}, (f.view.plotArea().topRight() + QPointF(-3, 3)).toPoint());
+    EXPECT_EQ(f.view.activeChannel(), -1);
+}
+
+TEST(GraphEditor, ClickingAndDraggingOnTheRulerScrubs)
+{
+    Fixture f(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")));
+    f.view.setChannels({channelIndex(f.doc, QStringLiteral("LeftForeArm.Zrotation"))});
+    QSignalSpy spy(&f.view, &CurveView::scrubbed);
+    const QRectF ruler = f.view.rulerArea();
+    const QPoint at(int(ruler.left() + ruler.width() * 0.37), int(ruler.center().y()));
+    QTest::mouseClick(&f.view, Qt::LeftButton, {}, at);
+    ASSERT_EQ(spy.count(), 1);
+    const double frame = spy.at(0).at(0).toDouble();
+    EXPECT_NEAR(frame, f.view.frameAt(at.x()), 0.5);
+    EXPECT_EQ(frame, std::round(frame));
+    EXPECT_EQ(f.view.playhead(), frame);
+    // A drag keeps scrubbing, within the clip.
+    const QPoint to(int(ruler.right() + 40), at.y());
+    QMouseEvent press(QEvent::MouseButtonPress, at, f.view.mapToGlobal(at), Qt::LeftButton, Qt::LeftButton, {});
+    QMouseEvent move(QEvent::MouseMove, to, f.view.mapToGlobal(to), Qt::NoButton, Qt::LeftButton, {});
+    QMouseEvent release(QEvent::MouseButtonRelease, to, f.view.mapToGlobal(to), Qt::LeftButton, {}, {});
+    QApplication::sendEvent(&f.view, &press);
+    QApplication::sendEvent(&f.view, &move);
+    QApplication::sendEvent(&f.view, &release);
+    ASSERT_EQ(spy.count(), 3);
+    EXPECT_EQ(spy.at(2).at(0).toDouble(), f.doc.input().motion.frameCount() - 1);
+    // Clicking in the plot does not scrub.
+    QTest::mouseClick(&f.view, Qt::LeftButton, {}, f.view.plotArea().center().toPoint());
+    EXPECT_EQ(spy.count(), 3);
+}
+
+TEST(GraphEditor, EveryLatticeOnTheSelectedChannelsIsDrawn)
+{
+    Fixture f(QStringLiteral(":/samples/walk.motionevo"));
+    const int arm = channelIndex(f.doc, QStringLiteral("LeftArm.Yrotation"));
+    const int foreArm = channelIndex(f.doc, QStringLiteral("LeftForeArm.Yrotation"));
+    const int upper = deformerIndex(f.doc, QStringLiteral("leftUpperArm"));
+    const int fore = deformerIndex(f.doc, QStringLiteral("leftForearm"));
+    ASSERT_GE(upper, 0);
+    ASSERT_GE(fore, 0);
+    f.view.setChannels({arm});
+    auto drawn = [&](int d) {
+        const std::vector<int> all = f.view.drawnLattices();
+        return std::find(all.begin(), all.end(), d) != all.end();
+    };
+    EXPECT_TRUE(drawn(upper));
+    EXPECT_FALSE(drawn(fore));
+    f.view.setChannels({arm, foreArm});
+    EXPECT_TRUE(drawn(upper));
+    EXPECT_TRUE(drawn(fore));
+    // The "timing" lattice over the whole body is there too, with a box on each channel.
+    const int timing = deformerIndex(f.doc, QStringLiteral("timing"));
+    ASSERT_GE(timing, 0);
+    EXPECT_TRUE(drawn(timing));
+    // The forearm's lattice is faint but its points are there, on the forearm's box; picking
+    // one makes it the active lattice and the forearm the active curve.
+    const auto point = f.view.handlePosition({fore, 2, 1});
+    ASSERT_TRUE(point.has_value());
+    QTest::mouseClick(&f.view, Qt::LeftButton, {}, point->toPoint());
+    ASSERT_TRUE(f.view.selectedHandle().has_value());
+    EXPECT_EQ(f.view.selectedHandle()->deformer, fore);
+    EXPECT_EQ(f.view.activeChannel(), foreArm);
+    maybeSave(f.view, "two-lattices");
+}
