@@ -31,14 +31,16 @@ QColor channelColour(const Skeleton& skeleton, int channel)
     const bool rotation = isRotation(ref.channel);
     static constexpr double kHue[3] = {0.0, 120.0, 220.0}; // red, green, blue
     const quint32 h = stableHash(ref.joint);
-    // Hue within ±14°, value within ±10 %: neighbours on a limb stay apart, the axis stays obvious.
-    const double hueShift = (double(h % 29) - 14.0);
-    const double valueShift = (double((h / 29) % 21) - 10.0) / 100.0;
+    // Hue within ±18°, saturation ±0.12, value ±0.14: neighbours on a limb stay apart, the axis
+    // stays obvious.
+    const double hueShift = double(h % 37) - 18.0;
+    const double saturationShift = (double((h / 37) % 13) - 6.0) / 50.0;
+    const double valueShift = (double((h / 481) % 15) - 7.0) / 50.0;
     double hue = kHue[axis] + hueShift;
     if (hue < 0)
         hue += 360.0;
-    const double saturation = rotation ? 0.78 : 0.42;
-    const double value = std::clamp((rotation ? 0.82 : 0.95) + valueShift, 0.0, 1.0);
+    const double saturation = std::clamp((rotation ? 0.78 : 0.42) + saturationShift, 0.0, 1.0);
+    const double value = std::clamp((rotation ? 0.80 : 0.94) + valueShift, 0.0, 1.0);
     return QColor::fromHsvF(float(hue / 360.0), float(saturation), float(value)).toRgb();
 }
 

@@ -23,7 +23,8 @@ namespace evo {
 namespace {
 
 constexpr double kRulerHeight = 22.0;
-constexpr double kKeysFromPixelsPerFrame = 12.0; // keys and handles drawn when a frame is wider
+constexpr double kKeysFromPixelsPerFrame = 12.0;    // keys drawn when a frame is wider
+constexpr double kHandlesFromPixelsPerFrame = 36.0; // and their tangent handles
 
 // The lattice channel (index into its channels) for a frame channel, or -1.
 int latticeChannelOf(const LatticeDeformer& lattice, const Skeleton& skeleton, int frameChannel)
@@ -494,8 +495,11 @@ void CurveView::paintEvent(QPaintEvent*)
             p.setPen(QPen(bold, ch == mActive ? 3.2 : (dim ? 1.6 : 2.4)));
             p.drawPath(bezier(shown));
         }
-        if (pixelsPerFrame > kKeysFromPixelsPerFrame) {
-            const bool handles = ch == mActive || mChannels.size() == 1;
+        // Keys on the active curve (on every curve when there are few and none is active);
+        // tangent handles, a third of a segment long, only once they stand clear of the curve.
+        const bool keys = ch == mActive || (mActive < 0 && mChannels.size() <= 3);
+        if (keys && pixelsPerFrame > kKeysFromPixelsPerFrame) {
+            const bool handles = pixelsPerFrame > kHandlesFromPixelsPerFrame;
             for (const BezierKey& key : shown.keys()) {
                 const QPointF pt = toScreen({key.point.x(), map.toView(key.point.y())});
                 if (handles) {
@@ -558,6 +562,12 @@ void CurveView::paintLattices(QPainter& p) const
                 p.drawLine(toScreen(pa.data), toScreen(pb.data));
         }
     }
+    int firstBox = -1;
+    for (const ControlPoint& cp : points)
+        if (cp.handle.deformer == active) {
+            firstBox = cp.channel;
+            break;
+        }
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.85);
     p.setFont(small);
@@ -580,8 +590,12 @@ void CurveView::paintLattices(QPainter& p) const
         p.drawEllipse(at, r, r);
         if (!movable)
             continue;
+        // Gene names on the active lattice only (a body-wide lattice would repeat them on every
+        // box); a column's time gene once, on the top of its first box.
+        if (!isActive)
+            continue;
         QStringList genes = bound[{cp.handle.deformer, lattice->pointIndex(cp.handle.column, cp.handle.row)}];
-        if (cp.handle.row + 1 == lattice->rows)
+        if (cp.handle.row + 1 == lattice->rows && cp.channel == firstBox)
             for (const QString& g : bound[{cp.handle.deformer, lattice->columnTimeIndex(cp.handle.column)}])
                 genes << QStringLiteral("↔ ") + g;
         if (genes.isEmpty())
@@ -657,9 +671,12 @@ void CurveView::paintLegend(QPainter& p) const
     const int lineHeight = fm.height() + 1;
     const int fits = std::max(1, int((area.height() - 12) / lineHeight));
     const int shown = int(mChannels.size()) <= fits ? int(mChannels.size()) : fits - 1;
+    QFont bold = font();
+    bold.setBold(true);
+    const QFontMetrics boldMetrics(bold);
     int widest = 0;
-    for (int k = 0; k < shown; ++k)
-        widest = std::max(widest, fm.horizontalAdvance(channelLabel(skeleton, mChannels[size_t(k)])));
+    for (int k = 0; k < shown; ++k) // bold: the active curve's name
+        widest = std::max(widest, boldMetrics.horizontalAdvance(channelLabel(skeleton, mChannels[size_t(k)])));
     const int rows = shown + (shown < int(mChannels.size()) ? 1 : 0);
     const QRectF box(area.left() + 6, area.top() + 6, widest + 30, rows * lineHeight + 6);
     QColor background = palette().base().color();

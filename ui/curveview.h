@@ -19,10 +19,12 @@ class Document;
 // The meta-designer's graph editor: the selected channels over time (frames on x, value on y in
 // degrees or the file's units), each in its fixed colour (channelColour(): by joint and axis,
 // never by its place in the selection), the input faint and the deformed curve bold, drawn as
-// their Bézier segments, keys and the active curve's tangent handles once a frame is wider than
-// 12 px. A legend names the curves; hovering one names it in a tooltip; clicking one makes it the
-// active curve (highlighted, the others dimmed). Below the plot a time ruler in frames shows the
-// playhead's frame; clicking or dragging on it scrubs.
+// their Bézier segments; the active curve's keys once a frame is wider than 12 px, and their
+// tangent handles from 36 px. The curves are the ChannelCurve through each frame's value
+// (ChannelCurve::fromSamples, what the deformers read), so between frames they show that
+// curve's shape. A legend names the curves; hovering one names it in a tooltip; clicking one
+// makes it the active curve (highlighted, the others dimmed). Below the plot a time ruler in
+// frames shows the playhead's frame; clicking or dragging on it scrubs.
 //
 // Every lattice that deforms a selected channel is drawn, one box per selected channel it
 // covers: the active one's (the lattice of the selected control point, else the first one on the

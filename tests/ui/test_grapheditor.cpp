@@ -16,6 +16,7 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTreeWidgetItemIterator>
+#include <QWheelEvent>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -118,6 +119,13 @@ TEST(GraphEditor, AChannelsColourDependsOnItsJointAndAxisNotOnTheSelection)
     EXPECT_NEAR(alone.green(), cz.green(), 12);
     EXPECT_NEAR(alone.blue(), cz.blue(), 12);
     maybeSave(f.view, "cmu-many");
+    // Zoomed in past 12 px a frame, the keys show; the colour stays.
+    const QPointF centre = f.view.curvePoint(z, frame);
+    QWheelEvent wheel(centre, f.view.mapToGlobal(centre), {}, QPoint(0, 12 * 120), Qt::NoButton, {}, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&f.view, &wheel);
+    EXPECT_GT(f.view.plotArea().width() / (f.view.frameAt(f.view.plotArea().right()) - f.view.frameAt(f.view.plotArea().left())), 12.0);
+    EXPECT_EQ(f.view.grab().toImage().pixelColor(f.view.curvePoint(z, frame + 1).toPoint()).rgb(), alone.rgb());
+    maybeSave(f.view, "cmu-zoomed");
 
     // The channel tree shows the same colour beside the channel.
     ChannelTree tree(&f.doc);
