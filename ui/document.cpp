@@ -69,7 +69,7 @@ Document::Document(QObject* parent) : QObject(parent)
     connect(&mUndo, &QUndoStack::cleanChanged, this, [this](bool) { emit modifiedChanged(isModified()); });
 }
 
-Result<Document::Loaded> Document::load(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel)
+Result<Document::Loaded> Document::load(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel, const QString& take)
 {
     Loaded out;
     out.isProject = QFileInfo(path).suffix().compare(QLatin1String("motionevo"), Qt::CaseInsensitive) == 0;
@@ -82,15 +82,39 @@ Result<Document::Loaded> Document::load(const QString& path, std::shared_ptr<con
     }
     ReadOptions options;
     options.cancel = std::move(cancel);
+    options.take = take;
     auto loaded = readMotionFile(path, options);
     if (!loaded)
         return loaded.error();
+    out.takes = loaded.value().takes;
+    // As the readers resolve it: a take's name first, then a 0-based index.
+    bool isIndex = false;
+    const int index = take.toInt(&isIndex);
+    const qsizetype byName = take.isEmpty() ? -1 : out.takes.indexOf(take);
+    out.take = byName >= 0 ? int(byName) : isIndex ? index : 0;
     out.project.input = std::move(loaded.value().clip);
     auto space = starterSearchSpace(out.project.input);
     if (!space)
         return Error{path, 0, space.error().message};
     out.project.space = std::move(space.value());
     return out;
+}
+
+Result<std::vector<Document::Loaded>> Document::loadTakes(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel)
+{
+    std::vector<Loaded> all;
+    auto first = load(path, cancel);
+    if (!first)
+        return first.error();
+    all.push_back(std::move(first.value()));
+    const qsizetype count = all.front().takes.size();
+    for (qsizetype t = 1; t < count; ++t) {
+        auto next = load(path, cancel, QString::number(t));
+        if (!next)
+            return next.error();
+        all.push_back(std::move(next.value()));
+    }
+    return all;
 }
 
 void Document::adopt(Loaded loaded, const QString& path)
@@ -105,9 +129,9 @@ void Document::adopt(Loaded loaded, const QString& path)
     emit modifiedChanged(isModified());
 }
 
-Status Document::open(const QString& path)
+Status Document::open(const QString& path, const QString& take)
 {
-    auto loaded = load(path);
+    auto loaded = load(path, {}, take);
     if (!loaded)
         return loaded.error();
     adopt(std::move(loaded.value()), path);
@@ -164,9 +188,11 @@ void Document::replaceSpace(const SearchSpace& space)
     recomputePreview();
 }
 
-Status Document::importMotion(const QString& path)
+Status Document::importMotion(const QString& path, const QString& take)
 {
-    auto loaded = readMotionFile(path);
+    ReadOptions options;
+    options.take = take;
+    auto loaded = readMotionFile(path, options);
     if (!loaded)
         return loaded.error();
     Clip clip = std::move(loaded.value().clip);

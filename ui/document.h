@@ -6,6 +6,7 @@
 #include <QUndoStack>
 
 #include <atomic>
+#include <vector>
 #include <memory>
 
 namespace evo {
@@ -29,15 +30,24 @@ public:
 
     // Replaces the document: a .motionevo project, or a motion file with a starter search
     // space. On error nothing changes and the error names the file.
-    Status open(const QString& path);
+    Status open(const QString& path, const QString& take = {});
     // The reading half of open(): pure and safe on any thread (the window runs it in the
     // background); adopt() installs its result. Setting `cancel` ends a motion import that
     // runs in the import helper (ReadOptions::cancel).
     struct Loaded {
         Project project;
         bool isProject = false;
+        QStringList takes; // every animation in a motion file, in order; empty for a project
+        int take = 0;      // the index in `takes` of the one read
     };
-    static Result<Loaded> load(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel = {});
+    // `take` picks one of several animations of a motion file (a name, or a 0-based index in
+    // digits; empty: the first; ignored for a project); an unknown take is an error that lists
+    // the file's takes.
+    static Result<Loaded> load(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel = {},
+                               const QString& take = {});
+    // Every take of a motion file, each as load() would give it, in file order (one entry for a
+    // project or a file with a single take). The first error, if any, ends the read.
+    static Result<std::vector<Loaded>> loadTakes(const QString& path, std::shared_ptr<const std::atomic<bool>> cancel = {});
     void adopt(Loaded loaded, const QString& path);
     // Saves atomically; on success the document is clean and remembers the path.
     Status save(const QString& path);
@@ -64,7 +74,8 @@ public:
     // Replaces the project's clip with a motion file's, keeping the search space, as an undo
     // step. Refused (nothing changes) when the space does not fit the new clip — the error says
     // which deformer or gene — or the file cannot be read.
-    Status importMotion(const QString& path);
+    // `take` as for load().
+    Status importMotion(const QString& path, const QString& take = {});
 
     // Applied by the undo commands; emit spaceChanged() / projectReset().
     void replaceSpace(const SearchSpace& space);

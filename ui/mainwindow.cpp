@@ -7,6 +7,7 @@
 #include "ui/document.h"
 #include "ui/genepanel.h"
 #include "ui/populationview.h"
+#include "ui/takedialog.h"
 #include "ui/render/tileview.h"
 #include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
@@ -78,6 +79,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
 
     // The 3D preview: the character playing the motion for the current gene values.
     mScene = createCharacterScene(this);
+    mScene->setFollowRoot(true); // a walking clip stays in view
     auto* previewDock = new QDockWidget(tr("Preview"), this);
     previewDock->setObjectName(QStringLiteral("preview"));
     auto* previewPane = new QWidget(this);
@@ -86,7 +88,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     previewLayout->addWidget(mScene->widget(), 1);
     auto* timeline = new QSlider(Qt::Horizontal, previewPane);
     timeline->setToolTip(tr("Scrub through the clip (Space plays and pauses)"));
-    previewLayout->addWidget(timeline);
+    mFrameLabel = new QLabel(previewPane);
+    mFrameLabel->setObjectName(QStringLiteral("previewFrame"));
+    mFrameLabel->setMinimumWidth(mFrameLabel->fontMetrics().horizontalAdvance(tr("frame 0000 / 0000")));
+    auto* timeRow = new QHBoxLayout;
+    timeRow->addWidget(timeline, 1);
+    timeRow->addWidget(mFrameLabel);
+    previewLayout->addLayout(timeRow);
     previewDock->setWidget(previewPane);
     mScene->widget()->setMinimumSize(320, 260);
     addDockWidget(Qt::RightDockWidgetArea, previewDock);
@@ -99,6 +107,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
         mCurves->setPlayhead(frame);
         const QSignalBlocker blocker(timeline);
         timeline->setValue(int(std::lround(frame)));
+        mFrameLabel->setText(tr("frame %1 / %2").arg(int(std::lround(frame))).arg(std::max(0, mDocument->input().motion.frameCount() - 1)));
     });
     connect(timeline, &QSlider::valueChanged, this, [this](int frame) { mPlayback->setFrame(frame); });
     connect(mDocument, &Document::previewChanged, this, &MainWindow::updatePreviewCharacters);
@@ -106,6 +115,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
         const Motion& m = mDocument->input().motion;
         mPlayback->setClip(m.frameCount(), m.frameTime());
         timeline->setRange(0, std::max(0, m.frameCount() - 1));
+        mFrameLabel->setText(tr("frame %1 / %2").arg(int(std::lround(mPlayback->frame()))).arg(std::max(0, m.frameCount() - 1)));
         updatePreviewCharacters();
         QTimer::singleShot(0, this, [this] { mScene->frameAll(); }); // once the dock has its size
     });
@@ -208,15 +218,7 @@ void MainWindow::createMenus()
     QAction* open = file->addAction(tr("&Open…"), this, [this] { chooseAndOpen(false); });
     open->setShortcut(QKeySequence::Open);
     mRecentMenu = file->addMenu(tr("Open &Recent"));
-    file->addAction(tr("&Import Motion…"), this, [this] {
-        QSettings settings;
-        const QString path = QFileDialog::getOpenFileName(this, tr("Import Motion"), settings.value(QStringLiteral("lastFolder")).toString(),
-                                                          tr("Motion files (*.bvh *.fbx *.glb *.gltf *.dae)"));
-        if (path.isEmpty())
-            return;
-        if (Status s = mDocument->importMotion(path); !s)
-            showError(tr("Cannot import"), s.error().toString());
-    })->setToolTip(tr("Replace this project's clip with another take of the same skeleton, keeping the search space"));
+    file->addAction(tr("&Import Motion…"), this, &MainWindow::importMotion)->setToolTip(tr("Replace this project's clip with another take of the same skeleton, keeping the search space"));
     file->addSeparator();
     QAction* saveAction = file->addAction(tr("&Save"), this, [this] { save(); });
     saveAction->setShortcut(QKeySequence::Save);
@@ -277,6 +279,15 @@ void MainWindow::createMenus()
     play->setShortcut(QKeySequence(Qt::Key_Space));
     play->setShortcutContext(Qt::ApplicationShortcut); // also while the 3D view has focus
     playback->addAction(tr("&Rewind"), this, [this] { mPlayback->setFrame(0); })->setShortcut(QKeySequence(Qt::ShiftModifier | Qt::Key_Home));
+    QAction* follow = playback->addAction(tr("&Follow the Root"), this, [this](bool on) {
+        mScene->setFollowRoot(on);
+        mScene->frameAll();
+    });
+    follow->setCheckable(true);
+    follow->setChecked(mScene->followRoot());
+    follow->setToolTip(tr("The preview's camera follows the character's hips over the ground"));
+    playback->addAction(tr("F&rame the Character"), this, [this] { mScene->frameAll(); })
+        ->setToolTip(tr("F or Home in the preview"));
 
     QToolBar* tools = addToolBar(tr("Main"));
     tools->setObjectName(QStringLiteral("main"));
@@ -366,6 +377,42 @@ void MainWindow::showError(const QString& title, const QString& message)
     QMessageBox::warning(this, title, message);
 }
 
+void MainWindow::importMotion()
+{
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import Motion"), settings.value(QStringLiteral("lastFolder")).toString(),
+                                                      tr("Motion files (*.bvh *.fbx *.glb *.gltf *.dae)"));
+    if (path.isEmpty())
+        return;
+    QString take;
+    auto all = Document::loadTakes(path);
+    if (all && all.value().size() > 1) {
+        std::vector<int> frames;
+        for (const Document::Loaded& l : all.value())
+            frames.push_back(l.project.input.motion.frameCount());
+        const int chosen = askTake(path, all.value().front().takes, frames);
+        if (chosen < 0)
+            return;
+        take = QString::number(chosen);
+    }
+    if (Status s = mDocument->importMotion(path, take); !s)
+        showError(tr("Cannot import"), s.error().toString());
+}
+
+int MainWindow::askTake(const QString& path, const QStringList& takes, const std::vector<int>& frameCounts)
+{
+    std::vector<TakeChoice> choices;
+    for (qsizetype t = 0; t < takes.size(); ++t)
+        choices.push_back({takes[t], size_t(t) < frameCounts.size() ? frameCounts[size_t(t)] : 0});
+    QSettings settings;
+    const QString last = settings.value(QStringLiteral("lastTake")).toString();
+    const int chosen = mChooseTake ? mChooseTake(path, choices)
+                                   : chooseTake(this, path, choices, int(std::max<qsizetype>(0, takes.indexOf(last))));
+    if (chosen >= 0 && chosen < int(takes.size()))
+        settings.setValue(QStringLiteral("lastTake"), takes[chosen]);
+    return chosen >= 0 && chosen < int(takes.size()) ? chosen : -1;
+}
+
 void MainWindow::openFileInBackground(const QString& path)
 {
     const int ticket = ++mLoadTicket;
@@ -374,7 +421,9 @@ void MainWindow::openFileInBackground(const QString& path)
     mLoadCancel = std::make_shared<std::atomic<bool>>(false);
     mStatus->setText(tr("Reading %1…").arg(path));
     mBusy->show();
-    auto* watcher = new QFutureWatcher<Result<Document::Loaded>>(this);
+    // Every take is read (a file with several is small enough), so the picker can show their
+    // frame counts and the chosen one needs no second read.
+    auto* watcher = new QFutureWatcher<Result<std::vector<Document::Loaded>>>(this);
     connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, ticket, path] {
         watcher->deleteLater();
         if (ticket != mLoadTicket)
@@ -385,17 +434,43 @@ void MainWindow::openFileInBackground(const QString& path)
             showError(tr("Cannot open"), loaded.error().toString());
             return;
         }
-        mDocument->adopt(std::move(loaded.value()), path);
+        std::vector<Document::Loaded>& takes = loaded.value();
+        int chosen = 0;
+        if (takes.size() > 1) {
+            std::vector<int> frames;
+            for (const Document::Loaded& l : takes)
+                frames.push_back(l.project.input.motion.frameCount());
+            chosen = askTake(path, takes.front().takes, frames);
+            if (chosen < 0) {
+                mStatus->setText(tr("No take chosen; the open project is unchanged"));
+                return;
+            }
+        }
+        mDocument->adopt(std::move(takes[size_t(chosen)]), path);
         afterOpen(path);
     });
     watcher->setFuture(QtConcurrent::run([path, cancel = std::shared_ptr<const std::atomic<bool>>(mLoadCancel)] {
-        return Document::load(path, cancel);
+        return Document::loadTakes(path, cancel);
     }));
 }
 
-bool MainWindow::openFile(const QString& path, bool quiet)
+bool MainWindow::openFile(const QString& path, bool quiet, const QString& take)
 {
-    if (Status s = mDocument->open(path); !s) {
+    if (take.isEmpty() && !quiet) {
+        auto all = Document::loadTakes(path);
+        if (all && all.value().size() > 1) {
+            std::vector<int> frames;
+            for (const Document::Loaded& l : all.value())
+                frames.push_back(l.project.input.motion.frameCount());
+            const int chosen = askTake(path, all.value().front().takes, frames);
+            if (chosen < 0)
+                return false;
+            mDocument->adopt(std::move(all.value()[size_t(chosen)]), path);
+            afterOpen(path);
+            return true;
+        }
+    }
+    if (Status s = mDocument->open(path, take); !s) {
         if (!quiet)
             showError(tr("Cannot open"), s.error().toString());
         else

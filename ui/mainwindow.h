@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QStringList>
 
 #include <atomic>
 #include <functional>
@@ -23,6 +24,7 @@ class CurveView;
 class Document;
 class GenePanel;
 class PopulationView;
+struct TakeChoice;
 
 // The main window: the editor view (channel tree, curve view with lattices, gene table) around
 // one Document. Menus and shortcuts for files, undo and deformers; remembered layout, recent
@@ -36,16 +38,25 @@ public:
 
     // Opens a project or a motion file (a starter search space); errors are shown in a dialog
     // unless `quiet`, and what was open stays. Returns whether it opened.
-    bool openFile(const QString& path, bool quiet = false);
+    // `take` names one of several animations of a motion file (a name or a 0-based index in
+    // digits). Empty: with several, the take picker asks (unless `quiet`: then the first).
+    bool openFile(const QString& path, bool quiet = false, const QString& take = {});
     // The same without blocking the window: the file is read on another thread while the
     // status bar shows progress and a Cancel button (cancelling keeps what was open).
     void openFileInBackground(const QString& path);
+    // Answers "which take?" for a motion file with several (Open, New Project from Motion,
+    // Import Motion): an index into `takes`, or -1 to cancel. Default: the take picker dialog
+    // (takedialog.h), the last take chosen selected. Tests set one that answers directly.
+    using TakeChooser = std::function<int(const QString& path, const std::vector<TakeChoice>& takes)>;
+    void setTakeChooser(TakeChooser chooser) { mChooseTake = std::move(chooser); }
     Document* document() const { return mDocument; }
     CurveView* curveView() const { return mCurves; }
     ChannelTree* channelTree() const { return mChannels; }
     GenePanel* genePanel() const { return mGenes; }
     PopulationView* populationView() const { return mPopulation; }
     PlaybackController* playback() const { return mPlayback; }
+    // The editor's 3D preview (follows the root by default: Playback > Follow the Root).
+    CharacterScene* previewScene() const { return mScene.get(); }
 
     enum class View { Editor, Population };
     void setView(View view);
@@ -85,6 +96,9 @@ private:
     void showError(const QString& title, const QString& message);
     void updatePreviewCharacters();
     void afterOpen(const QString& path);
+    // The take to use of `takes` (several): the chooser's answer, remembered; -1 when cancelled.
+    int askTake(const QString& path, const QStringList& takes, const std::vector<int>& frameCounts);
+    void importMotion();
 
     Document* mDocument;
     CurveView* mCurves;
@@ -99,6 +113,8 @@ private:
     QAction* mPlayAction = nullptr; // Space in the editor, P in the population view
     QAction* mPopulationAction = nullptr;
     std::unique_ptr<CharacterScene> mScene;
+    TakeChooser mChooseTake;
+    QLabel* mFrameLabel = nullptr; // the preview's current frame
     PlaybackController* mPlayback = nullptr;
     QMenu* mRecentMenu = nullptr;
     QLabel* mStatus = nullptr;

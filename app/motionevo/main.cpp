@@ -1,5 +1,6 @@
 // motionevo: the desktop application. Argument parsing only.
 
+#include "ui/document.h"
 #include "ui/mainwindow.h"
 #include "ui/populationview.h"
 #include "ui/render/playback.h"
@@ -59,7 +60,10 @@ int main(int argc, char* argv[])
     const QCommandLineOption benchRender(QStringLiteral("bench-render"),
                                          QStringLiteral("Play the population for SECONDS, print {\"fps\", \"characters\", \"frames\"} as JSON and quit."),
                                          QStringLiteral("SECONDS"));
-    parser.addOptions({screenshot, view, benchRender});
+    const QCommandLineOption take({QStringLiteral("t"), QStringLiteral("take")},
+                                  QStringLiteral("Animation to open from a motion file with several (name or 0-based index)."),
+                                  QStringLiteral("NAME|INDEX"));
+    parser.addOptions({screenshot, view, benchRender, take});
     parser.addPositionalArgument(QStringLiteral("FILE"),
                                  QStringLiteral("Project or motion file to open (default: the bundled walk project)."));
     parser.process(app);
@@ -89,7 +93,18 @@ int main(int argc, char* argv[])
         opened = window.offerRecovery();
     if (!opened) {
         const QString file = files.value(0, QStringLiteral(":/samples/walk.motionevo"));
-        if (!window.openFile(file, shooting) && shooting) {
+        const QString takeName = parser.value(take);
+        if (!takeName.isEmpty()) {
+            // An unknown take is a usage error, as in motionevo-cli: say which there are.
+            // The file is read again only on that error path, to tell a bad take from a bad file.
+            if (!window.openFile(file, true, takeName)) {
+                const bool fileReads = bool(evo::Document::load(file));
+                auto error = evo::Document::load(file, {}, takeName);
+                std::fprintf(stderr, "motionevo: %s%s\n", fileReads ? "--take: " : "",
+                             qUtf8Printable(error ? QStringLiteral("cannot open %1").arg(file) : error.error().toString()));
+                return fileReads ? 2 : 1;
+            }
+        } else if (!window.openFile(file, shooting) && shooting) {
             std::fprintf(stderr, "motionevo: cannot open %s\n", qUtf8Printable(file));
             return 1;
         }

@@ -7,6 +7,11 @@
 #include "ui/genepanel.h"
 #include "ui/mainwindow.h"
 #include "ui/populationview.h"
+#include "ui/render/qt3dcharacterscene.h"
+#include "ui/render/playback.h"
+#include "ui/takedialog.h"
+#include "libevo/io/motionformat.h"
+#include "libevo/motion/bodyparts.h"
 #include "tests/support/testdata.h"
 
 #include <QApplication>
@@ -21,6 +26,7 @@
 #include <QTimer>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 
 using namespace evo;
@@ -388,4 +394,120 @@ TEST(Editor, AnAutosaveIsOfferedAndRestoredAfterACrash)
     });
     window.close(); // a clean exit removes the autosave
     EXPECT_FALSE(QFile::exists(MainWindow::autosavePath()));
+}
+
+// ---- takes and the preview's body (the Khronos Fox: Survey, Walk, Run) -----------------------
+
+namespace {
+
+QString fox()
+{
+    return test::sharedMotion(QStringLiteral("khronos_fox.glb"));
+}
+
+int foxFrames(const QString& take)
+{
+    return test::loadOrFail(fox(), take).clip.motion.frameCount();
+}
+
+} // namespace
+
+TEST(Takes, OpeningTheFoxWithTheRunTakeByNameAndByIndex)
+{
+    const LoadedClip first = test::loadOrFail(fox());
+    ASSERT_EQ(first.takes, (QStringList{QStringLiteral("Survey"), QStringLiteral("Walk"), QStringLiteral("Run")}));
+    const int run = foxFrames(QStringLiteral("Run"));
+    ASSERT_NE(run, first.clip.motion.frameCount()); // else the test could not tell the takes apart
+
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(fox(), true, QStringLiteral("Run")));
+    EXPECT_EQ(window.document()->input().motion.frameCount(), run);
+    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    ASSERT_TRUE(window.openFile(fox(), true, QStringLiteral("2")));
+    EXPECT_EQ(window.document()->input().motion.frameCount(), run);
+    // Quiet and no take: the first, as before.
+    ASSERT_TRUE(window.openFile(fox(), true));
+    EXPECT_EQ(window.document()->input().motion.frameCount(), first.clip.motion.frameCount());
+    // An unknown take opens nothing and says which there are.
+    EXPECT_FALSE(window.openFile(fox(), true, QStringLiteral("Jump")));
+    EXPECT_EQ(window.document()->input().motion.frameCount(), first.clip.motion.frameCount());
+    auto refused = Document::load(fox(), {}, QStringLiteral("Jump"));
+    ASSERT_FALSE(refused);
+    EXPECT_TRUE(refused.error().message.contains(QStringLiteral("Survey, Walk, Run"))) << qPrintable(refused.error().message);
+}
+
+// File > Open and New Project from Motion read in the background and ask which take.
+TEST(Takes, TheOpenPathAsksWhichTakeWithNamesAndFrameCounts)
+{
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    std::vector<TakeChoice> offered;
+    window.setTakeChooser([&offered](const QString&, const std::vector<TakeChoice>& takes) {
+        offered = takes;
+        return 2; // Run
+    });
+    window.openFileInBackground(fox());
+    QTRY_COMPARE_WITH_TIMEOUT(window.document()->input().skeleton.jointCount(), test::loadOrFail(fox()).clip.skeleton.jointCount(), 20000);
+    ASSERT_EQ(offered.size(), 3u);
+    EXPECT_EQ(offered[0].name, QStringLiteral("Survey"));
+    EXPECT_EQ(offered[2].name, QStringLiteral("Run"));
+    EXPECT_EQ(offered[0].frameCount, foxFrames(QStringLiteral("Survey")));
+    EXPECT_EQ(offered[1].frameCount, foxFrames(QStringLiteral("Walk")));
+    EXPECT_EQ(offered[2].frameCount, foxFrames(QStringLiteral("Run")));
+    EXPECT_EQ(window.document()->input().motion.frameCount(), foxFrames(QStringLiteral("Run")));
+
+    // The blocking open (the command line's, a recovered file) asks too unless quiet; a
+    // cancelled choice keeps what is open.
+    window.setTakeChooser([](const QString&, const std::vector<TakeChoice>&) { return 1; });
+    ASSERT_TRUE(window.openFile(fox()));
+    EXPECT_EQ(window.document()->input().motion.frameCount(), foxFrames(QStringLiteral("Walk")));
+    window.setTakeChooser([](const QString&, const std::vector<TakeChoice>&) { return -1; });
+    EXPECT_FALSE(window.openFile(fox()));
+    EXPECT_EQ(window.document()->input().motion.frameCount(), foxFrames(QStringLiteral("Walk")));
+}
+
+TEST(Takes, ImportingATakeOfTheSameSkeleton)
+{
+    // Run is the shortest: its starter space fits the longer Survey (not the other way round).
+    Document doc;
+    ASSERT_TRUE(doc.open(fox(), QStringLiteral("Run")));
+    ASSERT_EQ(doc.input().motion.frameCount(), foxFrames(QStringLiteral("Run")));
+    const Status imported = doc.importMotion(fox(), QStringLiteral("Survey"));
+    ASSERT_TRUE(imported) << qPrintable(imported.error().toString());
+    EXPECT_EQ(doc.input().motion.frameCount(), foxFrames(QStringLiteral("Survey")));
+    doc.undoStack()->undo();
+    EXPECT_EQ(doc.input().motion.frameCount(), foxFrames(QStringLiteral("Run")));
+}
+
+// The bug: New Project from Motion on the Fox after the bundled walk drew it lying flat. The
+// preview's scene positions: the head above the hips by a good part of the body, as when the
+// Fox is opened first.
+TEST(Preview, TheFoxOpenedAfterTheWalkStandsUp)
+{
+    auto headOverHips = [](MainWindow& window) {
+        auto* scene = dynamic_cast<Qt3DCharacterScene*>(window.previewScene());
+        const Skeleton& skeleton = window.document()->input().skeleton;
+        const BodyLandmarks marks = bodyLandmarks(skeleton, bodyParts(skeleton));
+        EXPECT_GE(marks.head, 0);
+        EXPECT_GE(marks.pelvis, 0);
+        if (!scene || marks.head < 0 || marks.pelvis < 0)
+            return std::numeric_limits<double>::quiet_NaN();
+        const double height = bodyFrame(window.document()->input()).height;
+        return (scene->jointPosition(0, marks.head).y() - scene->jointPosition(0, marks.pelvis).y()) / height;
+    };
+    MainWindow alone;
+    ASSERT_TRUE(alone.openFile(fox(), true));
+    const double foxAlone = headOverHips(alone);
+
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
+    EXPECT_GT(headOverHips(window), 0.3); // a standing human: the head well above the hips
+    window.playback()->setFrame(17);
+    window.setTakeChooser([](const QString&, const std::vector<TakeChoice>&) { return 0; }); // Survey, as `alone`
+    window.openFileInBackground(fox()); // New Project from Motion
+    QTRY_COMPARE_WITH_TIMEOUT(window.document()->input().skeleton.jointCount(), alone.document()->input().skeleton.jointCount(), 20000);
+    window.playback()->setFrame(0);
+    const double foxAfterWalk = headOverHips(window);
+    EXPECT_GT(foxAfterWalk, 0.1);
+    EXPECT_NEAR(foxAfterWalk, foxAlone, 1e-6) << "the Fox drawn differently after the walk";
 }

@@ -119,6 +119,13 @@ public:
     // As frameAll() for the character with this index (as SceneHit::character) alone, over all
     // its frames. No effect for an index that is not shown.
     virtual void frameCharacter(int index) = 0;
+
+    // Follow the root: while on (off in a new scene; the editor's preview turns it on), the camera keeps the first character's hips (its
+    // pelvis, else its root joint) where they are on screen as setTime() moves them over the
+    // ground (the height is not followed), so a walking clip stays in view; frameAll() then
+    // frames the character where it is now rather than its whole path.
+    virtual void setFollowRoot(bool on) { (void)on; }
+    virtual bool followRoot() const { return false; }
 };
 
 // The Qt3D implementation (Qt3DCharacterScene). `parent` becomes the widget's parent.

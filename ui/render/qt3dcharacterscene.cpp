@@ -2,12 +2,13 @@
 
 #include "ui/render/charactermesh.h"
 
+#include "libevo/motion/bodyparts.h"
+
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QGeometry>
 #include <Qt3DExtras/QForwardRenderer>
-#include <Qt3DExtras/QOrbitCameraController>
 #include <Qt3DExtras/QPerVertexColorMaterial>
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DLogic/QFrameAction>
@@ -19,7 +20,9 @@
 
 #include <QCursor>
 #include <QImage>
+#include <QKeyEvent>
 #include <QMouseEvent>
+#include <QWheelEvent>
 #include <QtGlobal>
 
 #include <algorithm>
@@ -182,6 +185,8 @@ struct Qt3DCharacterScene::Character {
     CharacterMesh mesh;
     std::shared_ptr<const Poses> poses;
     Eigen::Vector3d offset;
+    int followJoint = 0;            // the pelvis, else the root
+    Eigen::AlignedBox3d stillBounds; // bounds with the ground travel taken out (frame 0 where it is)
     double speed = 1.0; // frames of `poses` per frame of the scene's time
     Eigen::AlignedBox3d bounds;
     Qt3DCore::QEntity* entity = nullptr;
@@ -189,8 +194,9 @@ struct Qt3DCharacterScene::Character {
     QByteArray vertexBytes; // reused each frame; detaches only while Qt3D still holds the last one
 };
 
-// Turns the render window's mouse events into SceneInteraction calls. It only watches: Qt3D's
-// orbit controller sees every event too (left drag moves, right drag turns the camera).
+// Turns the render window's mouse events into SceneInteraction calls and camera moves (left or
+// right drag orbits about the view centre, middle or Shift+left drag pans, the wheel zooms, F
+// and Home frame the characters).
 class Qt3DCharacterScene::MouseFilter final : public QObject {
 public:
     MouseFilter(Qt3DCharacterScene& scene, QObject* parent)
@@ -212,6 +218,7 @@ private:
     bool mDoubleClicked = false; // the current press is the second of a double click
     QPointF mHoverPos = QPointF(-1e9, -1e9);
     SceneHit mHover;
+    QPointF mDragPos; // the last position of a camera drag
 };
 
 bool Qt3DCharacterScene::MouseFilter::eventFilter(QObject* watched, QEvent* event)
@@ -223,6 +230,7 @@ bool Qt3DCharacterScene::MouseFilter::eventFilter(QObject* watched, QEvent* even
         const bool single = e->buttons() == e->button() && (e->button() == Qt::LeftButton || e->button() == Qt::RightButton);
         mPressed = single ? e->button() : Qt::NoButton; // two buttons held zoom: no click
         mPressPos = e->position();
+        mDragPos = e->position();
         mMoved = false;
         mDoubleClicked = false;
         break;
@@ -238,10 +246,35 @@ bool Qt3DCharacterScene::MouseFilter::eventFilter(QObject* watched, QEvent* even
     }
     case QEvent::MouseMove: {
         const auto* e = static_cast<QMouseEvent*>(event);
-        if (e->buttons() == Qt::NoButton)
+        if (e->buttons() == Qt::NoButton) {
             hover(e->position(), e->globalPosition().toPoint());
-        else if ((e->position() - mPressPos).manhattanLength() > kClickSlop)
+            break;
+        }
+        if ((e->position() - mPressPos).manhattanLength() > kClickSlop)
             mMoved = true;
+        const QPointF delta = e->position() - mDragPos;
+        mDragPos = e->position();
+        const bool panning = (e->buttons() & Qt::MiddleButton)
+                             || ((e->buttons() & Qt::LeftButton) && (e->modifiers() & Qt::ShiftModifier));
+        if (panning)
+            mScene.pan(delta);
+        else if (e->buttons() & (Qt::LeftButton | Qt::RightButton))
+            mScene.orbit(-0.4 * delta.x(), 0.4 * delta.y());
+        break;
+    }
+    case QEvent::Wheel: {
+        const auto* e = static_cast<QWheelEvent*>(event);
+        const double steps = e->angleDelta().y() / 120.0; // one notch: 15 degrees of the wheel
+        if (steps != 0.0)
+            mScene.zoom(std::pow(0.85, steps));
+        return true;
+    }
+    case QEvent::KeyPress: {
+        const auto* e = static_cast<QKeyEvent*>(event);
+        if ((e->key() == Qt::Key_F || e->key() == Qt::Key_Home) && !(e->modifiers() & (Qt::ControlModifier | Qt::ShiftModifier | Qt::AltModifier))) {
+            mScene.frameAll();
+            return true;
+        }
         break;
     }
     case QEvent::MouseButtonRelease: {
@@ -350,9 +383,6 @@ Qt3DCharacterScene::Qt3DCharacterScene(QWidget* parent)
     camera->setUpVector(QVector3D(0, 1, 0));
     camera->setPosition(QVector3D(300, 200, 500));
     camera->setViewCenter(QVector3D(0, 90, 0));
-    mController = new Qt3DExtras::QOrbitCameraController(mRoot);
-    mController->setCamera(camera);
-    mController->setLookSpeed(180.0f);
 
     rebuildGround();
     mWindow->setRootEntity(mRoot);
@@ -402,10 +432,160 @@ void Qt3DCharacterScene::setCharacters(const std::vector<CharacterInstance>& cha
         c->poses = in.poses;
         c->offset = in.offset;
         c->speed = std::isfinite(in.speed) && in.speed > 0 ? in.speed : 1.0;
+        const BodyLandmarks marks = bodyLandmarks(c->skeleton, bodyParts(c->skeleton));
+        c->followJoint = marks.pelvis >= 0 ? marks.pelvis : 0;
         buildMesh(*c);
         mCharacters.push_back(std::move(c));
     }
+    // Another clip (not the same one with other genes) is looked at afresh, from its front.
+    if (!mCharacters.empty()) {
+        if (mShownSkeleton && !(*mShownSkeleton == mCharacters.front()->skeleton))
+            mHaveDirection = false;
+        mShownSkeleton = mCharacters.front()->skeleton;
+    }
+    mBodyHeight = 0.0;
+    for (const auto& c : mCharacters)
+        mBodyHeight = std::max(mBodyHeight, c->mesh.bodyHeight());
+    if (!(mBodyHeight > 0.0))
+        mBodyHeight = 175.0;
+    mFollowed = followedPoint();
     rebuildGround();
+}
+
+void Qt3DCharacterScene::setFollowRoot(bool on)
+{
+    mFollowRoot = on;
+    mFollowed = followedPoint();
+}
+
+Eigen::Vector3d Qt3DCharacterScene::jointPosition(int index, int joint) const
+{
+    const Character* c = find(index);
+    if (!c || joint < 0 || joint >= c->poses->jointCount)
+        return Eigen::Vector3d::Constant(qQNaN());
+    const FrameBlend b = loopedFrame(c->poses->frameCount, mTime * c->speed);
+    const Eigen::Vector3d p = (1.0 - b.weight) * c->poses->position(b.first, joint) + b.weight * c->poses->position(b.second, joint);
+    return c->mesh.axes() * p + c->offset;
+}
+
+Eigen::Vector3d Qt3DCharacterScene::followedPoint() const
+{
+    if (mCharacters.empty())
+        return Eigen::Vector3d::Constant(qQNaN());
+    return jointPosition(mCharacters.front()->index, mCharacters.front()->followJoint);
+}
+
+Eigen::AlignedBox3d Qt3DCharacterScene::frameBounds(int index) const
+{
+    const Character* c = find(index);
+    if (!c)
+        return {};
+    if (!mFollowRoot || mSketchbook)
+        return c->bounds;
+    // Where the followed joint is now, less where it is in the travel-free poses (frame 0's
+    // place, its height as it is now): horizontal only.
+    Eigen::Vector3d now = jointPosition(index, c->followJoint);
+    const Eigen::Vector3d start = c->mesh.axes() * c->poses->position(0, c->followJoint) + c->offset;
+    Eigen::Vector3d shift = now - start;
+    shift.y() = 0.0;
+    Eigen::AlignedBox3d box = c->stillBounds;
+    box.translate(shift);
+    return box;
+}
+
+// Keeps the followed joint where it was on screen: the eye and the view centre move with it
+// over the ground.
+void Qt3DCharacterScene::follow()
+{
+    const Eigen::Vector3d now = followedPoint();
+    if (mFollowRoot && !mSketchbook && now.allFinite() && mFollowed.allFinite()) {
+        Eigen::Vector3d d = now - mFollowed;
+        d.y() = 0.0;
+        if (d.squaredNorm() > 0.0) {
+            Qt3DRender::QCamera* camera = mWindow->camera();
+            const QVector3D q(float(d.x()), float(d.y()), float(d.z()));
+            camera->setPosition(camera->position() + q);
+            camera->setViewCenter(camera->viewCenter() + q);
+        }
+    }
+    mFollowed = now;
+}
+
+void Qt3DCharacterScene::orbit(double yawDegrees, double pitchDegrees)
+{
+    if (!mContainer)
+        return;
+    Qt3DRender::QCamera* camera = mWindow->camera();
+    const Eigen::Vector3d centre = viewCentre();
+    Eigen::Vector3d toEye = eye() - centre;
+    const double distance = toEye.norm();
+    if (!(distance > 0.0))
+        return;
+    constexpr double deg = std::numbers::pi / 180.0;
+    double yaw = std::atan2(toEye.x(), toEye.z()) + yawDegrees * deg;
+    double pitch = std::asin(std::clamp(toEye.y() / distance, -1.0, 1.0)) + pitchDegrees * deg;
+    pitch = std::clamp(pitch, -85.0 * deg, 85.0 * deg);
+    toEye = distance * Eigen::Vector3d(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+    const Eigen::Vector3d e = centre + toEye;
+    camera->setUpVector(QVector3D(0, 1, 0));
+    camera->setPosition(QVector3D(float(e.x()), float(e.y()), float(e.z())));
+    camera->setViewCenter(QVector3D(float(centre.x()), float(centre.y()), float(centre.z())));
+    mHaveDirection = true;
+}
+
+void Qt3DCharacterScene::zoom(double factor)
+{
+    if (!mContainer || !(factor > 0.0) || !std::isfinite(factor))
+        return;
+    Qt3DRender::QCamera* camera = mWindow->camera();
+    const Eigen::Vector3d centre = viewCentre();
+    const Eigen::Vector3d toEye = eye() - centre;
+    const double distance = toEye.norm();
+    if (!(distance > 0.0))
+        return;
+    const double wanted = std::clamp(distance * factor, 0.05 * mBodyHeight, 40.0 * mBodyHeight);
+    const Eigen::Vector3d e = centre + toEye * (wanted / distance);
+    camera->setPosition(QVector3D(float(e.x()), float(e.y()), float(e.z())));
+    camera->setNearPlane(float(std::max(0.01 * mBodyHeight, 1e-3 * wanted)));
+    camera->setFarPlane(float(wanted + 60.0 * mBodyHeight));
+}
+
+void Qt3DCharacterScene::pan(QPointF widgetDelta)
+{
+    if (!mContainer || mWindow->height() <= 0)
+        return;
+    Qt3DRender::QCamera* camera = mWindow->camera();
+    const Eigen::Vector3d centre = viewCentre();
+    const Eigen::Vector3d toEye = eye() - centre;
+    const double distance = toEye.norm();
+    const Eigen::Vector3d forward = -toEye.normalized();
+    Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitY());
+    if (right.norm() < 1e-6)
+        return;
+    right.normalize();
+    const Eigen::Vector3d up = right.cross(forward);
+    // A scene point at the view centre stays under the mouse.
+    const double perPixel = 2.0 * distance * std::tan(0.5 * camera->fieldOfView() * std::numbers::pi / 180.0) / mWindow->height();
+    const Eigen::Vector3d d = (-widgetDelta.x() * right + widgetDelta.y() * up) * perPixel;
+    const QVector3D q(float(d.x()), float(d.y()), float(d.z()));
+    camera->setPosition(camera->position() + q);
+    camera->setViewCenter(camera->viewCenter() + q);
+}
+
+Eigen::Vector3d Qt3DCharacterScene::viewCentre() const
+{
+    if (!mContainer)
+        return Eigen::Vector3d::Zero();
+    const QVector3D v = mWindow->camera()->viewCenter();
+    return {v.x(), v.y(), v.z()};
+}
+
+Eigen::Vector3d Qt3DCharacterScene::eye() const
+{
+    if (!mContainer)
+        return Eigen::Vector3d::Zero();
+    const QVector3D v = mWindow->camera()->position();
+    return {v.x(), v.y(), v.z()};
 }
 
 // (Re)creates the character's mesh and entity for the current mode: animated (a stream buffer
@@ -418,6 +598,7 @@ void Qt3DCharacterScene::buildMesh(Character& c)
         c.style.body = bodyFrame(c.skeleton, *c.poses); // the way it stands in its frames
     c.mesh = CharacterMesh(c.skeleton, c.style);
     c.bounds = c.mesh.bounds(*c.poses, c.offset);
+    c.stillBounds = c.mesh.bounds(*inPlace(c.poses, c.style.body->upAxis, c.mesh.bodyHeight()), c.offset);
     c.vertexBytes = QByteArray(qsizetype(c.mesh.vertexCount()) * CharacterMesh::kFloatsPerVertex * qsizetype(sizeof(float)), Qt::Uninitialized);
     auto* out = reinterpret_cast<float*>(c.vertexBytes.data());
     if (mSketchbook)
@@ -514,6 +695,8 @@ void Qt3DCharacterScene::setTime(double frame)
 {
     mTime = std::isfinite(frame) ? frame : 0.0;
     updateMeshes();
+    if (mContainer)
+        follow();
 }
 
 void Qt3DCharacterScene::updateMeshes()
@@ -597,7 +780,7 @@ void Qt3DCharacterScene::frameAll()
         return;
     Eigen::AlignedBox3d box;
     for (const auto& c : mCharacters)
-        box.extend(c->bounds);
+        box.extend(frameBounds(c->index));
     frameBox(box, mCharacters.front()->mesh.forward());
 }
 
@@ -606,7 +789,7 @@ void Qt3DCharacterScene::frameCharacter(int index)
     if (!mContainer)
         return;
     if (const Character* c = find(index))
-        frameBox(c->bounds, c->mesh.forward());
+        frameBox(frameBounds(index), c->mesh.forward());
 }
 
 // Moves the camera to fit `box`; the first time from a three-quarter view of `facing`.
@@ -657,8 +840,7 @@ void Qt3DCharacterScene::frameBox(const Eigen::AlignedBox3d& box, const Eigen::V
     camera->setViewCenter(QVector3D(float(centre.x()), float(centre.y()), float(centre.z())));
     camera->setNearPlane(float(std::max(0.02 * radius, 1e-4 * distance)));
     camera->setFarPlane(float(distance + 12.0 * radius));
-    mController->setLinearSpeed(float(2.0 * radius));
-    mController->setZoomInLimit(float(0.1 * radius));
+    mFollowed = followedPoint();
 }
 
 void Qt3DCharacterScene::captureImage(std::function<void(QImage)> done)

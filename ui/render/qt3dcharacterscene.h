@@ -9,6 +9,8 @@
 #include <QWidget>
 
 #include <functional>
+#include <limits>
+#include <optional>
 #include <memory>
 #include <vector>
 
@@ -20,7 +22,6 @@ namespace Qt3DRender {
 class QRenderCapture;
 }
 namespace Qt3DExtras {
-class QOrbitCameraController;
 class QPerVertexColorMaterial;
 class Qt3DWindow;
 }
@@ -53,6 +54,28 @@ public:
     void setSketchbook(bool on) override;
     bool sketchbook() const override { return mSketchbook; }
     void frameCharacter(int index) override;
+    void setFollowRoot(bool on) override;
+    bool followRoot() const override { return mFollowRoot; }
+
+    // Camera moves, as the mouse makes them (left or right drag orbits, middle or Shift+left
+    // drag pans, the wheel zooms; F and Home call frameAll()). orbit(): degrees about the
+    // vertical through the view centre (positive: the camera goes right) and up over it
+    // (positive: from higher; kept within 85° of the horizon). zoom(): the eye's distance to
+    // the view centre times `factor` (> 0), kept between 0.05 and 40 body heights.
+    void orbit(double yawDegrees, double pitchDegrees);
+    void zoom(double factor);
+    void pan(QPointF widgetDelta);
+    // The point the camera looks at and orbits about, and the eye, in scene units.
+    Eigen::Vector3d viewCentre() const;
+    Eigen::Vector3d eye() const;
+
+    // Where a joint of the character with this index is drawn now (scene units, at time()); NaN
+    // for an index not shown or a joint out of range.
+    Eigen::Vector3d jointPosition(int index, int joint) const;
+    // The box frameAll() fits for this character: every frame's, or with followRoot() the
+    // character as it stands now (its frames with the travel taken out, moved to where its
+    // root is now). Empty for an index not shown.
+    Eigen::AlignedBox3d frameBounds(int index) const;
 
     // The view ray through a widget point, and where a scene point appears in the widget (NaN
     // behind the camera), from the camera's current view and projection matrices.
@@ -81,6 +104,9 @@ private:
     void updateMeshes();
     void requestCaptures();
     void frameBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& facing);
+    // The first character's followed joint now (scene units); NaN when none is shown.
+    Eigen::Vector3d followedPoint() const;
+    void follow();
     const Character* find(int index) const;
 
     // A new Qt3D window draws its first frames before its shaders and buffers are loaded: blank.
@@ -92,7 +118,6 @@ private:
     Qt3DCore::QEntity* mRoot = nullptr;
     Qt3DCore::QEntity* mGround = nullptr;
     Qt3DExtras::QPerVertexColorMaterial* mMaterial = nullptr;
-    Qt3DExtras::QOrbitCameraController* mController = nullptr;
     Qt3DRender::QRenderCapture* mCapture = nullptr;
     std::vector<std::unique_ptr<Character>> mCharacters;
     std::vector<std::function<void(QImage)>> mPendingCaptures;
@@ -101,6 +126,10 @@ private:
     double mTime = 0.0;
     qint64 mFrames = 0;
     bool mHaveDirection = false;
+    bool mFollowRoot = false; // the editor's preview turns it on
+    Eigen::Vector3d mFollowed = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    double mBodyHeight = 175.0; // of the tallest character, for zoom limits and pan speed
+    std::optional<Skeleton> mShownSkeleton; // the first character's: another one is looked at afresh
     bool mSketchbook = false;
 };
 

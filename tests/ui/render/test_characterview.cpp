@@ -21,6 +21,7 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QTimer>
+#include <QWheelEvent>
 #include <QWindow>
 #include <gtest/gtest.h>
 
@@ -1002,6 +1003,124 @@ TEST_F(RenderTest, FrameCharacterFillsTheViewWithThatCharacter)
     const QPointF origin = scene->project(Eigen::Vector3d::Zero());
     scene->frameCharacter(7);
     EXPECT_EQ(scene->project(Eigen::Vector3d::Zero()), origin);
+}
+
+
+// ---- the editor preview's camera -------------------------------------------------------------
+
+namespace {
+
+// Whether every corner of `box` projects inside a viewport of `size` (logical pixels).
+bool projectsInside(const Qt3DCharacterScene& scene, const Eigen::AlignedBox3d& box, QSize size, QString* why)
+{
+    for (int i = 0; i < 8; ++i) {
+        const QPointF p = scene.project(box.corner(Eigen::AlignedBox3d::CornerType(i)));
+        if (!(p.x() >= 0 && p.y() >= 0 && p.x() <= size.width() && p.y() <= size.height())) {
+            *why = QStringLiteral("corner %1 at (%2, %3)").arg(i).arg(p.x()).arg(p.y());
+            return false;
+        }
+    }
+    return true;
+}
+
+void wheel(QWindow* window, QPoint at, int notches)
+{
+    QWheelEvent event(QPointF(at), window->mapToGlobal(QPointF(at)), QPoint(), QPoint(0, 120 * notches), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(window, &event);
+}
+
+void drag(QWindow* window, Qt::MouseButton button, QPoint from, QPoint by)
+{
+    QTest::mousePress(window, button, {}, from);
+    for (int k = 1; k <= 8; ++k) {
+        QTest::mouseMove(window, from + by * k / 8);
+        QTest::qWait(10);
+    }
+    QTest::mouseRelease(window, button, {}, from + by);
+}
+
+} // namespace
+
+TEST_F(RenderTest, WheelZoomsLeftDragOrbitsAboutTheCharacterAndFFramesIt)
+{
+    const Sample& s = sample();
+    const QSize size(640, 480);
+    auto scene = makeScene({walker(Eigen::Vector3d::Zero(), QColor(224, 138, 60))}, size);
+    ASSERT_FALSE(capture(*scene).isNull()) << "no capture within 30 s";
+    QWindow* window = scene->renderWindow();
+    const Eigen::AlignedBox3d box = scene->frameBounds(0);
+    ASSERT_FALSE(box.isEmpty());
+    QString why;
+    EXPECT_TRUE(projectsInside(*scene, box, size, &why)) << qPrintable(why);
+
+    // The wheel: one notch forward brings the eye 15 % closer, one back takes it away again.
+    const double before = (scene->eye() - scene->viewCentre()).norm();
+    wheel(window, QPoint(320, 240), 1);
+    EXPECT_NEAR((scene->eye() - scene->viewCentre()).norm(), 0.85 * before, 1e-3 * before);
+    wheel(window, QPoint(320, 240), -1);
+    EXPECT_NEAR((scene->eye() - scene->viewCentre()).norm(), before, 1e-3 * before);
+
+    // A left drag turns the eye about the character: the view centre stays at the centre of the
+    // character's box and the distance stays; the eye moves.
+    const Eigen::Vector3d centre = scene->viewCentre();
+    EXPECT_LT((centre - box.center()).norm(), 1e-3 * s.height);
+    const Eigen::Vector3d eyeBefore = scene->eye();
+    drag(window, Qt::LeftButton, QPoint(100, 100), QPoint(80, 0));
+    EXPECT_LT((scene->viewCentre() - centre).norm(), 1e-3 * s.height);
+    EXPECT_NEAR((scene->eye() - centre).norm(), before, 1e-3 * before);
+    EXPECT_GT((scene->eye() - eyeBefore).norm(), 0.2 * before) << "80 pixels should turn the eye by ~30 degrees";
+    // The character stays in the middle of the view while it is turned about.
+    const QPointF middle = scene->project(box.center());
+    EXPECT_NEAR(middle.x(), 320.0, 2.0);
+    EXPECT_NEAR(middle.y(), 240.0, 2.0);
+
+    // Zoomed right in and panned away, F brings the whole character back into the view.
+    for (int k = 0; k < 8; ++k)
+        wheel(window, QPoint(320, 240), 1);
+    drag(window, Qt::MiddleButton, QPoint(300, 200), QPoint(250, 0));
+    EXPECT_FALSE(projectsInside(*scene, box, size, &why));
+    QTest::keyClick(window, Qt::Key_F);
+    EXPECT_TRUE(projectsInside(*scene, box, size, &why)) << "after F: " << qPrintable(why);
+    for (int k = 0; k < 8; ++k)
+        wheel(window, QPoint(320, 240), 1);
+    QTest::keyClick(window, Qt::Key_Home);
+    EXPECT_TRUE(projectsInside(*scene, box, size, &why)) << "after Home: " << qPrintable(why);
+    const QImage image = capture(*scene);
+    ASSERT_FALSE(image.isNull());
+    saveSnapshot(image, QStringLiteral("framed_after_f"));
+}
+
+TEST_F(RenderTest, FollowingTheRootKeepsAWalkerWhereItIsOnScreen)
+{
+    const Sample& s = sample();
+    const QSize size(640, 480);
+    const CharacterInstance one = walker(Eigen::Vector3d::Zero(), QColor(224, 138, 60));
+    auto scene = makeScene({one}, size);
+    const int hips = bodyLandmarks(s.clip.skeleton, bodyParts(s.clip.skeleton)).pelvis;
+    ASSERT_GE(hips, 0);
+    scene->setFollowRoot(true);
+    scene->setTime(0.0);
+    scene->frameAll();
+    const QPointF start = scene->project(scene->jointPosition(0, hips));
+    const int last = s.poses->frameCount - 1;
+    // The walk travels (over 1 m in the sample); frame by frame the hips stay where they were on
+    // screen but for their height, and the character as it is now stays inside the view.
+    ASSERT_GT((jointAt(one, last, hips) - jointAt(one, 0, hips)).norm(), 0.5 * s.height);
+    QString why;
+    for (int f = 0; f <= last; f += 5) {
+        scene->setTime(f);
+        const QPointF p = scene->project(scene->jointPosition(0, hips));
+        EXPECT_NEAR(p.x(), start.x(), 0.02 * size.width()) << "frame " << f;
+        EXPECT_TRUE(projectsInside(*scene, scene->frameBounds(0), size, &why)) << "frame " << f << ": " << qPrintable(why);
+    }
+    // Off: the camera stays, and the walker leaves its place on screen.
+    scene->setFollowRoot(false);
+    scene->setTime(0.0);
+    scene->frameAll();
+    const QPointF unfollowed = scene->project(scene->jointPosition(0, hips));
+    scene->setTime(last);
+    EXPECT_GT(QLineF(unfollowed, scene->project(scene->jointPosition(0, hips))).length(), 0.05 * size.width());
 }
 
 int main(int argc, char** argv)
