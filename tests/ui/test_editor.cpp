@@ -15,6 +15,7 @@
 #include "tests/support/testdata.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QMessageBox>
 #include <QAbstractButton>
 #include <QPushButton>
@@ -215,7 +216,9 @@ TEST(Editor, AddingAndBindingALattice)
 
 int main(int argc, char** argv)
 {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Offscreen, unless pictures are asked for (EVO_RENDER_SNAPSHOT_DIR, under X with xcb).
+    if (qEnvironmentVariableIsEmpty("EVO_RENDER_SNAPSHOT_DIR"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
     ::testing::InitGoogleTest(&argc, argv);
@@ -510,4 +513,19 @@ TEST(Preview, TheFoxOpenedAfterTheWalkStandsUp)
     const double foxAfterWalk = headOverHips(window);
     EXPECT_GT(foxAfterWalk, 0.1);
     EXPECT_NEAR(foxAfterWalk, foxAlone, 1e-6) << "the Fox drawn differently after the walk";
+
+    // Under X (QT_QPA_PLATFORM=xcb) with EVO_RENDER_SNAPSHOT_DIR set: a picture of each window.
+    const QString dir = qEnvironmentVariable("EVO_RENDER_SNAPSHOT_DIR");
+    if (!dir.isEmpty() && QGuiApplication::platformName() == QLatin1String("xcb")) {
+        for (const auto& shot : {std::pair<MainWindow*, QString>{&alone, QStringLiteral("fox_alone")}, {&window, QStringLiteral("fox_after_walk")}}) {
+            MainWindow* w = shot.first;
+            const QString name = shot.second;
+            w->show();
+            ASSERT_TRUE(QTest::qWaitForWindowExposed(w));
+            QTest::qWait(500);
+            bool saved = false;
+            w->captureWindow([&](QImage image) { saved = image.save(QDir(dir).filePath(name + QStringLiteral(".png"))); });
+            QTRY_VERIFY_WITH_TIMEOUT(saved, 30000);
+        }
+    }
 }
