@@ -132,6 +132,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     });
 
     connect(mChannels, &ChannelTree::channelsSelected, mCurves, &CurveView::setChannels);
+    connect(mCurves, &CurveView::scrubbed, mPlayback, [this](double frame) { mPlayback->setFrame(frame); }); // the ruler scrubs
     connect(mDocument, &Document::projectReset, this, &MainWindow::updateTitle);
     connect(mDocument, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(mCurves, &CurveView::handleSelected, this, [this] {
