@@ -734,6 +734,7 @@ void CurveView::mousePressEvent(QMouseEvent* e)
     mSelected = mDragging;
     mSelectedChannel = channel;
     ++mDragId; // a new drag: a new undo step
+    mDragMovedTime = false;
     if (mDragging)
         setActiveChannel(channel);
     else
@@ -773,10 +774,25 @@ void CurveView::mouseMoveEvent(QMouseEvent* e)
     const double base = std::abs(scale) > 1e-9 ? centre + (target.y() - centre - attrs[LatticeDeformer::kOffset] * height) / scale
                                                : lo + height * double(h.row) / (lattice->rows - 1);
     const int mergeId = mDragId;
-    mDocument->setAttribute(h.deformer, lattice->columnTimeIndex(h.column), target.x() - nominal - attrs[LatticeDeformer::kShift],
-                            mergeId);
-    mDocument->setAttribute(h.deformer, lattice->pointIndex(h.column, h.row),
-                            (base - lo) / height - double(h.row) / (lattice->rows - 1), mergeId);
+    // The undo step says what the drag moved: the point's value, its column's time or both, and
+    // which genes' defaults follow (a bound attribute's gene default moves with it).
+    const SearchSpace& space = mDocument->space();
+    const QString timeName = QStringLiteral("t%1").arg(h.column), pointName = QStringLiteral("p%1_%2").arg(h.column).arg(h.row);
+    const std::vector<double>& current = lattice->attributes;
+    const double time = target.x() - nominal - attrs[LatticeDeformer::kShift];
+    const double value = (base - lo) / height - double(h.row) / (lattice->rows - 1);
+    const bool movesTime = std::abs(time - current[size_t(lattice->columnTimeIndex(h.column))]) > 1e-9 || mDragMovedTime;
+    mDragMovedTime = movesTime;
+    QStringList genes;
+    for (const QString& attribute : {timeName, pointName})
+        if (const int g = space.findGene(h.deformer, attribute); g >= 0 && (attribute == pointName || movesTime))
+            genes << space.genes[size_t(g)].name;
+    QString text = movesTime ? tr("Move point %1, %2 of %3 in time and value").arg(h.column).arg(h.row).arg(lattice->name)
+                             : tr("Move point %1, %2 of %3 in value").arg(h.column).arg(h.row).arg(lattice->name);
+    if (!genes.isEmpty())
+        text += tr(" (the default of gene %1)").arg(genes.join(QStringLiteral(", ")));
+    mDocument->setAttribute(h.deformer, lattice->columnTimeIndex(h.column), time, mergeId, text);
+    mDocument->setAttribute(h.deformer, lattice->pointIndex(h.column, h.row), value, mergeId, text);
 }
 
 void CurveView::mouseReleaseEvent(QMouseEvent*)

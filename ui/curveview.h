@@ -139,6 +139,7 @@ private:
     std::optional<QPoint> mPanFrom;
     bool mScrubbing = false;
     int mDragId = 0;
+    bool mDragMovedTime = false; // this drag has moved its column's time
     QAction* mFrameAll = nullptr;
     QAction* mFrameSelected = nullptr;
     QAction* mNormalize = nullptr;

@@ -32,6 +32,7 @@ public:
         if (next->mMergeId != mMergeId)
             return false;
         mAfter = next->mAfter;
+        setText(next->text()); // a drag is named by what it ended up moving
         return true;
     }
 
@@ -209,7 +210,7 @@ void Document::replaceInput(const Clip& input)
     emit projectReset();
 }
 
-void Document::setAttribute(int deformer, int attribute, double value, int mergeId)
+void Document::setAttribute(int deformer, int attribute, double value, int mergeId, const QString& text)
 {
     SearchSpace after = mProject.space;
     if (deformer < 0 || deformer >= int(after.deformers.size()))
@@ -233,7 +234,10 @@ void Document::setAttribute(int deformer, int attribute, double value, int merge
     } else {
         values[size_t(attribute)] = value;
     }
-    (void)pushSpace(after, tr("Move %1 of %2").arg(name, deformerName(after.deformers[size_t(deformer)])), mergeId);
+    if (after == mProject.space)
+        return; // nothing moved (a drag straight up leaves its column's time as it was)
+    (void)pushSpace(after, text.isEmpty() ? tr("Move %1 of %2").arg(name, deformerName(after.deformers[size_t(deformer)])) : text,
+                    mergeId);
 }
 
 void Document::addDeformer(Deformer deformer, const QString& text)

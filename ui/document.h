@@ -58,9 +58,10 @@ public:
     Status saveCopy(const QString& path) const;
 
     // Undoable edits. `mergeId` ≥ 0 merges consecutive edits with the same id into one undo
-    // step (a drag). A bound attribute's gene default follows the attribute (clamped to its
+    // step (a drag), named as the last of them; setAttribute's `text` names it (default: "Move
+    // <attribute> of <deformer>"). A value equal to the current one is no edit. A bound attribute's gene default follows the attribute (clamped to its
     // range) so the default genome keeps reproducing the search space.
-    void setAttribute(int deformer, int attribute, double value, int mergeId = -1);
+    void setAttribute(int deformer, int attribute, double value, int mergeId = -1, const QString& text = {});
     void addDeformer(Deformer deformer, const QString& text);
     // A whole new search space (a genotype built in one step: its deformer and genes) as one
     // undo step named `text`; refused with the reason when it does not fit the clip.

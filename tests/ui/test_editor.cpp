@@ -92,6 +92,13 @@ TEST(Editor, DragALatticePointUndoRedoSaveReopen)
         QTest::mouseMove(view, at - QPoint(0, dy));
     QTest::mouseRelease(view, Qt::LeftButton, {}, at - QPoint(0, 60));
     EXPECT_EQ(doc->undoStack()->count(), undoBefore + 1); // the whole drag is one step
+    // Straight up: the undo step names the point and the value, and the gene whose default moves.
+    EXPECT_TRUE(doc->undoStack()->undoText().startsWith(QStringLiteral("Move point 2, 1 of %1 in value").arg(lattice.name)))
+        << qPrintable(doc->undoStack()->undoText());
+    const int boundGene = doc->space().findGene(0, QStringLiteral("p2_1"));
+    if (boundGene >= 0)
+        EXPECT_TRUE(doc->undoStack()->undoText().endsWith(QStringLiteral("(the default of gene %1)").arg(doc->space().genes[size_t(boundGene)].name)))
+            << qPrintable(doc->undoStack()->undoText());
     const double moved = std::get<LatticeDeformer>(doc->space().deformers[0]).attributes[size_t(pointIndex(*doc, 2, 1))];
     EXPECT_GT(moved, 0.05); // up by a good part of the box (60 px of a ~450 px plot)
     EXPECT_LT(moved, 1.0);
