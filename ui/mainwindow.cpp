@@ -707,18 +707,8 @@ void MainWindow::addScaleOffset()
         refs.push_back(channelRefAt(clip.skeleton, ch));
     // Seed 3's genotype: an s gene (%) and an o gene (°) per channel, made at once.
     const QString name = freeName(mDocument->space(), tr("%1 scale/offset").arg(refs.front().joint));
-    auto space = addScaleOffsetGenotype(mDocument->space(), clip, refs, name);
-    if (!space) {
-        showError(tr("Add Scale/Offset"), space.error().message);
-        return;
-    }
-    const size_t before = mDocument->space().genes.size();
-    if (Status s = mDocument->setSpace(space.value(), tr("Add %1 with %2 genes").arg(name).arg(space->genes.size() - before)); !s)
-        showError(tr("Add Scale/Offset"), s.error().message);
-    else
-        mStatus->setText(tr("Added %1: %2 genes (scale in %, offset in °), at the end of the Genes table")
-                             .arg(name)
-                             .arg(space->genes.size() - before));
+    if (const int genes = addGenotype(tr("Add Scale/Offset"), name, addScaleOffsetGenotype(mDocument->space(), clip, refs, name)); genes > 0)
+        mStatus->setText(tr("Added %1: %2 genes (scale in %, offset in °), at the end of the Genes table").arg(name).arg(genes));
 }
 
 void MainWindow::addDisplacement()
@@ -737,19 +727,26 @@ void MainWindow::addDisplacement()
     // coefficients bound to genes in degrees, made at once.
     const QString name = freeName(mDocument->space(), joints.size() == 1 ? tr("%1 blueprint").arg(joints.front())
                                                                         : tr("%1 + %2 blueprint").arg(joints.front()).arg(joints.size() - 1));
-    auto space = addBlueprintGenotype(mDocument->space(), clip, joints, name);
-    if (!space) {
-        showError(tr("Add Blueprint Genotype"), space.error().message);
-        return;
-    }
-    const size_t before = mDocument->space().genes.size();
-    if (Status s = mDocument->setSpace(space.value(), tr("Add %1 with %2 genes").arg(name).arg(space->genes.size() - before)); !s)
-        showError(tr("Add Blueprint Genotype"), s.error().message);
-    else
+    if (const int genes = addGenotype(tr("Add Blueprint Genotype"), name, addBlueprintGenotype(mDocument->space(), clip, joints, name));
+        genes > 0)
         mStatus->setText(tr("Added %1: %2 genes (Fourier coefficients in °) on %3; each channel's curve mutates as one")
                              .arg(name)
-                             .arg(space->genes.size() - before)
+                             .arg(genes)
                              .arg(joints.join(QStringLiteral(", "))));
+}
+
+int MainWindow::addGenotype(const QString& title, const QString& name, Result<SearchSpace> space)
+{
+    if (!space) {
+        showError(title, space.error().message);
+        return 0;
+    }
+    const int genes = int(space->genes.size() - mDocument->space().genes.size());
+    if (Status s = mDocument->setSpace(space.value(), tr("Add %1 with %2 genes").arg(name).arg(genes)); !s) {
+        showError(title, s.error().message);
+        return 0;
+    }
+    return genes;
 }
 
 void MainWindow::bindSelectedPoint(bool time)

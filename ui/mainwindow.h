@@ -1,5 +1,7 @@
 #pragma once
 
+#include "libevo/deform/searchspace.h"
+
 #include <QMainWindow>
 #include <QStringList>
 
@@ -89,6 +91,9 @@ private:
     void addLattice();
     void addScaleOffset();
     void addDisplacement();
+    // Puts a space with a genotype built in one step (its deformer and genes) into the document
+    // as one undo step; the genes added, or 0 after showing why not.
+    int addGenotype(const QString& title, const QString& name, Result<SearchSpace> space);
     void bindSelectedPoint(bool time);
     void bindAttribute();
     void pinCurrentPose();

@@ -18,15 +18,6 @@ using namespace evo;
 
 namespace {
 
-const test::ClipInput kClips[] = {
-    {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
-    {"mass_walk", "mass_walk.bvh", ""},
-    {"makehuman_walk1", "makehuman_walk1.bvh", ""},
-    {"cmu_07_01_blender", "cmu_07_01_walk_blender.fbx", ""},
-    {"kenney_character", "ufbx_maya_kenney_character_7700_binary.fbx", ""},
-    {"fox", "khronos_fox.glb", ""},
-};
-
 class Genotypes : public ::testing::TestWithParam<test::ClipInput> {};
 
 // The legs' joints by role (thigh, shin, foot of both legs); for a quadruped its hind legs.
@@ -118,7 +109,7 @@ TEST_P(Genotypes, ScaleOffsetOnTheSpineMakesTwoGenesPerChannel)
                 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedMotions, Genotypes, ::testing::ValuesIn(kClips), test::labelName<test::ClipInput>);
+INSTANTIATE_TEST_SUITE_P(SharedMotions, Genotypes, ::testing::ValuesIn(test::sharedClipInputs()), test::labelName<test::ClipInput>);
 
 // A displacement curve mutates with the mutation probability as a whole: over many children of
 // a blueprint, the share of channels whose curve changed is the probability (not 1 − (1 − p)^7),

@@ -25,21 +25,13 @@ using namespace evo;
 
 namespace {
 
-const test::ClipInput kClips[] = {
-    {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
-    {"cmu_01_01_long", "cmu_01_01_long.bvh", ""},
-    {"mass_walk", "mass_walk.bvh", ""},
-    {"mass_run", "mass_run.bvh", ""},
-    {"makehuman_walk1", "makehuman_walk1.bvh", ""},
-    {"makehuman_zombieWalk1", "makehuman_zombieWalk1.bvh", ""},
-    {"cmu_07_01_walk_blender", "cmu_07_01_walk_blender.fbx", ""},
-    {"kenney_character", "ufbx_maya_kenney_character_7700_binary.fbx", ""},
-    {"assimp_skeleton", "assimp_animation_with_skeleton.fbx", ""},
-    {"fox_survey", "khronos_fox.glb", "0"},
-    {"fox_walk", "khronos_fox.glb", "1"},
-    {"fox_run", "khronos_fox.glb", "2"},
-    {"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""},
-};
+// Every shared clip and take, and the bundled sample.
+std::vector<test::ClipInput> judgedClips()
+{
+    std::vector<test::ClipInput> clips = test::sharedClipInputs();
+    clips.push_back({"sample_walk", EVO_SAMPLE_DIR "/walk.bvh", ""});
+    return clips;
+}
 
 IndividualEvaluator evaluatorFor(const Clip& input)
 {
@@ -398,6 +390,6 @@ TEST_P(Judged, ThreeScriptedGenerationsKeepAtMostTwoBestEffortChildren)
     EXPECT_EQ(generations, 3);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedMotions, Judged, ::testing::ValuesIn(kClips), test::labelName<test::ClipInput>);
+INSTANTIATE_TEST_SUITE_P(SharedMotions, Judged, ::testing::ValuesIn(judgedClips()), test::labelName<test::ClipInput>);
 
 } // namespace

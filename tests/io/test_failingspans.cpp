@@ -16,19 +16,6 @@ using namespace evo;
 
 namespace {
 
-const test::ClipInput kClips[] = {
-    {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
-    {"cmu_01_01_long", "cmu_01_01_long.bvh", ""},
-    {"mass_walk", "mass_walk.bvh", ""},
-    {"mass_run", "mass_run.bvh", ""},
-    {"makehuman_walk1", "makehuman_walk1.bvh", ""},
-    {"makehuman_zombieWalk1", "makehuman_zombieWalk1.bvh", ""},
-    {"cmu_07_01_blender", "cmu_07_01_walk_blender.fbx", ""},
-    {"kenney_character", "ufbx_maya_kenney_character_7700_binary.fbx", ""},
-    {"assimp_skeleton", "assimp_animation_with_skeleton.fbx", ""},
-    {"fox", "khronos_fox.glb", ""},
-};
-
 class FailingSpans : public ::testing::TestWithParam<test::ClipInput> {};
 
 FilterSettings everyFilter(const Clip& clip)
@@ -102,4 +89,4 @@ TEST_P(FailingSpans, NoneForTheInputAndTheSlideWindowForASlidingRoot)
         EXPECT_EQ(marked[f], slide[f] / input.motion.frameTime() > settings.skate.tolerance) << "frame " << f;
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedMotions, FailingSpans, ::testing::ValuesIn(kClips), test::labelName<test::ClipInput>);
+INSTANTIATE_TEST_SUITE_P(SharedMotions, FailingSpans, ::testing::ValuesIn(test::sharedClipInputs()), test::labelName<test::ClipInput>);

@@ -51,6 +51,25 @@ LoadedClip loadOrFail(const QString& path, const QString& take)
     return std::move(loaded.value());
 }
 
+const std::vector<ClipInput>& sharedClipInputs()
+{
+    static const std::vector<ClipInput> clips = {
+        {"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""},
+        {"cmu_01_01_long", "cmu_01_01_long.bvh", ""},
+        {"mass_walk", "mass_walk.bvh", ""},
+        {"mass_run", "mass_run.bvh", ""},
+        {"makehuman_walk1", "makehuman_walk1.bvh", ""},
+        {"makehuman_zombieWalk1", "makehuman_zombieWalk1.bvh", ""},
+        {"cmu_07_01_walk_blender", "cmu_07_01_walk_blender.fbx", ""},
+        {"kenney_character", "ufbx_maya_kenney_character_7700_binary.fbx", ""},
+        {"assimp_skeleton", "assimp_animation_with_skeleton.fbx", ""},
+        {"fox_survey", "khronos_fox.glb", "0"},
+        {"fox_walk", "khronos_fox.glb", "1"},
+        {"fox_run", "khronos_fox.glb", "2"},
+    };
+    return clips;
+}
+
 Clip loadInput(const ClipInput& input)
 {
     return loadOrFail(motionPath(QString::fromUtf8(input.path)), QString::fromUtf8(input.take)).clip;

@@ -16,6 +16,8 @@ inline void PrintTo(const QString& s, std::ostream* os)
     *os << '"' << s.toStdString() << '"';
 }
 
+#include <vector>
+
 namespace evo::test {
 
 // Path of a file in ../shared/motions.
@@ -40,6 +42,9 @@ struct ClipInput {
 };
 // GoogleTest prints the label, not the struct's bytes.
 inline void PrintTo(const ClipInput& input, std::ostream* os) { *os << input.label; }
+// Every clip in ../shared/motions, each take of a file with several (the Fox's three), for the
+// table-driven tests that run an engine feature over all real clips.
+const std::vector<ClipInput>& sharedClipInputs();
 // loadOrFail() of the input's clip.
 Clip loadInput(const ClipInput& input);
 // Test case names from the parameter's label.
