@@ -16,6 +16,8 @@ set(EVO_SOURCES
   deform/searchspace.cpp
   deform/genotypes.cpp
   deform/starterspace.cpp
+  deform/bodyaxes.cpp
+  deform/binding.cpp
   io/motionformat.cpp
   io/atomicsave.cpp
   io/bvhformat.cpp

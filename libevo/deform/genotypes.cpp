@@ -24,21 +24,6 @@ Status checkName(const SearchSpace& space, const QString& name)
     return Ok{};
 }
 
-Gene gene(const QString& name, int deformer, const QString& attribute, double lo, double hi, double value, const QString& unit,
-          double factor)
-{
-    Gene g;
-    g.name = name;
-    g.deformer = deformer;
-    g.attribute = attribute;
-    g.minimum = lo;
-    g.maximum = hi;
-    g.defaultValue = value;
-    g.unit = unit;
-    g.factor = factor;
-    return g;
-}
-
 } // namespace
 
 Result<SearchSpace> addBlueprintGenotype(const SearchSpace& space, const Clip& clip, const QStringList& joints,
@@ -76,7 +61,7 @@ Result<SearchSpace> addBlueprintGenotype(const SearchSpace& space, const Clip& c
     for (int a = 0; a < int(attributes.size()); ++a) {
         const int k = (a % perChannel + 1) / 2; // a0: 0; a1, b1: 1; a2, b2: 2 …
         const double reach = amplitudeDegrees / std::max(1, k);
-        out.genes.push_back(gene(name + QLatin1Char('.') + attributes[a], d, attributes[a], -reach, reach, 0.0, QStringLiteral("°"), 1.0));
+        out.genes.push_back(Gene{name + QLatin1Char('.') + attributes[a], d, attributes[a], -reach, reach, 0.0, QStringLiteral("°"), 1.0, {}});
     }
     if (Status s = validateSearchSpace(out, clip); !s)
         return s.error();
@@ -114,9 +99,9 @@ Result<SearchSpace> addScaleOffsetGenotype(const SearchSpace& space, const Clip&
     out.deformers.emplace_back(deformer);
     for (size_t c = 0; c < channels.size(); ++c) {
         const QString s = attributes[int(2 * c)], o = attributes[int(2 * c + 1)];
-        out.genes.push_back(gene(name + QLatin1Char('.') + s, d, s, 80.0, 125.0, 100.0, QStringLiteral("%"), 0.01));
-        out.genes.push_back(gene(name + QLatin1Char('.') + o, d, o, -reach[c], reach[c], 0.0,
-                                 isRotation(channels[c].channel) ? QStringLiteral("°") : QString(), 1.0));
+        out.genes.push_back(Gene{name + QLatin1Char('.') + s, d, s, 80.0, 125.0, 100.0, QStringLiteral("%"), 0.01, {}});
+        out.genes.push_back(Gene{name + QLatin1Char('.') + o, d, o, -reach[c], reach[c], 0.0,
+                                 isRotation(channels[c].channel) ? QStringLiteral("°") : QStringLiteral("units"), 1.0, {}});
     }
     if (Status s = validateSearchSpace(out, clip); !s)
         return s.error();

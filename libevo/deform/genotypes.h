@@ -25,7 +25,7 @@ Result<SearchSpace> addBlueprintGenotype(const SearchSpace& space, const Clip& c
 
 // Seed 3's scale and offset per channel: one scale/offset deformer pivoting about each
 // channel's mean, an "s" gene in % (80 … 125, default 100) and an "o" gene (rotation: ±10°;
-// position: ±5 % of the clip's value range, in file units) per channel. Appended at the end
+// position: ±5 % of the clip's value range, in file units, unit "units") per channel. Appended at the end
 // of the space. Errors: no channel, a channel the clip does not have, an empty or taken name.
 Result<SearchSpace> addScaleOffsetGenotype(const SearchSpace& space, const Clip& clip, const std::vector<ChannelRef>& channels,
                                            const QString& name);

@@ -1,5 +1,7 @@
 #include "libevo/deform/starterspace.h"
 
+#include "libevo/deform/bodyaxes.h"
+
 #include "libevo/curves/channelcurve.h"
 #include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
@@ -15,6 +17,10 @@
 namespace evo {
 
 namespace {
+
+using detail::bodyFrames;
+using detail::JointAxes;
+using detail::jointAxes;
 
 constexpr int kColumns = 5;
 constexpr int kRows = 2;
@@ -74,75 +80,6 @@ LatticeChannel boxed(const ChannelRef& ref, double lo, double hi)
     const double range = std::max(hi - lo, 1.0);
     const double centre = 0.5 * (lo + hi);
     return {ref, centre - 0.6 * range, centre + 0.6 * range};
-}
-
-// The body's own frame at each frame of the clip: columns forward, left and up (world).
-// For a biped or quadruped it is read off the posed joints — left from the right hip to the
-// left one (and shoulder to shoulder), up from the pelvis to the chest (a quadruped: forward
-// from the pelvis to the chest), the third axis from left = up × forward — so it holds
-// whatever the rig's bone orientations, and turns as the body turns. Otherwise the roles' axes
-// (world axes of the clip's poses).
-std::vector<Eigen::Matrix3d> bodyFrames(const Poses& poses, const BodyRoles& roles)
-{
-    std::vector<Eigen::Matrix3d> out(size_t(poses.frameCount));
-    const int hips[2] = {roles.legs[0].thigh, roles.legs[1].thigh};
-    const int shoulders[2] = {roles.arms[0].upperArm, roles.arms[1].upperArm};
-    const int chest = !roles.spine.empty() ? roles.spine.back() : roles.neck >= 0 ? roles.neck : roles.head;
-    const bool posed = roles.kind != BodyKind::Other && hips[0] >= 0 && hips[1] >= 0 && roles.pelvis >= 0 && chest >= 0
-                       && chest != roles.pelvis;
-    const bool quadruped = roles.kind == BodyKind::Quadruped;
-    for (int f = 0; f < poses.frameCount; ++f) {
-        Eigen::Vector3d up = roles.up.vector(), left = up.cross(roles.forward.vector());
-        if (posed) {
-            left = poses.position(f, hips[0]) - poses.position(f, hips[1]);
-            if (shoulders[0] >= 0 && shoulders[1] >= 0)
-                left = left.normalized() + Eigen::Vector3d(poses.position(f, shoulders[0]) - poses.position(f, shoulders[1])).normalized();
-            const Eigen::Vector3d spine = poses.position(f, chest) - poses.position(f, roles.pelvis);
-            up = quadruped ? Eigen::Vector3d(spine.cross(left)) : spine; // forward × left is up
-        }
-        left.normalize();
-        up = (up - up.dot(left) * left).normalized();
-        out[size_t(f)].col(0) = left.cross(up);
-        out[size_t(f)].col(1) = left;
-        out[size_t(f)].col(2) = up;
-    }
-    return out;
-}
-
-// How a joint's rotation channels and bone sit in the body's frame, summed over sampled frames,
-// in body coordinates (forward, left, up).
-struct JointAxes {
-    std::vector<double> left, forward; // per channel of the joint: Σ |axis · left|, Σ |axis · forward|
-    std::vector<Eigen::Vector3d> tip;  // per channel: Σ axis × bone (where a positive turn moves the bone's end)
-};
-
-// A channel's world axis is the parent's world rotation times the rotations listed before it.
-JointAxes jointAxes(const Clip& clip, const Poses& poses, const std::vector<Eigen::Matrix3d>& body, int joint, int next)
-{
-    const Skeleton& s = clip.skeleton;
-    const Joint& j = s.joint(joint);
-    const size_t n = j.channels.size();
-    JointAxes out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero())};
-    const int first = s.firstChannel(joint);
-    const int step = std::max(1, poses.frameCount / 120);
-    for (int f = 0; f < poses.frameCount; f += step) {
-        const Eigen::Matrix3d toBody = body[size_t(f)].transpose();
-        Eigen::Matrix3d m = j.parent >= 0 ? poses.rotation(f, j.parent) : Eigen::Matrix3d::Identity();
-        Eigen::Vector3d bone = next >= 0 ? Eigen::Vector3d(poses.position(f, next) - poses.position(f, joint))
-                                         : Eigen::Vector3d(poses.rotation(f, joint) * j.endSite.value_or(Eigen::Vector3d::Zero()));
-        bone = bone.norm() < 1e-9 ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(toBody * bone.normalized());
-        for (size_t c = 0; c < n; ++c) {
-            if (!isRotation(j.channels[c]))
-                continue;
-            const int axis = channelAxis(j.channels[c]);
-            const Eigen::Vector3d a = toBody * m.col(axis);
-            out.forward[c] += std::abs(a.x());
-            out.left[c] += std::abs(a.y());
-            out.tip[c] += a.cross(bone);
-            m = m * axisRotation(axis, clip.motion.value(f, first + int(c)));
-        }
-    }
-    return out;
 }
 
 // The rotation channel (index within the joint) with the largest alignment, skipping
@@ -277,16 +214,7 @@ private:
     void gene(const QString& name, int deformer, const QString& attribute, Range range, double value, const QString& unit,
               double factor)
     {
-        Gene g;
-        g.name = name;
-        g.deformer = deformer;
-        g.attribute = attribute;
-        g.minimum = range.lo;
-        g.maximum = range.hi;
-        g.defaultValue = value;
-        g.unit = unit;
-        g.factor = factor;
-        mSpace.genes.push_back(std::move(g));
+        mSpace.genes.push_back(Gene{name, deformer, attribute, range.lo, range.hi, value, unit, factor, {}});
     }
 
     static QString spreadAttribute(const SearchSpace& space, int deformer)

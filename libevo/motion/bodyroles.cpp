@@ -38,6 +38,30 @@ std::vector<BodyRoles::Leg> BodyRoles::groundLegs() const
     return out;
 }
 
+int mirroredJoint(const BodyRoles& roles, int joint)
+{
+    if (joint < 0)
+        return -1;
+    for (int side = 0; side < 2; ++side) {
+        const int other = 1 - side;
+        const BodyRoles::Arm& a = roles.arms[side];
+        const BodyRoles::Arm& b = roles.arms[other];
+        const std::pair<int, int> arm[] = {{a.clavicle, b.clavicle}, {a.upperArm, b.upperArm}, {a.forearm, b.forearm}, {a.hand, b.hand}};
+        for (const auto& [mine, theirs] : arm)
+            if (mine == joint)
+                return theirs;
+        for (const BodyRoles::Leg* legs : {roles.legs, roles.foreLegs}) {
+            const BodyRoles::Leg& l = legs[side];
+            const BodyRoles::Leg& r = legs[other];
+            const std::pair<int, int> leg[] = {{l.thigh, r.thigh}, {l.shin, r.shin}, {l.foot, r.foot}, {l.toe, r.toe}};
+            for (const auto& [mine, theirs] : leg)
+                if (mine == joint)
+                    return theirs;
+        }
+    }
+    return joint;
+}
+
 std::vector<QString> roleLabels(const BodyRoles& roles, int jointCount)
 {
     std::vector<QString> out(size_t(std::max(jointCount, 0)));

@@ -72,7 +72,12 @@ struct BodyRoles {
     bool operator==(const BodyRoles&) const = default;
 };
 
-QString bodyKindName(BodyKind kind); // "biped", "quadruped", "other"
+QString bodyKindName(BodyKind kind);
+
+// The joint in the same role on the other side (left thigh ↔ right thigh, left hind foot ↔
+// right hind foot), by role, never by name; a joint on the midline (pelvis, spine, neck, head)
+// or without a role is its own mirror. -1 when the other side has no joint in that role.
+int mirroredJoint(const BodyRoles& roles, int joint); // "biped", "quadruped", "other"
 
 // Per joint, its role in words for a person ("left thigh", "chest", "left hind foot"), empty
 // for joints without one. `jointCount` joints.
