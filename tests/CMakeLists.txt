@@ -109,6 +109,9 @@ gtest_discover_tests(test_tileview DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui EN
 add_executable(test_outliner ui/test_outliner.cpp)
 target_link_libraries(test_outliner PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)
 gtest_discover_tests(test_outliner DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+add_executable(test_binddialog ui/test_binddialog.cpp)
+target_link_libraries(test_binddialog PRIVATE evo_testsupport evo_ui GTest::gtest)
+gtest_discover_tests(test_binddialog DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
 add_executable(test_evolutioncontroller ui/test_evolutioncontroller.cpp)
 target_link_libraries(test_evolutioncontroller PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)

@@ -14,7 +14,8 @@ add_library(evo_ui STATIC
   genepanel.cpp genepanel.h
   historypanels.cpp historypanels.h
   inspectorpanel.cpp inspectorpanel.h
-  mainwindow.cpp mainwindow.h
+  mainwindow.cpp mainwindow.h editcommands.cpp projectfiles.cpp
+  binddialog.cpp binddialog.h
   takedialog.cpp takedialog.h
   populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp populationtiles.cpp
   timelinebar.cpp timelinebar.h

@@ -350,7 +350,9 @@ Status Document::setLatticeGrid(int deformer, int columns, int rows)
 Status Document::bindGene(Gene gene)
 {
     SearchSpace after = mProject.space;
-    if (gene.deformer >= 0 && gene.deformer < int(after.deformers.size())) {
+    // A gene in its attribute's own units (no unit, factor 1) starts at the attribute's value;
+    // one in a designer's unit keeps its default (0° is the curve as it is).
+    if (gene.unit.isEmpty() && gene.factor == 1.0 && gene.deformer >= 0 && gene.deformer < int(after.deformers.size())) {
         const Deformer& d = after.deformers[size_t(gene.deformer)];
         const qsizetype a = attributeNames(d).indexOf(gene.attribute);
         if (a >= 0)

@@ -96,6 +96,8 @@ private:
     int addGenotype(const QString& title, const QString& name, Result<SearchSpace> space);
     void bindSelectedPoint(bool time);
     void bindAttribute();
+    // The Bind Gene dialog on this attribute (empty: chosen in the dialog), then one undo step.
+    void bindGeneWithDialog(int deformer, const QString& attribute);
     void pinCurrentPose();
     void autosave();
     void showError(const QString& title, const QString& message);

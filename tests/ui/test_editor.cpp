@@ -249,7 +249,7 @@ TEST(Editor, GenotypesAreMadeInOneStepFromTheMenu)
     ASSERT_TRUE(trigger(QStringLiteral("Add Blueprint Genotype on Selected Joints")));
     ASSERT_EQ(doc->space().deformers.size(), before.deformers.size() + 1);
     const auto& blueprint = std::get<DisplacementDeformer>(doc->space().deformers.back());
-    EXPECT_EQ(blueprint.name, QStringLiteral("LeftLeg blueprint"));
+    EXPECT_EQ(blueprint.name, QStringLiteral("left shin blueprint")); // LeftLeg is the knee: named by its role
     EXPECT_EQ(blueprint.channels.size(), 3u); // every rotation of the knee, not only the two selected
     EXPECT_EQ(doc->space().genes.size(), before.genes.size() + 3 * 7);
     EXPECT_EQ(doc->undoStack()->count(), steps + 1);
@@ -261,6 +261,7 @@ TEST(Editor, GenotypesAreMadeInOneStepFromTheMenu)
 
     ASSERT_TRUE(trigger(QStringLiteral("Add Scale/Offset Genes on Selected Channels")));
     const auto& so = std::get<ScaleOffsetDeformer>(doc->space().deformers.back());
+    EXPECT_EQ(so.name, QStringLiteral("left shin scale/offset"));
     EXPECT_EQ(so.channels.size(), 2u);
     EXPECT_EQ(doc->space().genes.size(), before.genes.size() + 3 * 7 + 2 * 2);
     EXPECT_EQ(doc->space().genes.back().unit, QStringLiteral("°"));
