@@ -1,6 +1,7 @@
 #pragma once
 
 #include "libevo/deform/searchspace.h"
+#include "ui/document.h"
 
 #include <QMainWindow>
 #include <QStringList>
@@ -104,7 +105,7 @@ private:
     void updatePreviewCharacters();
     void afterOpen(const QString& path);
     // The take to use of `takes` (several): the chooser's answer, remembered; -1 when cancelled.
-    int askTake(const QString& path, const QStringList& takes, const std::vector<int>& frameCounts);
+    int askTake(const QString& path, const std::vector<Document::Loaded>& loaded); // the chosen take's index, -1: cancelled
     void importMotion();
 
     Document* mDocument;

@@ -49,10 +49,7 @@ void MainWindow::importMotion()
     QString take;
     auto all = Document::loadTakes(path);
     if (all && all.value().size() > 1) {
-        std::vector<int> frames;
-        for (const Document::Loaded& l : all.value())
-            frames.push_back(l.project.input.motion.frameCount());
-        const int chosen = askTake(path, all.value().front().takes, frames);
+        const int chosen = askTake(path, all.value());
         if (chosen < 0)
             return;
         take = QString::number(chosen);
@@ -61,11 +58,12 @@ void MainWindow::importMotion()
         showError(tr("Cannot import"), s.error().toString());
 }
 
-int MainWindow::askTake(const QString& path, const QStringList& takes, const std::vector<int>& frameCounts)
+int MainWindow::askTake(const QString& path, const std::vector<Document::Loaded>& loaded)
 {
+    const QStringList takes = loaded.front().takes;
     std::vector<TakeChoice> choices;
     for (qsizetype t = 0; t < takes.size(); ++t)
-        choices.push_back({takes[t], size_t(t) < frameCounts.size() ? frameCounts[size_t(t)] : 0});
+        choices.push_back({takes[t], size_t(t) < loaded.size() ? loaded[size_t(t)].project.input.motion.frameCount() : 0});
     QSettings settings;
     const QString last = settings.value(QStringLiteral("lastTake")).toString();
     const int chosen = mChooseTake ? mChooseTake(path, choices)
@@ -99,10 +97,7 @@ void MainWindow::openFileInBackground(const QString& path)
         std::vector<Document::Loaded>& takes = loaded.value();
         int chosen = 0;
         if (takes.size() > 1) {
-            std::vector<int> frames;
-            for (const Document::Loaded& l : takes)
-                frames.push_back(l.project.input.motion.frameCount());
-            chosen = askTake(path, takes.front().takes, frames);
+            chosen = askTake(path, takes);
             if (chosen < 0) {
                 mStatus->setText(tr("No take chosen; the open project is unchanged"));
                 return;
@@ -121,10 +116,7 @@ bool MainWindow::openFile(const QString& path, bool quiet, const QString& take)
     if (take.isEmpty() && !quiet) {
         auto all = Document::loadTakes(path);
         if (all && all.value().size() > 1) {
-            std::vector<int> frames;
-            for (const Document::Loaded& l : all.value())
-                frames.push_back(l.project.input.motion.frameCount());
-            const int chosen = askTake(path, all.value().front().takes, frames);
+            const int chosen = askTake(path, all.value());
             if (chosen < 0)
                 return false;
             mDocument->adopt(std::move(all.value()[size_t(chosen)]), path);
