@@ -122,7 +122,9 @@ void Document::adopt(Loaded loaded, const QString& path)
 {
     mProject = std::move(loaded.project);
     mPath = loaded.isProject && !path.startsWith(QLatin1Char(':')) ? path : QString();
-    mDirtyOutsideUndo = !loaded.isProject;
+    // A new project from a motion is what reading the file again gives: nothing to save until
+    // the first edit (autosave still keeps it, see MainWindow::autosave).
+    mDirtyOutsideUndo = false;
     mUndo.clear();
     mUndo.setClean();
     resetPreview();

@@ -131,7 +131,7 @@ private:
     Project mProject;
     QUndoStack mUndo;
     QString mPath;
-    bool mDirtyOutsideUndo = false; // changes no undo command holds: a new, recovered or imported project
+    bool mDirtyOutsideUndo = false; // changes no undo command holds: a recovered project (no file of its own)
     Genome mPreview;
     Motion mPreviewMotion;
 };

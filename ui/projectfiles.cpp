@@ -272,7 +272,10 @@ void MainWindow::updateTitle()
 
 void MainWindow::autosave()
 {
-    if (!mDocument->isModified())
+    // Modified work, and a project that has no file of its own yet (a new one from a motion,
+    // unmodified but not worth losing to a crash).
+    const bool untitled = mDocument->filePath().isEmpty() && mDocument->input().motion.frameCount() > 0;
+    if (!mDocument->isModified() && !untitled)
         return;
     if (Status s = mDocument->saveCopy(autosavePath()); !s)
         mStatus->setText(tr("Autosave failed: %1").arg(s.error().toString()));

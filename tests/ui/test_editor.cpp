@@ -339,7 +339,9 @@ TEST(Editor, OpeningInTheBackgroundAndCancelling)
     QThreadPool::globalInstance()->waitForDone();
     QTRY_COMPARE_WITH_TIMEOUT(window.document()->input().skeleton.jointCount(), 31, 10000);
     EXPECT_EQ(window.document()->space().genes.size(), 57u); // tests/deform/test_starterspace.cpp
-    EXPECT_TRUE(window.document()->isModified()); // a new project from a motion, not saved yet
+    // A new project from a motion: nothing to save until the first edit.
+    EXPECT_FALSE(window.document()->isModified());
+    EXPECT_FALSE(window.windowTitle().contains(QLatin1Char('*'))) << qPrintable(window.windowTitle());
 }
 
 TEST(Population, BreedSelectBreedAgainAndKeepTheHistory)
