@@ -519,6 +519,7 @@ void CurveView::paintEvent(QPaintEvent*)
     }
 
     paintLattices(p);
+    paintDragHint(p);
 
     p.setPen(QPen(QColor(200, 40, 40), 1.5));
     p.drawLine(toScreen({mPlayhead, mView.top()}), toScreen({mPlayhead, mView.bottom()}));
@@ -606,6 +607,54 @@ void CurveView::paintLattices(QPainter& p) const
         p.drawText(at + QPointF(r + 5, -r - 2), genes.join(QStringLiteral(", ")));
     }
     p.setFont(font());
+}
+
+QString CurveView::dragHint() const
+{
+    if (!mDragging)
+        return QString();
+    const SearchSpace& space = mDocument->space();
+    const Handle h = *mDragging;
+    const auto* lattice = std::get_if<LatticeDeformer>(&space.deformers[size_t(h.deformer)]);
+    if (!lattice)
+        return QString();
+    QStringList genes;
+    for (const QString& attribute : {QStringLiteral("p%1_%2").arg(h.column).arg(h.row), QStringLiteral("t%1").arg(h.column)}) {
+        const int g = space.findGene(h.deformer, attribute);
+        if (g < 0)
+            continue;
+        const Gene& gene = space.genes[size_t(g)];
+        const QString unit = gene.unit.isEmpty() || gene.unit == QStringLiteral("°") || gene.unit == QStringLiteral("%") ? gene.unit
+                                                                                                                     : QLatin1Char(' ') + gene.unit;
+        genes << tr("%1 default %2%3").arg(gene.name, QString::number(gene.defaultValue, 'f', 2), unit);
+    }
+    if (genes.isEmpty())
+        return tr("Moves point %1, %2 of %3 (no gene bound)").arg(h.column).arg(h.row).arg(lattice->name);
+    return tr("Sets %1 (bound: the designer's children start there)").arg(genes.join(QStringLiteral(", ")));
+}
+
+void CurveView::paintDragHint(QPainter& p) const
+{
+    const QString hint = dragHint();
+    if (hint.isEmpty())
+        return;
+    const std::optional<QPointF> at = handlePosition(*mDragging);
+    if (!at)
+        return;
+    const QRectF area = plotArea();
+    const QFontMetricsF metrics(font());
+    QRectF box(0, 0, metrics.horizontalAdvance(hint) + 14, metrics.height() + 8);
+    box.moveTopLeft(*at + QPointF(14, 14));
+    // Inside the plot: flip to the other side of the point when it would run off.
+    if (box.right() > area.right())
+        box.moveRight(at->x() - 14);
+    if (box.bottom() > area.bottom())
+        box.moveBottom(at->y() - 14);
+    p.setPen(QPen(QColor(120, 60, 170), 1));
+    p.setBrush(QColor(255, 255, 240, 235));
+    p.drawRoundedRect(box, 4, 4);
+    p.setPen(QColor(40, 20, 60));
+    p.drawText(box, Qt::AlignCenter, hint);
 }
 
 void CurveView::paintAxes(QPainter& p, double sx, double sy) const

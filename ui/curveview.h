@@ -68,6 +68,11 @@ public:
         bool operator==(const Handle&) const = default;
     };
     std::optional<Handle> selectedHandle() const { return mSelected; }
+    // While a control point is dragged: what the drag changes, shown beside the point — the
+    // defaults of the genes bound to it, with their values in their units ("leftThigh.bend
+    // default 3.5°"), or that it moves the lattice itself when no gene is bound. Empty when no
+    // drag is under way.
+    QString dragHint() const;
     // Where a control point is drawn, in widget pixels (nullopt when it is not shown); for a
     // lattice over several selected channels, its box on the active curve (else the first).
     std::optional<QPointF> handlePosition(const Handle& handle) const;
@@ -124,6 +129,7 @@ private:
     QPointF toData(QPointF screen) const;
     void frameRange(double x0, double x1, double lo, double hi);
     void paintLattices(class QPainter& p) const;
+    void paintDragHint(class QPainter& p) const;
     void paintAxes(class QPainter& p, double stepX, double stepY) const;
     void paintLegend(class QPainter& p) const;
 

@@ -90,7 +90,15 @@ TEST(Editor, DragALatticePointUndoRedoSaveReopen)
     const int undoBefore = doc->undoStack()->count();
     for (int dy = 5; dy <= 60; dy += 5)
         QTest::mouseMove(view, at - QPoint(0, dy));
+    // During the drag the view says what it changes: the bound gene's default, in its unit.
+    const int pointGene = doc->space().findGene(0, QStringLiteral("p2_1"));
+    ASSERT_GE(pointGene, 0) << "seed1_walk binds leftArm.bend to this point";
+    const Gene& g = doc->space().genes[size_t(pointGene)];
+    EXPECT_EQ(view->dragHint(), QStringLiteral("Sets %1 default %2%3 (bound: the designer's children start there)")
+                                    .arg(g.name, QString::number(g.defaultValue, 'f', 2), g.unit));
+    EXPECT_NE(g.defaultValue, 0.0);
     QTest::mouseRelease(view, Qt::LeftButton, {}, at - QPoint(0, 60));
+    EXPECT_TRUE(view->dragHint().isEmpty());
     EXPECT_EQ(doc->undoStack()->count(), undoBefore + 1); // the whole drag is one step
     // Straight up: the undo step names the point and the value, and the gene whose default moves.
     EXPECT_TRUE(doc->undoStack()->undoText().startsWith(QStringLiteral("Move point 2, 1 of %1 in value").arg(lattice.name)))
