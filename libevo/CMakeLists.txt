@@ -42,6 +42,7 @@ set(EVO_SOURCES
   filters/selfcollision.cpp
   motion/bodyparts.cpp
   motion/bodyroles.cpp
+  motion/mirror.cpp
   motion/massmodel.cpp
   filters/convexhull.cpp
   filters/contacts.cpp

@@ -32,7 +32,8 @@ evo_add_test(test_motion SOURCES
   motion/test_rotation.cpp
   motion/test_forwardkinematics.cpp
   motion/test_skeleton.cpp
-  motion/test_bodyroles.cpp)
+  motion/test_bodyroles.cpp
+  motion/test_mirror.cpp)
 evo_add_test(test_io SOURCES
   io/test_bvh_shared.cpp
   io/test_bvh_malformed.cpp

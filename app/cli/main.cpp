@@ -12,6 +12,7 @@
 #include "libevo/io/motionformat.h"
 #include "libevo/io/projectfile.h"
 #include "libevo/io/sessionfile.h"
+#include "libevo/motion/mirror.h"
 #include "ui/render/sheet.h"
 
 #include <QCommandLineParser>
@@ -104,6 +105,9 @@ constexpr const char* kUsage =
     "                               height and which joint plays which role\n"
     "  convert IN OUT               write IN (a motion file or a project's clip) as OUT\n"
     "                               (.bvh, .fbx, .glb, .gltf or .dae)\n"
+    "  mirror IN --out OUT          IN mirrored left to right (across the body's up-forward plane\n"
+    "                               through the origin, sides swapped by body role); prints the\n"
+    "                               joint pairs as JSON\n"
     "  init CLIP --out P.motionevo [--symmetric]\n"
     "                               a project with a starter search space for CLIP: a lattice\n"
     "                               per joint of the arms, legs, spine and head found by shape,\n"
@@ -242,6 +246,23 @@ int main(int argc, char* argv[])
             return usage("expected IN and OUT");
         const auto clip = load(args[1], parser.value(take));
         return clip ? writeClip(args[2], *clip) : 1;
+    }
+    if (command == QLatin1String("mirror")) {
+        if (args.size() != 2 || !parser.isSet(out))
+            return usage("expected IN and --out OUT");
+        const auto clip = load(args[1], parser.value(take));
+        if (!clip)
+            return 1;
+        auto map = evo::mirrorJointMap(*clip);
+        auto mirrored = map ? evo::mirrorClip(*clip) : evo::Result<evo::Clip>(map.error());
+        if (!mirrored) {
+            printError(QStringLiteral("%1: %2").arg(args[1], mirrored.error().message));
+            return 1;
+        }
+        if (const int written = writeClip(parser.value(out), mirrored.value()); written != 0)
+            return written;
+        printLine(evo::mirrorMapJson(clip->skeleton, map.value()));
+        return 0;
     }
     if (command == QLatin1String("init")) {
         if (args.size() != 2 || !parser.isSet(out))

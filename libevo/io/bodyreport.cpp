@@ -58,6 +58,19 @@ std::vector<std::pair<QString, int>> roleList(const BodyRoles& roles)
 
 } // namespace
 
+QByteArray mirrorMapJson(const Skeleton& skeleton, const std::vector<int>& map)
+{
+    QJsonArray pairs, midline;
+    for (int j = 0; j < skeleton.jointCount() && j < int(map.size()); ++j) {
+        const int k = map[size_t(j)];
+        if (k == j)
+            midline.append(skeleton.joint(j).name);
+        else if (k > j)
+            pairs.append(QJsonArray{skeleton.joint(j).name, skeleton.joint(k).name});
+    }
+    return QJsonDocument(QJsonObject{{QStringLiteral("pairs"), pairs}, {QStringLiteral("midline"), midline}}).toJson(QJsonDocument::Compact);
+}
+
 QByteArray bodyRolesJson(const BodyRoles& roles, const Skeleton& skeleton)
 {
     QJsonObject o;

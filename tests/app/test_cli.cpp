@@ -2,6 +2,7 @@
 
 #include "libevo/io/projectfile.h"
 #include "libevo/io/sessionfile.h"
+#include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
 
@@ -573,4 +574,44 @@ TEST(Cli, SheetDrawsAFolderOfVariantsWithoutADisplay)
     const CliRun nothing = cli({QStringLiteral("sheet"), dir.filePath(QStringLiteral("none")), QStringLiteral("--out"), png});
     EXPECT_EQ(nothing.exitCode, 1);
     EXPECT_TRUE(nothing.err.contains("none: no such file or folder")) << nothing.err.constData();
+}
+
+TEST(Cli, MirrorSwapsTheSidesAndTwiceGivesTheInput)
+{
+    QTemporaryDir dir;
+    const QString in = test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"));
+    const QString once = dir.filePath(QStringLiteral("mirrored.bvh")), twice = dir.filePath(QStringLiteral("back.bvh"));
+    const CliRun r = cli({QStringLiteral("mirror"), in, QStringLiteral("--out"), once});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    const QJsonObject map = json(r.out);
+    EXPECT_TRUE(map[QStringLiteral("pairs")].toArray().contains(QJsonArray{QStringLiteral("LeftUpLeg"), QStringLiteral("RightUpLeg")}));
+    EXPECT_TRUE(map[QStringLiteral("midline")].toArray().contains(QStringLiteral("Head")));
+    ASSERT_EQ(cli({QStringLiteral("mirror"), once, QStringLiteral("--out"), twice}).exitCode, 0);
+    const Clip input = test::loadOrFail(in).clip, mirrored = test::loadOrFail(once).clip, back = test::loadOrFail(twice).clip;
+    const double height = findBodyRoles(input).height;
+    // BVH text keeps 6 decimals: twice is the input to that.
+    EXPECT_LE(test::maxPositionDifference(input, back), 1e-5 * height);
+    // Once: the left foot walks where the right foot's mirror image walked (the CMU rig's sides
+    // differ by under 1 % of body height), and the hips' path is reflected across x = 0 (the
+    // clip's left axis is X).
+    const Poses a = computePoses(input), b = computePoses(mirrored);
+    const int left = input.skeleton.findJoint(QStringLiteral("LeftFoot")), right = input.skeleton.findJoint(QStringLiteral("RightFoot"));
+    double foot = 0.0, hips = 0.0;
+    for (int f = 0; f < a.frameCount; ++f) {
+        Eigen::Vector3d reflected = a.position(f, right);
+        reflected.x() = -reflected.x();
+        foot = std::max(foot, (b.position(f, left) - reflected).norm());
+        Eigen::Vector3d root = a.position(f, 0);
+        root.x() = -root.x();
+        hips = std::max(hips, (b.position(f, 0) - root).norm());
+    }
+    EXPECT_LT(foot, 0.02 * height);
+    EXPECT_LT(hips, 1e-5 * height);
+
+    const CliRun refused = cli({QStringLiteral("mirror"), test::sharedMotion(QStringLiteral("assimp_animation_with_skeleton.fbx")),
+                                QStringLiteral("--out"), dir.filePath(QStringLiteral("x.bvh"))});
+    EXPECT_EQ(refused.exitCode, 1);
+    EXPECT_TRUE(refused.err.contains("no left and right side found")) << refused.err.constData();
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("x.bvh"))));
+    EXPECT_EQ(cli({QStringLiteral("mirror"), in}).exitCode, 2); // no --out: usage
 }
