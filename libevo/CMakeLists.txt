@@ -18,6 +18,7 @@ set(EVO_SOURCES
   deform/starterspace.cpp
   deform/bodyaxes.cpp
   deform/binding.cpp
+  deform/loop.cpp
   io/motionformat.cpp
   io/atomicsave.cpp
   io/bvhformat.cpp

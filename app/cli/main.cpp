@@ -1,6 +1,7 @@
 // motionevo-cli: the engine, scripted. JSON on stdout, errors on stderr, exit code 1 on
 // failure and 2 on a usage error. Argument parsing only; the work is libevo's.
 
+#include "libevo/deform/loop.h"
 #include "libevo/deform/starterspace.h"
 #include "libevo/evolve/benchmark.h"
 #include "libevo/evolve/filtertable.h"
@@ -105,6 +106,10 @@ constexpr const char* kUsage =
     "                               height and which joint plays which role\n"
     "  convert IN OUT               write IN (a motion file or a project's clip) as OUT\n"
     "                               (.bvh, .fbx, .glb, .gltf or .dae)\n"
+    "  loop IN --out OUT [--json]   the best cycle of IN (at least 0.8 s, the body travels, each\n"
+    "                               foot has a stance) closed into a seamless loop; prints start,\n"
+    "                               end, frames and the wrap step before and after (fractions of\n"
+    "                               body height)\n"
     "  mirror IN --out OUT          IN mirrored left to right (across the body's up-forward plane\n"
     "                               through the origin, sides swapped by body role); prints the\n"
     "                               joint pairs as JSON\n"
@@ -246,6 +251,32 @@ int main(int argc, char* argv[])
             return usage("expected IN and OUT");
         const auto clip = load(args[1], parser.value(take));
         return clip ? writeClip(args[2], *clip) : 1;
+    }
+    if (command == QLatin1String("loop")) {
+        if (args.size() != 2 || !parser.isSet(out))
+            return usage("expected IN and --out OUT");
+        const auto clip = load(args[1], parser.value(take));
+        if (!clip)
+            return 1;
+        auto loop = evo::makeLoop(*clip);
+        if (!loop) {
+            printError(QStringLiteral("%1: %2").arg(args[1], loop.error().message));
+            return 1;
+        }
+        if (const int written = writeClip(parser.value(out), loop->clip); written != 0)
+            return written;
+        const QJsonObject report{{QStringLiteral("start"), loop->start},
+                                 {QStringLiteral("end"), loop->end},
+                                 {QStringLiteral("frames"), loop->frames},
+                                 {QStringLiteral("wrap_before"), loop->wrapBefore},
+                                 {QStringLiteral("wrap_after"), loop->wrapAfter},
+                                 {QStringLiteral("typical_step"), loop->typicalStep}};
+        if (parser.isSet(json))
+            printLine(QJsonDocument(report).toJson(QJsonDocument::Compact));
+        else
+            std::printf("frames %d-%d (%d frames): wrap step %.4f of body height before, %.4f after (typical step %.4f)\n",
+                        loop->start, loop->end - 1, loop->frames, loop->wrapBefore, loop->wrapAfter, loop->typicalStep);
+        return 0;
     }
     if (command == QLatin1String("mirror")) {
         if (args.size() != 2 || !parser.isSet(out))

@@ -1,5 +1,6 @@
 #include "libevo/evolve/amplify.h"
 
+#include "libevo/deform/loop.h"
 #include "libevo/evolve/filtertable.h"
 
 #include <QMutex>
@@ -192,6 +193,12 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
         if (input.skeleton.findJoint(joint) < 0)
             return failure(QStringLiteral("no joint named \"%1\" to freeze").arg(joint));
     }
+    // An offset rotates the frames: only a clip that loops survives it without a jump.
+    if (double wrap = 0.0; options.timing.maxOffset > 0.0 && !clipLoops(input, &wrap))
+        return failure(QStringLiteral("a timing offset rotates the clip's frames, and this clip does not loop (its wrap step is %1 of "
+                                      "body height, more than 1.5 × its typical step): make a loop first (motionevo-cli loop, or "
+                                      "Make Loop in the editor) and breed on that")
+                           .arg(wrap, 0, 'f', 3));
     auto parentList = amplifyParents(session, options);
     if (!parentList)
         return parentList.error();

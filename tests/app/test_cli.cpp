@@ -615,3 +615,37 @@ TEST(Cli, MirrorSwapsTheSidesAndTwiceGivesTheInput)
     EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("x.bvh"))));
     EXPECT_EQ(cli({QStringLiteral("mirror"), in}).exitCode, 2); // no --out: usage
 }
+
+TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
+{
+    QTemporaryDir dir;
+    const QString walk = test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"));
+    const QString loop = dir.filePath(QStringLiteral("loop.bvh"));
+    const CliRun r = cli({QStringLiteral("loop"), walk, QStringLiteral("--out"), loop, QStringLiteral("--json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    const QJsonObject report = json(r.out);
+    const int start = report[QStringLiteral("start")].toInt(), end = report[QStringLiteral("end")].toInt();
+    EXPECT_EQ(report[QStringLiteral("frames")].toInt(), end - start);
+    EXPECT_GE((end - start) * test::loadOrFail(walk).clip.motion.frameTime(), 0.8);
+    EXPECT_LE(report[QStringLiteral("wrap_after")].toDouble(), report[QStringLiteral("typical_step")].toDouble());
+    EXPECT_GT(report[QStringLiteral("wrap_before")].toDouble(), report[QStringLiteral("wrap_after")].toDouble());
+    EXPECT_EQ(test::loadOrFail(loop).clip.motion.frameCount(), end - start);
+
+    // A timing offset on the raw walk is refused and names `loop`; on the loop it runs.
+    const QString raw = dir.filePath(QStringLiteral("raw.motionevo")), looped = dir.filePath(QStringLiteral("looped.motionevo"));
+    ASSERT_EQ(cli({QStringLiteral("init"), walk, QStringLiteral("--out"), raw}).exitCode, 0);
+    ASSERT_EQ(cli({QStringLiteral("init"), loop, QStringLiteral("--out"), looped}).exitCode, 0);
+    const QStringList offset{QStringLiteral("--count"), QStringLiteral("3"), QStringLiteral("--timing"), QStringLiteral("offset=0.5")};
+    const CliRun refused = cli(QStringList{QStringLiteral("amplify"), raw} + offset + QStringList{QStringLiteral("--out"), dir.filePath(QStringLiteral("a"))});
+    EXPECT_EQ(refused.exitCode, 1);
+    EXPECT_TRUE(refused.err.contains("motionevo-cli loop")) << refused.err.constData();
+    const CliRun ran = cli(QStringList{QStringLiteral("amplify"), looped} + offset + QStringList{QStringLiteral("--out"), dir.filePath(QStringLiteral("b"))});
+    EXPECT_EQ(ran.exitCode, 0) << ran.err.constData();
+    EXPECT_EQ(json(ran.out)[QStringLiteral("variants")].toInt(), 3);
+
+    // A clip without a cycle: exit 1 with the reason.
+    const CliRun standing = cli({QStringLiteral("loop"), test::sharedMotion(QStringLiteral("khronos_fox.glb")), QStringLiteral("--out"),
+                                 dir.filePath(QStringLiteral("fox.glb"))});
+    EXPECT_EQ(standing.exitCode, 1);
+    EXPECT_TRUE(standing.err.contains("no cycle found")) << standing.err.constData();
+}
