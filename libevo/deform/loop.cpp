@@ -311,6 +311,38 @@ Result<LoopResult> makeLoop(const Clip& clip, const LoopOptions& options)
     return result;
 }
 
+Result<SearchSpace> spaceOnExcerpt(const SearchSpace& space, int frames, int start, int end)
+{
+    SearchSpace out = space;
+    const double last = end - start - 1;
+    for (Deformer& d : out.deformers) {
+        if (auto* lattice = std::get_if<LatticeDeformer>(&d)) {
+            const bool whole = lattice->startFrame <= 0.0 && lattice->endFrame >= frames - 1;
+            const double a = whole ? 0.0 : std::max(0.0, lattice->startFrame - start);
+            const double b = whole ? last : std::min(last, lattice->endFrame - start);
+            if (!(b - a >= 1.0))
+                return refused(QStringLiteral("the lattice %1 (frames %2–%3) lies outside the cycle (frames %4–%5): "
+                                              "move its window or delete it first")
+                                   .arg(lattice->name)
+                                   .arg(lattice->startFrame)
+                                   .arg(lattice->endFrame)
+                                   .arg(start)
+                                   .arg(end - 1));
+            lattice->startFrame = a;
+            lattice->endFrame = b;
+        } else if (auto* displacement = std::get_if<DisplacementDeformer>(&d)) {
+            std::vector<Pin> kept;
+            for (Pin pin : displacement->pins) {
+                pin.frame -= start;
+                if (pin.frame >= 0 && pin.frame <= int(last))
+                    kept.push_back(pin);
+            }
+            displacement->pins = std::move(kept);
+        }
+    }
+    return out;
+}
+
 bool clipLoops(const Clip& clip, double* wrap)
 {
     const LoopMetric metric(clip);

@@ -4,6 +4,7 @@
 // of the difference between its ends, keep the root's travel and heading going. Pure.
 
 #include "libevo/core/error.h"
+#include "libevo/deform/searchspace.h"
 #include "libevo/motion/motion.h"
 
 #include <vector>
@@ -55,6 +56,12 @@ struct LoopResult {
 // with a stance on each foot (named: a walk in place, no contact found, …); each says when
 // the clip already loops (clipLoops).
 Result<LoopResult> makeLoop(const Clip& clip, const LoopOptions& options = {});
+
+// A search space built on a clip of `frames` frames, moved onto its excerpt [start, end) (a
+// loop's cycle): a lattice over the whole clip then spans the whole excerpt; any other window
+// moves with its frames and is cut to the excerpt; a displacement's pins move with their frames
+// (those outside are dropped). Errors: a lattice window that falls outside the excerpt (named).
+Result<SearchSpace> spaceOnExcerpt(const SearchSpace& space, int frames, int start, int end);
 
 // Whether a clip already loops: its wrap step (last frame to first) is at most 1.5 × its
 // typical step. `wrap` (optional) receives that step as a fraction of body height.

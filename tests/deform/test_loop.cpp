@@ -4,6 +4,7 @@
 // no stance on one side) are refused with the reason, and those that already loop say so.
 
 #include "libevo/deform/loop.h"
+#include "libevo/deform/starterspace.h"
 #include "libevo/deform/channelref.h"
 #include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
@@ -115,3 +116,34 @@ TEST_P(Loop, MocapWalksLoopSeamlesslyAndTheRestSayWhyNot)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedClips, Loop, ::testing::ValuesIn(test::sharedClipInputs()), test::labelName<test::ClipInput>);
+
+TEST(LoopSpace, TheStarterSpaceMovesOntoTheCycleAndStillGivesTheLoopAtItsDefaults)
+{
+    const Clip clip = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"))).clip;
+    auto loop = makeLoop(clip);
+    ASSERT_TRUE(loop.ok());
+    auto starter = starterSearchSpace(clip);
+    ASSERT_TRUE(starter.ok());
+    auto moved = spaceOnExcerpt(starter.value(), clip.motion.frameCount(), loop->start, loop->end);
+    ASSERT_TRUE(moved.ok()) << qPrintable(moved.error().message);
+    for (const Deformer& d : moved->deformers)
+        if (const auto* lattice = std::get_if<LatticeDeformer>(&d)) {
+            EXPECT_EQ(lattice->startFrame, 0.0) << qPrintable(lattice->name);
+            EXPECT_EQ(lattice->endFrame, double(loop->frames - 1)) << qPrintable(lattice->name);
+        }
+    ASSERT_TRUE(validateSearchSpace(moved.value(), loop->clip).ok());
+    auto neutral = applySearchSpace(moved.value(), moved->defaultGenome(), loop->clip);
+    ASSERT_TRUE(neutral.ok());
+    double largest = 0.0;
+    for (int f = 0; f < loop->clip.motion.frameCount(); ++f)
+        for (int ch = 0; ch < loop->clip.motion.channelCount(); ++ch)
+            largest = std::max(largest, std::abs(std::remainder(neutral->value(f, ch) - loop->clip.motion.value(f, ch), 360.0)));
+    EXPECT_LT(largest, 1e-6);
+
+    // A window before the cycle cannot follow it: refused, by name.
+    SearchSpace early;
+    early.deformers.emplace_back(LatticeDeformer::create(QStringLiteral("early"), {latticeChannelFor(clip, 5)}, 10, 50));
+    auto refused = spaceOnExcerpt(early, clip.motion.frameCount(), loop->start, loop->end);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_TRUE(refused.error().message.contains(QStringLiteral("early"))) << qPrintable(refused.error().message);
+}
