@@ -205,6 +205,23 @@ Status Document::importMotion(const QString& path, const QString& take)
     return Ok{};
 }
 
+Status Document::replaceClip(Clip clip, SearchSpace space, const QString& text)
+{
+    if (!mProject.evolution.generations.empty())
+        return Error{QString(), 0, tr("%1 generations were bred from this clip: start a new project from the changed clip "
+                                      "(export it, then File ▸ New Project from Motion) to keep them apart")
+                                       .arg(mProject.evolution.generations.size())};
+    if (Status s = validateSearchSpace(space, clip); !s)
+        return Error{QString(), 0, tr("the search space does not fit the changed clip: %1").arg(s.error().message)};
+    // Space first: it fits both clips while the clip changes (a shorter window still lies in
+    // the longer clip), and undo restores the clip before the longer windows.
+    mUndo.beginMacro(text);
+    mUndo.push(spaceCommand(this, mProject.space, std::move(space), text, -1));
+    mUndo.push(clipCommand(this, mProject.input, std::move(clip), text));
+    mUndo.endMacro();
+    return Ok{};
+}
+
 void Document::replaceInput(const Clip& input)
 {
     mProject.input = input;

@@ -87,6 +87,10 @@ public:
     // which deformer or gene — or the file cannot be read.
     // `take` as for load().
     Status importMotion(const QString& path, const QString& take = {});
+    // The clip and the search space replaced together as one undo step named `text` (Make Loop,
+    // Mirror). Refused (nothing changes) when the space does not fit the clip, or when
+    // generations were bred from the clip the project has now (they would no longer match it).
+    Status replaceClip(Clip clip, SearchSpace space, const QString& text);
 
     // Applied by the undo commands; emit spaceChanged() / projectReset().
     void replaceSpace(const SearchSpace& space);

@@ -1,6 +1,7 @@
 // MainWindow's editing commands for the search space: add a lattice, a scale/offset or a
 // blueprint genotype on the selected channels, bind a gene (a clicked point or any attribute,
-// in the designer's units, optionally mirrored), pin a pose. Each is one undo step of the
+// in the designer's units, optionally mirrored), pin a pose; make the clip a loop or mirror it
+// (the clip and the space as one step). Each is one undo step of the
 // document; what they propose (names, ranges, mirrors) comes from libevo/deform/binding.
 
 #include "ui/mainwindow.h"
@@ -8,7 +9,9 @@
 #include "libevo/deform/binding.h"
 #include "libevo/deform/channelref.h"
 #include "libevo/deform/genotypes.h"
+#include "libevo/deform/loop.h"
 #include "libevo/deform/starterspace.h"
+#include "libevo/motion/mirror.h"
 
 #include "ui/binddialog.h"
 #include "ui/channeltree.h"
@@ -199,6 +202,48 @@ void MainWindow::bindGeneWithDialog(int deformer, const QString& attribute)
     }
     mStatus->setText(gene->links.empty() ? tr("Bound %1: %2 … %3 %4").arg(gene->name).arg(gene->minimum).arg(gene->maximum).arg(gene->unit)
                                          : tr("Bound %1 on both sides: %2 … %3 %4").arg(gene->name).arg(gene->minimum).arg(gene->maximum).arg(gene->unit));
+}
+
+void MainWindow::makeLoop()
+{
+    const Clip& clip = mDocument->input();
+    auto loop = evo::makeLoop(clip);
+    if (!loop) {
+        showError(tr("Make Loop"), tr("No loop made: %1").arg(loop.error().message));
+        return;
+    }
+    auto space = spaceOnExcerpt(mDocument->space(), clip.motion.frameCount(), loop->start, loop->end);
+    if (!space) {
+        showError(tr("Make Loop"), space.error().message);
+        return;
+    }
+    const LoopResult& r = loop.value();
+    if (Status s = mDocument->replaceClip(r.clip, space.value(), tr("Make Loop of frames %1–%2").arg(r.start).arg(r.end - 1)); !s) {
+        showError(tr("Make Loop"), s.error().message);
+        return;
+    }
+    mPlayback->setFrame(0);
+    mStatus->setText(tr("Loop of frames %1–%2 (%3 frames): the wrap moves %4 % of body height, was %5 % (a frame's step: %6 %)")
+                         .arg(r.start)
+                         .arg(r.end - 1)
+                         .arg(r.frames)
+                         .arg(100.0 * r.wrapAfter, 0, 'f', 1)
+                         .arg(100.0 * r.wrapBefore, 0, 'f', 1)
+                         .arg(100.0 * r.typicalStep, 0, 'f', 1));
+}
+
+void MainWindow::mirrorClip()
+{
+    auto mirrored = evo::mirrorClip(mDocument->input());
+    if (!mirrored) {
+        showError(tr("Mirror"), tr("Cannot mirror this clip: %1").arg(mirrored.error().message));
+        return;
+    }
+    if (Status s = mDocument->replaceClip(mirrored.value(), mDocument->space(), tr("Mirror Left and Right")); !s) {
+        showError(tr("Mirror"), s.error().message);
+        return;
+    }
+    mStatus->setText(tr("Mirrored: left and right traded places"));
 }
 
 void MainWindow::pinCurrentPose()

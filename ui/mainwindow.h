@@ -100,6 +100,8 @@ private:
     // The Bind Gene dialog on this attribute (empty: chosen in the dialog), then one undo step.
     void bindGeneWithDialog(int deformer, const QString& attribute);
     void pinCurrentPose();
+    void makeLoop();
+    void mirrorClip();
     void autosave();
     void showError(const QString& title, const QString& message);
     void updatePreviewCharacters();
