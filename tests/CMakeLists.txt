@@ -94,11 +94,15 @@ add_executable(test_grapheditor ui/test_grapheditor.cpp)
 target_link_libraries(test_grapheditor PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 gtest_discover_tests(test_grapheditor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
-# The 3D character view. Its own main() (a QApplication), so no gtest_main; Qt3D needs X (xcb).
+# The 3D character view, and the editor preview's camera. Their main() (a QApplication) is in
+# scenetest.cpp, so no gtest_main; Qt3D needs X (xcb).
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(test_render ui/render/test_characterview.cpp)
+add_executable(test_render ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
 target_link_libraries(test_render PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+add_executable(test_previewcamera ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
+target_link_libraries(test_previewcamera PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_previewcamera DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 # The population's tile grid (OpenGL) and the timeline bar: its own main() too, drawn under X.
 add_executable(test_tileview ui/render/test_tileview.cpp)
 target_link_libraries(test_tileview PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)

@@ -7,15 +7,11 @@
 #include "ui/genepanel.h"
 #include "ui/mainwindow.h"
 #include "ui/populationview.h"
-#include "ui/render/qt3dcharacterscene.h"
-#include "ui/render/playback.h"
 #include "ui/takedialog.h"
 #include "libevo/io/motionformat.h"
-#include "libevo/motion/bodyparts.h"
 #include "tests/support/testdata.h"
 
 #include <QApplication>
-#include <QDir>
 #include <QMessageBox>
 #include <QAbstractButton>
 #include <QPushButton>
@@ -27,7 +23,6 @@
 #include <QTimer>
 #include <gtest/gtest.h>
 
-#include <limits>
 #include <memory>
 
 using namespace evo;
@@ -535,52 +530,4 @@ TEST(Takes, ImportingATakeOfTheSameSkeleton)
     EXPECT_EQ(doc.input().motion.frameCount(), foxFrames(QStringLiteral("Survey")));
     doc.undoStack()->undo();
     EXPECT_EQ(doc.input().motion.frameCount(), foxFrames(QStringLiteral("Run")));
-}
-
-// The bug: New Project from Motion on the Fox after the bundled walk drew it lying flat. The
-// preview's scene positions: the head above the hips by a good part of the body, as when the
-// Fox is opened first.
-TEST(Preview, TheFoxOpenedAfterTheWalkStandsUp)
-{
-    auto headOverHips = [](MainWindow& window) {
-        auto* scene = dynamic_cast<Qt3DCharacterScene*>(window.previewScene());
-        const Skeleton& skeleton = window.document()->input().skeleton;
-        const BodyLandmarks marks = bodyLandmarks(skeleton, bodyParts(skeleton));
-        EXPECT_GE(marks.head, 0);
-        EXPECT_GE(marks.pelvis, 0);
-        if (!scene || marks.head < 0 || marks.pelvis < 0)
-            return std::numeric_limits<double>::quiet_NaN();
-        const double height = bodyFrame(window.document()->input()).height;
-        return (scene->jointPosition(0, marks.head).y() - scene->jointPosition(0, marks.pelvis).y()) / height;
-    };
-    MainWindow alone;
-    ASSERT_TRUE(alone.openFile(fox(), true));
-    const double foxAlone = headOverHips(alone);
-
-    MainWindow window;
-    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
-    EXPECT_GT(headOverHips(window), 0.3); // a standing human: the head well above the hips
-    window.playback()->setFrame(17);
-    window.setTakeChooser([](const QString&, const std::vector<TakeChoice>&) { return 0; }); // Survey, as `alone`
-    window.openFileInBackground(fox()); // New Project from Motion
-    QTRY_COMPARE_WITH_TIMEOUT(window.document()->input().skeleton.jointCount(), alone.document()->input().skeleton.jointCount(), 20000);
-    window.playback()->setFrame(0);
-    const double foxAfterWalk = headOverHips(window);
-    EXPECT_GT(foxAfterWalk, 0.1);
-    EXPECT_NEAR(foxAfterWalk, foxAlone, 1e-6) << "the Fox drawn differently after the walk";
-
-    // Under X (QT_QPA_PLATFORM=xcb) with EVO_RENDER_SNAPSHOT_DIR set: a picture of each window.
-    const QString dir = qEnvironmentVariable("EVO_RENDER_SNAPSHOT_DIR");
-    if (!dir.isEmpty() && QGuiApplication::platformName() == QLatin1String("xcb")) {
-        for (const auto& shot : {std::pair<MainWindow*, QString>{&alone, QStringLiteral("fox_alone")}, {&window, QStringLiteral("fox_after_walk")}}) {
-            MainWindow* w = shot.first;
-            const QString name = shot.second;
-            w->show();
-            ASSERT_TRUE(QTest::qWaitForWindowExposed(w));
-            QTest::qWait(500);
-            bool saved = false;
-            w->captureWindow([&](QImage image) { saved = image.save(QDir(dir).filePath(name + QStringLiteral(".png"))); });
-            QTRY_VERIFY_WITH_TIMEOUT(saved, 30000);
-        }
-    }
 }

@@ -1,18 +1,20 @@
 // The 3D character view: the CPU-built character mesh, playback timing, and the Qt3D scene
-// rendering the sample walk (one figure, a 5 x 5 grid, a long playback) under a real X server
-// (xvfb-run; Qt3D renders nothing offscreen). Without $DISPLAY the rendering tests are skipped.
+// rendering the sample walk (one figure, a 5 x 5 grid, a long playback, picking, marks and
+// mouse callbacks) under a real X server (xvfb-run; Qt3D renders nothing offscreen). Without
+// $DISPLAY the rendering tests are skipped. The editor preview's camera is tested in
+// test_previewcamera.cpp; what both share, and main(), is in scenetest.h.
 //
 // EVO_RENDER_SNAPSHOT_DIR=<dir> saves the captured images there as PNG for a look.
 
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
+#include "tests/ui/render/scenetest.h"
 #include "ui/render/charactermesh.h"
 #include "ui/render/playback.h"
 #include "ui/render/qt3dcharacterscene.h"
 
 #include <QApplication>
-#include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QImage>
@@ -20,40 +22,17 @@
 #include <QMatrix4x4>
 #include <QSignalSpy>
 #include <QTest>
-#include <QTimer>
-#include <QWheelEvent>
 #include <QWindow>
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <span>
 
 using namespace evo;
+using namespace evo::test;
 
 namespace {
-
-bool gHaveDisplay = false;
-
-struct Sample {
-    Clip clip;
-    std::shared_ptr<const Poses> poses;
-    double height = 0.0;
-};
-
-const Sample& sample()
-{
-    static const Sample s = [] {
-        Sample r;
-        r.clip = test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
-        r.poses = std::make_shared<const Poses>(computePoses(r.clip, true));
-        r.height = bodyHeight(r.clip.skeleton);
-        return r;
-    }();
-    return s;
-}
 
 std::vector<float> vertices(const CharacterMesh& mesh, const Poses& poses, double frame,
                             const Eigen::Vector3d& offset = Eigen::Vector3d::Zero())
@@ -71,39 +50,6 @@ Eigen::AlignedBox3d vertexBox(const std::vector<float>& v)
     return box;
 }
 
-// Warnings Qt prints while a test runs (the RHI pool failure is a qWarning).
-QStringList gMessages;
-QtMessageHandler gPreviousHandler = nullptr;
-void recordMessage(QtMsgType type, const QMessageLogContext& context, const QString& message)
-{
-    gMessages << message;
-    if (gPreviousHandler)
-        gPreviousHandler(type, context, message);
-}
-
-QImage capture(CharacterScene& scene, int timeoutMs = 30000)
-{
-    QImage result;
-    bool done = false;
-    QEventLoop loop;
-    scene.captureImage([&](QImage image) {
-        result = std::move(image);
-        done = true;
-        loop.quit();
-    });
-    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
-    if (!done)
-        loop.exec();
-    return result;
-}
-
-void saveSnapshot(const QImage& image, const QString& name)
-{
-    const QString dir = qEnvironmentVariable("EVO_RENDER_SNAPSHOT_DIR");
-    if (!dir.isEmpty() && !image.isNull())
-        image.save(QDir(dir).filePath(name + QStringLiteral(".png")));
-}
-
 // Share of pixels whose colour differs from `background` by more than 24 in some channel.
 double nonBackgroundShare(const QImage& image, QColor background)
 {
@@ -116,39 +62,6 @@ double nonBackgroundShare(const QImage& image, QColor background)
                 ++n;
         }
     return double(n) / (double(image.width()) * image.height());
-}
-
-// Pixels of a character coloured with hue `hue` (degrees): the ground, grid and background are
-// grey-blue (saturation below 0.2), shading keeps the hue.
-bool isCharacterPixel(QColor c, double hue, double tolerance)
-{
-    float h, s, v;
-    c.getHsvF(&h, &s, &v);
-    if (h < 0 || s < 0.4f || v < 0.15f)
-        return false;
-    const double d = std::abs(std::remainder(h * 360.0 - hue, 360.0));
-    return d <= tolerance;
-}
-
-struct HuePixels {
-    qint64 count = 0;
-    double meanX = 0, meanY = 0; // in [0, 1] of the image
-};
-HuePixels huePixels(const QImage& image, double hue, double tolerance)
-{
-    HuePixels r;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x)
-            if (isCharacterPixel(image.pixelColor(x, y), hue, tolerance)) {
-                ++r.count;
-                r.meanX += x;
-                r.meanY += y;
-            }
-    if (r.count > 0) {
-        r.meanX /= double(r.count) * image.width();
-        r.meanY /= double(r.count) * image.height();
-    }
-    return r;
 }
 
 // Sets the time `steps` times, `step` frames apart, letting Qt3D run in between.
@@ -177,43 +90,6 @@ std::vector<CharacterInstance> grid(int columns, int rows, int highlighted = -1)
         }
     return characters;
 }
-
-class RenderTest : public ::testing::Test {
-protected:
-    void SetUp() override
-    {
-        if (!gHaveDisplay)
-            GTEST_SKIP() << "Qt3D needs an X server: run under xvfb-run with QT_QPA_PLATFORM=xcb";
-        ASSERT_FALSE(sample().clip.skeleton.joints().empty());
-        gMessages.clear();
-        gPreviousHandler = qInstallMessageHandler(recordMessage);
-    }
-    void TearDown() override
-    {
-        if (gHaveDisplay)
-            qInstallMessageHandler(gPreviousHandler);
-    }
-
-    // A shown scene of `size`, exposed and framed.
-    std::unique_ptr<Qt3DCharacterScene> makeScene(const std::vector<CharacterInstance>& characters, QSize size)
-    {
-        auto scene = std::make_unique<Qt3DCharacterScene>();
-        scene->widget()->resize(size);
-        scene->widget()->show();
-        EXPECT_TRUE(QTest::qWaitForWindowExposed(scene->widget()));
-        scene->setCharacters(characters);
-        scene->frameAll();
-        return scene;
-    }
-
-    static bool poolExhausted()
-    {
-        for (const QString& m : gMessages)
-            if (m.contains(QStringLiteral("max is 64")) || m.contains(QStringLiteral("exhausted")))
-                return true;
-        return false;
-    }
-};
 
 } // namespace
 
@@ -638,7 +514,7 @@ TEST_F(RenderTest, OneCharacterIsDrawnLitAtTheCentre)
                 brightest = std::max(brightest, c.value());
             }
     EXPECT_GT(brightest - darkest, 50);
-    EXPECT_FALSE(poolExhausted()) << gMessages.join(u'\n').toStdString();
+    EXPECT_FALSE(poolExhausted()) << messages().join(u'\n').toStdString();
 }
 
 TEST_F(RenderTest, TwentyFiveCharactersInAGridAreAllVisible)
@@ -661,7 +537,7 @@ TEST_F(RenderTest, TwentyFiveCharactersInAGridAreAllVisible)
         fewest = std::min(fewest, p.count);
     }
     std::printf("[ pixels   ] the least visible character covers %lld pixels\n", fewest);
-    EXPECT_FALSE(poolExhausted()) << gMessages.join(u'\n').toStdString();
+    EXPECT_FALSE(poolExhausted()) << messages().join(u'\n').toStdString();
 }
 
 TEST_F(RenderTest, LongPlaybackKeepsUpdatingTheMeshes)
@@ -682,7 +558,7 @@ TEST_F(RenderTest, LongPlaybackKeepsUpdatingTheMeshes)
             if (a.pixel(x, y) != b.pixel(x, y))
                 ++changed;
     EXPECT_GT(double(changed) / (double(a.width()) * a.height()), 0.005);
-    EXPECT_FALSE(poolExhausted()) << gMessages.join(u'\n').toStdString();
+    EXPECT_FALSE(poolExhausted()) << messages().join(u'\n').toStdString();
 }
 
 // Not a timed assertion: prints the frame rate of 25 walking characters at 1280 x 800.
@@ -718,56 +594,10 @@ TEST_F(RenderTest, FramesPerSecondOfTwentyFiveCharacters)
     RecordProperty("fps_free_running", QString::number(freeFps, 'f', 1).toStdString());
     RecordProperty("fps_lock_step", QString::number(lockFps, 'f', 1).toStdString());
     EXPECT_GT(scene->frameCount(), frames0);
-    EXPECT_FALSE(poolExhausted()) << gMessages.join(u'\n').toStdString();
+    EXPECT_FALSE(poolExhausted()) << messages().join(u'\n').toStdString();
 }
 
 // ---- picking, joint colours, marks, sketchbook and mouse callbacks in the Qt3D scene ----------
-
-namespace {
-
-CharacterInstance walker(const Eigen::Vector3d& offset, QColor colour)
-{
-    const Sample& s = sample();
-    CharacterInstance c;
-    c.skeleton = &s.clip.skeleton;
-    c.poses = s.poses;
-    c.colour = colour;
-    c.offset = offset;
-    return c;
-}
-
-// A joint's scene position at a whole frame.
-Eigen::Vector3d jointAt(const CharacterInstance& c, int frame, int joint)
-{
-    return sceneAxes(upAxis(*c.skeleton)) * c.poses->position(frame, joint) + c.offset;
-}
-
-// Pixels of hue `hue` (degrees, within `tolerance`) and at least `saturation`; their bounding box.
-qint64 countHue(const QImage& image, double hue, double tolerance, float saturation, QRect* box = nullptr)
-{
-    qint64 n = 0;
-    QRect r;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            float h, s, v;
-            image.pixelColor(x, y).getHsvF(&h, &s, &v);
-            if (h < 0 || s < saturation || v < 0.15f || std::abs(std::remainder(h * 360.0 - hue, 360.0)) > tolerance)
-                continue;
-            ++n;
-            r |= QRect(x, y, 1, 1);
-        }
-    if (box)
-        *box = r;
-    return n;
-}
-
-QPointF hueCentroid(const QImage& image, double hue, double tolerance)
-{
-    const HuePixels p = huePixels(image, hue, tolerance);
-    return {p.meanX * image.width(), p.meanY * image.height()};
-}
-
-} // namespace
 
 TEST_F(RenderTest, PickFindsTheCharacterAndJointDrawnUnderThePoint)
 {
@@ -976,161 +806,4 @@ TEST_F(RenderTest, ClicksDoubleClicksMenusAndHoversReachTheCallbacksButDragsDoNo
     scene->setInteraction({});
     QTest::mouseClick(window, Qt::LeftButton, {}, hipsOf(0));
     EXPECT_EQ(clicks.size(), 2u);
-}
-
-TEST_F(RenderTest, FrameCharacterFillsTheViewWithThatCharacter)
-{
-    const Sample& s = sample();
-    std::vector<CharacterInstance> characters;
-    for (int i = 0; i < 5; ++i)
-        characters.push_back(walker(Eigen::Vector3d(i * 1.2 * s.height, 0, 0), QColor(224, 138, 60)));
-    characters[3].colour = QColor(60, 200, 90);
-    auto scene = makeScene(characters, QSize(640, 480));
-    const QImage all = capture(*scene);
-    scene->frameCharacter(3);
-    const QImage one = capture(*scene);
-    ASSERT_FALSE(all.isNull());
-    ASSERT_FALSE(one.isNull());
-    saveSnapshot(one, QStringLiteral("frame_character"));
-    const qint64 before = countHue(all, 133.0, 12.0, 0.4f), after = countHue(one, 133.0, 12.0, 0.4f);
-    EXPECT_GT(after, 4 * before);
-    const QPointF centre = hueCentroid(one, 133.0, 12.0);
-    EXPECT_NEAR(centre.x() / one.width(), 0.5, 0.15);
-    EXPECT_NEAR(centre.y() / one.height(), 0.5, 0.15);
-    // It is the character under its own hips (at frame 0, the start of its path).
-    EXPECT_EQ(scene->pick(scene->project(jointAt(characters[3], 0, 0)).toPoint()), (SceneHit{3, 0}));
-    // An index that is not shown leaves the camera alone.
-    const QPointF origin = scene->project(Eigen::Vector3d::Zero());
-    scene->frameCharacter(7);
-    EXPECT_EQ(scene->project(Eigen::Vector3d::Zero()), origin);
-}
-
-
-// ---- the editor preview's camera -------------------------------------------------------------
-
-namespace {
-
-// Whether every corner of `box` projects inside a viewport of `size` (logical pixels).
-bool projectsInside(const Qt3DCharacterScene& scene, const Eigen::AlignedBox3d& box, QSize size, QString* why)
-{
-    for (int i = 0; i < 8; ++i) {
-        const QPointF p = scene.project(box.corner(Eigen::AlignedBox3d::CornerType(i)));
-        if (!(p.x() >= 0 && p.y() >= 0 && p.x() <= size.width() && p.y() <= size.height())) {
-            *why = QStringLiteral("corner %1 at (%2, %3)").arg(i).arg(p.x()).arg(p.y());
-            return false;
-        }
-    }
-    return true;
-}
-
-void wheel(QWindow* window, QPoint at, int notches)
-{
-    QWheelEvent event(QPointF(at), window->mapToGlobal(QPointF(at)), QPoint(), QPoint(0, 120 * notches), Qt::NoButton,
-                      Qt::NoModifier, Qt::NoScrollPhase, false);
-    QApplication::sendEvent(window, &event);
-}
-
-void drag(QWindow* window, Qt::MouseButton button, QPoint from, QPoint by)
-{
-    QTest::mousePress(window, button, {}, from);
-    for (int k = 1; k <= 8; ++k) {
-        QTest::mouseMove(window, from + by * k / 8);
-        QTest::qWait(10);
-    }
-    QTest::mouseRelease(window, button, {}, from + by);
-}
-
-} // namespace
-
-TEST_F(RenderTest, WheelZoomsLeftDragOrbitsAboutTheCharacterAndFFramesIt)
-{
-    const Sample& s = sample();
-    const QSize size(640, 480);
-    auto scene = makeScene({walker(Eigen::Vector3d::Zero(), QColor(224, 138, 60))}, size);
-    ASSERT_FALSE(capture(*scene).isNull()) << "no capture within 30 s";
-    QWindow* window = scene->renderWindow();
-    const Eigen::AlignedBox3d box = scene->frameBounds(0);
-    ASSERT_FALSE(box.isEmpty());
-    QString why;
-    EXPECT_TRUE(projectsInside(*scene, box, size, &why)) << qPrintable(why);
-
-    // The wheel: one notch forward brings the eye 15 % closer, one back takes it away again.
-    const double before = (scene->eye() - scene->viewCentre()).norm();
-    wheel(window, QPoint(320, 240), 1);
-    EXPECT_NEAR((scene->eye() - scene->viewCentre()).norm(), 0.85 * before, 1e-3 * before);
-    wheel(window, QPoint(320, 240), -1);
-    EXPECT_NEAR((scene->eye() - scene->viewCentre()).norm(), before, 1e-3 * before);
-
-    // A left drag turns the eye about the character: the view centre stays at the centre of the
-    // character's box and the distance stays; the eye moves.
-    const Eigen::Vector3d centre = scene->viewCentre();
-    EXPECT_LT((centre - box.center()).norm(), 1e-3 * s.height);
-    const Eigen::Vector3d eyeBefore = scene->eye();
-    drag(window, Qt::LeftButton, QPoint(100, 100), QPoint(80, 0));
-    EXPECT_LT((scene->viewCentre() - centre).norm(), 1e-3 * s.height);
-    EXPECT_NEAR((scene->eye() - centre).norm(), before, 1e-3 * before);
-    EXPECT_GT((scene->eye() - eyeBefore).norm(), 0.2 * before) << "80 pixels should turn the eye by ~30 degrees";
-    // The character stays in the middle of the view while it is turned about.
-    const QPointF middle = scene->project(box.center());
-    EXPECT_NEAR(middle.x(), 320.0, 2.0);
-    EXPECT_NEAR(middle.y(), 240.0, 2.0);
-
-    // Zoomed right in and panned away, F brings the whole character back into the view.
-    for (int k = 0; k < 8; ++k)
-        wheel(window, QPoint(320, 240), 1);
-    drag(window, Qt::MiddleButton, QPoint(300, 200), QPoint(250, 0));
-    EXPECT_FALSE(projectsInside(*scene, box, size, &why));
-    QTest::keyClick(window, Qt::Key_F);
-    EXPECT_TRUE(projectsInside(*scene, box, size, &why)) << "after F: " << qPrintable(why);
-    for (int k = 0; k < 8; ++k)
-        wheel(window, QPoint(320, 240), 1);
-    QTest::keyClick(window, Qt::Key_Home);
-    EXPECT_TRUE(projectsInside(*scene, box, size, &why)) << "after Home: " << qPrintable(why);
-    const QImage image = capture(*scene);
-    ASSERT_FALSE(image.isNull());
-    saveSnapshot(image, QStringLiteral("framed_after_f"));
-}
-
-TEST_F(RenderTest, FollowingTheRootKeepsAWalkerWhereItIsOnScreen)
-{
-    const Sample& s = sample();
-    const QSize size(640, 480);
-    const CharacterInstance one = walker(Eigen::Vector3d::Zero(), QColor(224, 138, 60));
-    auto scene = makeScene({one}, size);
-    const int hips = bodyLandmarks(s.clip.skeleton, bodyParts(s.clip.skeleton)).pelvis;
-    ASSERT_GE(hips, 0);
-    scene->setFollowRoot(true);
-    scene->setTime(0.0);
-    scene->frameAll();
-    const QPointF start = scene->project(scene->jointPosition(0, hips));
-    const int last = s.poses->frameCount - 1;
-    // The walk travels (over 1 m in the sample); frame by frame the hips stay where they were on
-    // screen but for their height, and the character as it is now stays inside the view.
-    ASSERT_GT((jointAt(one, last, hips) - jointAt(one, 0, hips)).norm(), 0.5 * s.height);
-    QString why;
-    for (int f = 0; f <= last; f += 5) {
-        scene->setTime(f);
-        const QPointF p = scene->project(scene->jointPosition(0, hips));
-        EXPECT_NEAR(p.x(), start.x(), 0.02 * size.width()) << "frame " << f;
-        EXPECT_TRUE(projectsInside(*scene, scene->frameBounds(0), size, &why)) << "frame " << f << ": " << qPrintable(why);
-    }
-    // Off: the camera stays, and the walker leaves its place on screen.
-    scene->setFollowRoot(false);
-    scene->setTime(0.0);
-    scene->frameAll();
-    const QPointF unfollowed = scene->project(scene->jointPosition(0, hips));
-    scene->setTime(last);
-    EXPECT_GT(QLineF(unfollowed, scene->project(scene->jointPosition(0, hips))).length(), 0.05 * size.width());
-}
-
-int main(int argc, char** argv)
-{
-    ::testing::InitGoogleTest(&argc, argv);
-    if (GTEST_FLAG_GET(list_tests)) // test discovery at build time: no window system needed
-        return RUN_ALL_TESTS();
-    gHaveDisplay = !qEnvironmentVariableIsEmpty("DISPLAY");
-    if (!gHaveDisplay)
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    return RUN_ALL_TESTS();
 }
