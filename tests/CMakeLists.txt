@@ -108,6 +108,11 @@ add_executable(test_tileview ui/render/test_tileview.cpp)
 target_link_libraries(test_tileview PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
 gtest_discover_tests(test_tileview DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
+# The editor's layout: dock widths, the channel tree's place, the toolbar, the status line.
+add_executable(test_layout ui/test_layout.cpp)
+target_link_libraries(test_layout PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+gtest_discover_tests(test_layout DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
 # The designer's loop in the population view, under X (the grid draws).
 add_executable(test_outliner ui/test_outliner.cpp)
 target_link_libraries(test_outliner PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)

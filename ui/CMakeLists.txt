@@ -15,6 +15,7 @@ add_library(evo_ui STATIC
   historypanels.cpp historypanels.h
   inspectorpanel.cpp inspectorpanel.h
   mainwindow.cpp mainwindow.h
+  statusline.cpp statusline.h
   takedialog.cpp takedialog.h
   populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp populationtiles.cpp
   timelinebar.cpp timelinebar.h

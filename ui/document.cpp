@@ -147,6 +147,7 @@ Status Document::save(const QString& path)
     mDirtyOutsideUndo = false;
     mUndo.setClean();
     emit modifiedChanged(false);
+    emit saved(path);
     return Ok{};
 }
 

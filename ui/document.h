@@ -122,6 +122,7 @@ signals:
     void spaceChanged();   // deformers or genes changed
     void previewChanged(); // the preview genome or its motion changed
     void modifiedChanged(bool modified);
+    void saved(const QString& path); // save() wrote the project to `path`
     void evolutionChanged(); // settings, history or library replaced (an edit, undo or redo)
 
 private:

@@ -10,6 +10,7 @@
 #include "ui/document.h"
 #include "ui/genepanel.h"
 #include "ui/populationview.h"
+#include "ui/statusline.h"
 #include "ui/takedialog.h"
 #include "ui/render/tileview.h"
 #include "ui/render/characterscene.h"
@@ -137,13 +138,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     connect(mDocument, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(mCurves, &CurveView::handleSelected, this, [this] {
         const auto h = mCurves->selectedHandle();
-        mStatus->setText(h ? tr("Control point column %1, row %2 of %3 — drag it, or bind it to a gene (Deformers menu)")
+        mStatus->setState(h ? tr("Control point column %1, row %2 of %3 — drag it, or bind it to a gene (Deformers menu)")
                                  .arg(h->column).arg(h->row).arg(deformerName(mDocument->space().deformers[size_t(h->deformer)]))
                            : QString());
     });
 
-    mStatus = new QLabel(this);
+    mStatus = new StatusLine(this);
     statusBar()->addWidget(mStatus, 1);
+    // Save and Save As alike: the file written, named.
+    connect(mDocument, &Document::saved, this, [this](const QString& path) { mStatus->setText(tr("Saved %1").arg(path)); });
     mBusy = new QWidget(this);
     auto* busyLayout = new QHBoxLayout(mBusy);
     busyLayout->setContentsMargins(0, 0, 0, 0);
@@ -163,7 +166,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
         mStatus->setText(tr("Cancelled; the open project is unchanged"));
     });
     connect(mPopulation, &PopulationView::busyChanged, this, [this, progress](bool busy, const QString& message) {
-        mStatus->setText(message);
+        // What it is doing stays while it works; what it did is news that times out.
+        mStatus->setState(busy ? message : QString());
+        if (!busy)
+            mStatus->setText(message);
         progress->setRange(0, 0);
         mBusy->setVisible(busy);
     });

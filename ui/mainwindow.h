@@ -26,6 +26,7 @@ class CurveView;
 class Document;
 class GenePanel;
 class PopulationView;
+class StatusLine;
 struct TakeChoice;
 
 // The main window: the editor view (channel tree, curve view with lattices, gene table) around
@@ -59,6 +60,8 @@ public:
     PlaybackController* playback() const { return mPlayback; }
     // The editor's 3D preview (follows the root by default: Playback > Follow the Root).
     CharacterScene* previewScene() const { return mScene.get(); }
+    // The status bar's text: messages that time out over the state that stays (statusline.h).
+    StatusLine* statusLine() const { return mStatus; }
 
     enum class View { Editor, Population };
     void setView(View view);
@@ -123,7 +126,7 @@ private:
     QLabel* mFrameLabel = nullptr; // the preview's current frame
     PlaybackController* mPlayback = nullptr;
     QMenu* mRecentMenu = nullptr;
-    QLabel* mStatus = nullptr;
+    StatusLine* mStatus = nullptr;
     QWidget* mBusy = nullptr;   // progress bar + Cancel while a file is read
     int mLoadTicket = 0;        // a newer request or Cancel makes older results stale
     std::shared_ptr<std::atomic<bool>> mLoadCancel; // and ends the read in progress, if it can
