@@ -314,8 +314,20 @@ void MainWindow::createMenus()
     tools->setObjectName(QStringLiteral("main"));
     tools->addAction(open);
     tools->addAction(saveAction);
-    tools->addAction(undo);
-    tools->addAction(redo);
+    // Undo and Redo say what they undo ("Undo Move p2_1 of …"): in the menu that is useful, in
+    // the toolbar it would move every button after them. There they keep a fixed label and say
+    // the rest in the tooltip.
+    for (auto [full, label] : {std::pair{undo, tr("Undo")}, std::pair{redo, tr("Redo")}}) {
+        auto* fixed = new QAction(label, tools);
+        connect(fixed, &QAction::triggered, full, &QAction::trigger);
+        auto follow = [fixed, full = full] {
+            fixed->setEnabled(full->isEnabled());
+            fixed->setToolTip(full->toolTip()); // the text without its mnemonic
+        };
+        connect(full, &QAction::changed, fixed, follow);
+        follow();
+        tools->addAction(fixed);
+    }
     tools->addAction(lattice);
     tools->addAction(play);
     tools->addSeparator();

@@ -1,15 +1,18 @@
-// The editor's layout (offscreen), on a CMU walk: status messages that time out.
+// The editor's layout (offscreen), on a CMU walk: toolbar buttons that stay put and status
+// messages that time out.
 
 #include "ui/document.h"
 #include "ui/mainwindow.h"
 #include "ui/statusline.h"
 #include "tests/support/testdata.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolBar>
 #include <gtest/gtest.h>
 
 using namespace evo;
@@ -37,6 +40,58 @@ int main(int argc, char** argv)
     QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
     QApplication::setApplicationName(QStringLiteral("test_layout"));
     return RUN_ALL_TESTS();
+}
+
+// The menu's Undo says what it undoes; the toolbar's says "Undo", the rest in its tooltip, so no
+// button after it moves when that text grows; and it still undoes.
+TEST(Toolbar, ButtonsKeepTheirPlaceWhenTheUndoTextGrows)
+{
+    clearSavedLayout();
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(cmuWalk(), true));
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    QToolBar* tools = window.findChild<QToolBar*>(QStringLiteral("main"));
+    ASSERT_NE(tools, nullptr);
+    QApplication::processEvents();
+    std::vector<int> before;
+    for (QAction* a : tools->actions())
+        before.push_back(tools->widgetForAction(a) ? tools->widgetForAction(a)->x() : -1);
+    ASSERT_GE(before.size(), 6u);
+    const int last = before.back();
+
+    Document* doc = window.document();
+    const int steps = doc->undoStack()->index();
+    const QString text = QStringLiteral("Move p2_1 of a lattice with a rather long name over the left forearm");
+    int lattice = 0;
+    while (lattice < int(doc->space().deformers.size())
+           && !std::holds_alternative<LatticeDeformer>(doc->space().deformers[size_t(lattice)]))
+        ++lattice;
+    ASSERT_LT(lattice, int(doc->space().deformers.size()));
+    const Deformer& d = doc->space().deformers[size_t(lattice)];
+    const int attribute = int(attributeNames(d).indexOf(QStringLiteral("p2_1")));
+    ASSERT_GE(attribute, 0);
+    doc->setAttribute(lattice, attribute, attributeValues(d)[size_t(attribute)] + 1.0, -1, text);
+    ASSERT_EQ(doc->undoStack()->index(), steps + 1);
+    ASSERT_TRUE(doc->undoStack()->undoText().contains(QStringLiteral("rather long")));
+    QApplication::processEvents();
+
+    QAction* undo = nullptr; // the toolbar's Undo
+    for (QAction* a : tools->actions())
+        if (a->toolTip().contains(text))
+            undo = a;
+    ASSERT_NE(undo, nullptr) << "no toolbar action says what it undoes in its tooltip";
+    EXPECT_EQ(undo->text(), QStringLiteral("Undo"));
+    EXPECT_TRUE(undo->isEnabled());
+    for (size_t i = 0; i < before.size(); ++i) {
+        QWidget* w = tools->widgetForAction(tools->actions()[qsizetype(i)]);
+        EXPECT_EQ(w ? w->x() : -1, before[i]) << "toolbar item " << i << " moved";
+    }
+    EXPECT_EQ(tools->widgetForAction(tools->actions().back())->x(), last);
+
+    undo->trigger();
+    EXPECT_EQ(doc->undoStack()->index(), steps);
+    EXPECT_EQ(undo->isEnabled(), doc->undoStack()->canUndo());
 }
 
 // A message stays for the timeout and gives way to the state, which stays; a new state replaces
