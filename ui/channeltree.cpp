@@ -13,8 +13,26 @@
 namespace evo {
 
 namespace {
-constexpr int kChannelRole = Qt::UserRole + 1;
+constexpr int kChannelRole = Qt::UserRole + 1; // frame channel index, or -1 - joint index
+
+// The names of the deformers that touch each frame channel of the document's skeleton.
+std::vector<QString> deformedBy(const Document& document)
+{
+    const Skeleton& skeleton = document.input().skeleton;
+    std::vector<QStringList> by(size_t(skeleton.channelCount()));
+    for (const Deformer& d : document.space().deformers) {
+        for (const ChannelRef& ref : deformerChannels(d)) {
+            if (auto c = resolveChannel(skeleton, ref))
+                by[size_t(c.value())] << deformerName(d);
+        }
+    }
+    std::vector<QString> out;
+    out.reserve(by.size());
+    for (const QStringList& names : by)
+        out.push_back(names.join(QStringLiteral(", ")));
+    return out;
 }
+} // namespace
 
 ChannelTree::ChannelTree(Document* document, QWidget* parent) : QTreeWidget(parent), mDocument(document)
 {
@@ -22,7 +40,7 @@ ChannelTree::ChannelTree(Document* document, QWidget* parent) : QTreeWidget(pare
     setSelectionMode(QAbstractItemView::ExtendedSelection);
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     connect(document, &Document::projectReset, this, &ChannelTree::rebuild);
-    connect(document, &Document::spaceChanged, this, &ChannelTree::rebuild);
+    connect(document, &Document::spaceChanged, this, &ChannelTree::updateDeformedBy);
     connect(this, &QTreeWidget::itemSelectionChanged, this, [this] { emit channelsSelected(selectedChannels()); });
     rebuild();
 }
@@ -33,14 +51,7 @@ void ChannelTree::rebuild()
     const QSignalBlocker blocker(this);
     clear();
     const Skeleton& skeleton = mDocument->input().skeleton;
-    // Which deformers touch each channel.
-    std::vector<QStringList> by(size_t(skeleton.channelCount()));
-    for (const Deformer& d : mDocument->space().deformers) {
-        for (const ChannelRef& ref : deformerChannels(d)) {
-            if (auto c = resolveChannel(skeleton, ref))
-                by[size_t(c.value())] << deformerName(d);
-        }
-    }
+    const std::vector<QString> by = deformedBy(*mDocument);
     // Each joint's body role, found by the skeleton's shape, beside its name.
     const std::vector<QString> roles = roleLabels(findBodyRoles(mDocument->input()), skeleton.jointCount());
     std::vector<QTreeWidgetItem*> items(size_t(skeleton.jointCount()));
@@ -52,13 +63,15 @@ void ChannelTree::rebuild()
             item->setText(1, roles[size_t(j)]);
             item->setForeground(1, palette().color(QPalette::PlaceholderText));
             item->setToolTip(0, tr("%1: the %2 (found by the skeleton's shape)").arg(joint.name, roles[size_t(j)]));
+            item->setToolTip(1, item->toolTip(0));
         }
         item->setData(0, kChannelRole, -1 - j);
         items[size_t(j)] = item;
         for (size_t c = 0; c < joint.channels.size(); ++c) {
             const int index = skeleton.firstChannel(j) + int(c);
-            auto* channel = new QTreeWidgetItem(item, {channelName(joint.channels[c]), by[size_t(index)].join(QStringLiteral(", "))});
+            auto* channel = new QTreeWidgetItem(item, {channelName(joint.channels[c]), by[size_t(index)]});
             channel->setData(0, kChannelRole, index);
+            channel->setToolTip(1, by[size_t(index)]); // the column may be cut
             // The curve's colour in the graph editor: fixed by joint and axis, not by selection.
             channel->setIcon(0, channelSwatch(channelColour(skeleton, index)));
             channel->setToolTip(0, channelLabel(skeleton, index));
@@ -68,6 +81,20 @@ void ChannelTree::rebuild()
         }
     }
     expandAll();
+    scrollToTop();
+}
+
+void ChannelTree::updateDeformedBy()
+{
+    // In place: rebuilding the items would lose the scroll position and the collapsed joints.
+    const std::vector<QString> by = deformedBy(*mDocument);
+    for (QTreeWidgetItemIterator it(this); *it; ++it) {
+        const int v = (*it)->data(0, kChannelRole).toInt();
+        if (v >= 0 && size_t(v) < by.size()) {
+            (*it)->setText(1, by[size_t(v)]);
+            (*it)->setToolTip(1, by[size_t(v)]);
+        }
+    }
 }
 
 void ChannelTree::selectChannels(const std::vector<int>& channels)

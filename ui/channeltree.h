@@ -9,7 +9,10 @@ namespace evo {
 class Document;
 
 // The skeleton's joints with their channels; selecting channels (or a joint: all its
-// rotation channels) shows their curves.
+// rotation channels) shows their curves. A new project (Document::projectReset) builds the tree
+// afresh, every joint expanded; an edit of the search space (and its undo and redo) only
+// updates the "deformed by" texts, so the selection, the scroll position and which joints the
+// designer collapsed stay as they were.
 class ChannelTree : public QTreeWidget {
     Q_OBJECT
 public:
@@ -22,6 +25,8 @@ signals:
 
 private:
     void rebuild();
+    void updateDeformedBy();
+
     Document* mDocument;
 };
 

@@ -1,6 +1,7 @@
-// The editor's layout (offscreen), on a CMU walk: toolbar buttons that stay put and status
-// messages that time out.
+// The editor's layout (offscreen), on a CMU walk: a channel tree that keeps its place across
+// edits, toolbar buttons that stay put, and status messages that time out.
 
+#include "ui/channeltree.h"
 #include "ui/document.h"
 #include "ui/mainwindow.h"
 #include "ui/statusline.h"
@@ -9,10 +10,12 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QScrollBar>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>
+#include <QTreeWidgetItemIterator>
 #include <gtest/gtest.h>
 
 using namespace evo;
@@ -22,6 +25,15 @@ namespace {
 QString cmuWalk()
 {
     return test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"));
+}
+
+// The joint item named `name` (a joint row: its channel rows are below it).
+QTreeWidgetItem* jointItem(QTreeWidget& tree, const QString& name)
+{
+    for (QTreeWidgetItemIterator it(&tree); *it; ++it)
+        if ((*it)->text(0) == name && (*it)->childCount() > 0)
+            return *it;
+    return nullptr;
 }
 
 void clearSavedLayout()
@@ -40,6 +52,73 @@ int main(int argc, char** argv)
     QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
     QApplication::setApplicationName(QStringLiteral("test_layout"));
     return RUN_ALL_TESTS();
+}
+
+// Scrolled half way and with two joints collapsed, the tree stays so through a lattice added, a
+// gene bound, undo and redo (while its "deformed by" texts follow the edits); a new project
+// starts it afresh.
+TEST(ChannelTreeState, ScrollAndCollapsedJointsSurviveEditsUndoAndRedo)
+{
+    Document doc;
+    ASSERT_TRUE(doc.open(cmuWalk()).ok());
+    ChannelTree tree(&doc);
+    tree.resize(320, 260);
+    tree.show();
+    QApplication::processEvents();
+    QTreeWidgetItem* leg = jointItem(tree, QStringLiteral("LeftUpLeg"));
+    QTreeWidgetItem* shoulder = jointItem(tree, QStringLiteral("RightShoulder"));
+    ASSERT_TRUE(leg && shoulder);
+    leg->setExpanded(false);
+    shoulder->setExpanded(false);
+    QApplication::processEvents();
+    QScrollBar* bar = tree.verticalScrollBar();
+    ASSERT_GT(bar->maximum(), 20) << "the tree should scroll";
+    bar->setValue(bar->maximum() / 2);
+    const int scroll = bar->value();
+    ASSERT_GT(scroll, 0);
+    int expanded = 0;
+    for (QTreeWidgetItemIterator it(&tree); *it; ++it)
+        expanded += (*it)->isExpanded() ? 1 : 0;
+    QTreeWidgetItem* neckX = nullptr;
+    for (QTreeWidgetItemIterator it(&tree); *it; ++it)
+        if ((*it)->parent() && (*it)->parent()->text(0) == QStringLiteral("Neck") && (*it)->text(0).startsWith(u'X'))
+            neckX = *it;
+    ASSERT_NE(neckX, nullptr);
+
+    auto expectKept = [&](const char* after) {
+        QApplication::processEvents();
+        EXPECT_EQ(bar->value(), scroll) << "scrolled after " << after;
+        EXPECT_FALSE(leg->isExpanded()) << "LeftUpLeg expanded after " << after;
+        EXPECT_FALSE(shoulder->isExpanded()) << "RightShoulder expanded after " << after;
+        int now = 0;
+        for (QTreeWidgetItemIterator it(&tree); *it; ++it)
+            now += (*it)->isExpanded() ? 1 : 0;
+        EXPECT_EQ(now, expanded) << "after " << after;
+    };
+    const size_t deformers = doc.space().deformers.size();
+    doc.addDeformer(LatticeDeformer::create(QStringLiteral("nod"), {{{QStringLiteral("Neck"), Channel::Xrotation}, -10, 10}}, 4, 20, 5, 3),
+                    QStringLiteral("Add nod"));
+    ASSERT_EQ(doc.space().deformers.size(), deformers + 1);
+    expectKept("adding a lattice");
+    EXPECT_TRUE(neckX->text(1).contains(QStringLiteral("nod"))) << qPrintable(neckX->text(1));
+    ASSERT_TRUE(doc.bindGene({QStringLiteral("nod.bend"), int(deformers), QStringLiteral("p2_1"), -0.5, 0.5, 0.0}).ok());
+    expectKept("binding a gene");
+    doc.undoStack()->undo();
+    expectKept("undoing the gene");
+    doc.undoStack()->undo();
+    expectKept("undoing the lattice");
+    EXPECT_FALSE(neckX->text(1).contains(QStringLiteral("nod"))) << qPrintable(neckX->text(1));
+    doc.undoStack()->redo();
+    expectKept("redoing the lattice");
+    EXPECT_TRUE(neckX->text(1).contains(QStringLiteral("nod")));
+
+    // A new project: every joint open again, at the top.
+    ASSERT_TRUE(doc.open(cmuWalk()).ok());
+    QApplication::processEvents();
+    EXPECT_EQ(bar->value(), 0);
+    for (QTreeWidgetItemIterator it(&tree); *it; ++it)
+        if ((*it)->childCount() > 0)
+            EXPECT_TRUE((*it)->isExpanded()) << qPrintable((*it)->text(0));
 }
 
 // The menu's Undo says what it undoes; the toolbar's says "Undo", the rest in its tooltip, so no
