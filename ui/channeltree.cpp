@@ -50,6 +50,7 @@ void ChannelTree::rebuild()
     const std::vector<int> keep = selectedChannels();
     const QSignalBlocker blocker(this);
     clear();
+    mCurrent = -1;
     const Skeleton& skeleton = mDocument->input().skeleton;
     const std::vector<QString> by = deformedBy(*mDocument);
     // Each joint's body role, found by the skeleton's shape, beside its name.
@@ -95,6 +96,34 @@ void ChannelTree::updateDeformedBy()
             (*it)->setToolTip(1, by[size_t(v)]);
         }
     }
+}
+
+QTreeWidgetItem* ChannelTree::channelItem(int channel) const
+{
+    if (channel < 0)
+        return nullptr;
+    for (QTreeWidgetItemIterator it(const_cast<ChannelTree*>(this)); *it; ++it)
+        if ((*it)->data(0, kChannelRole).toInt() == channel)
+            return *it;
+    return nullptr;
+}
+
+void ChannelTree::setCurrentChannel(int channel)
+{
+    if (QTreeWidgetItem* old = channelItem(mCurrent)) {
+        QFont f = old->font(0);
+        f.setBold(false);
+        old->setFont(0, f);
+    }
+    QTreeWidgetItem* item = channelItem(channel);
+    mCurrent = item ? channel : -1;
+    if (!item)
+        return;
+    QFont f = item->font(0);
+    f.setBold(true);
+    item->setFont(0, f);
+    setCurrentItem(item, 0, QItemSelectionModel::NoUpdate);
+    scrollToItem(item); // opens its joint if collapsed
 }
 
 void ChannelTree::selectChannels(const std::vector<int>& channels)

@@ -20,14 +20,22 @@ public:
     std::vector<int> selectedChannels() const; // frame channel indices, ascending
     void selectChannels(const std::vector<int>& channels);
 
+    // Makes the row of frame channel `channel` the current one, in bold, and scrolls to it
+    // (expanding its joint), without changing the selection: the curve view keeps showing
+    // every selected channel. -1 (or a channel not in the skeleton) clears the highlight.
+    void setCurrentChannel(int channel);
+    int currentChannel() const { return mCurrent; }
+
 signals:
     void channelsSelected(const std::vector<int>& channels);
 
 private:
     void rebuild();
     void updateDeformedBy();
+    QTreeWidgetItem* channelItem(int channel) const;
 
     Document* mDocument;
+    int mCurrent = -1;
 };
 
 } // namespace evo

@@ -133,6 +133,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     });
 
     connect(mChannels, &ChannelTree::channelsSelected, mCurves, &CurveView::setChannels);
+    // A curve clicked in the graph editor is found in the tree; the selection stays.
+    connect(mCurves, &CurveView::activeChannelChanged, mChannels, &ChannelTree::setCurrentChannel);
     connect(mCurves, &CurveView::scrubbed, mPlayback, [this](double frame) { mPlayback->setFrame(frame); }); // the ruler scrubs
     connect(mDocument, &Document::projectReset, this, &MainWindow::updateTitle);
     connect(mDocument, &Document::modifiedChanged, this, &MainWindow::updateTitle);

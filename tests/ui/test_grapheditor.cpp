@@ -6,6 +6,7 @@
 #include "ui/channeltree.h"
 #include "ui/curveview.h"
 #include "ui/document.h"
+#include "ui/mainwindow.h"
 #include "tests/support/testdata.h"
 
 #include "libevo/deform/channelref.h"
@@ -13,6 +14,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QMouseEvent>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTest>
 #include <QTreeWidgetItemIterator>
@@ -50,6 +52,29 @@ void maybeSave(CurveView& view, const char* name)
         view.grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/graph-%1.png").arg(QLatin1String(name)));
 }
 
+// A frame where the drawn point of `target` (one of `channels`) is right of the legend and at
+// least 12 px from every other curve's point and every lattice point of the frames around it:
+// a click there picks `target`. -1 when there is none.
+int clearFrame(const Document& doc, const CurveView& view, const std::vector<int>& channels, int target)
+{
+    const int frames = doc.input().motion.frameCount();
+    for (int frame = 2; frame + 2 < frames; ++frame) {
+        const QPointF at = view.curvePoint(target, frame);
+        bool clear = view.plotArea().adjusted(200, 0, 0, 0).contains(at); // right of the legend
+        for (int other : channels)
+            for (int g = frame - 2; g <= frame + 2 && other != target; ++g)
+                clear = clear && QLineF(at, view.curvePoint(other, g)).length() > 12;
+        for (int d = 0; d < int(doc.space().deformers.size()); ++d)
+            for (int i = 0; i < 9; ++i)
+                for (int j = 0; j < 5; ++j)
+                    if (auto p = view.handlePosition({d, i, j}))
+                        clear = clear && QLineF(at, *p).length() > 12;
+        if (clear)
+            return frame;
+    }
+    return -1;
+}
+
 struct Fixture {
     Document doc;
     CurveView view{&doc};
@@ -69,6 +94,7 @@ int main(int argc, char** argv)
 {
     qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests")); // the main window's settings
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }
@@ -182,24 +208,8 @@ TEST(GraphEditor, ClickingACurveMakesItActiveAndClickingEmptySpaceClearsIt)
                                     channelIndex(f.doc, QStringLiteral("LeftFoot.Xrotation"))};
     f.view.setChannels(channels);
     const int target = channels[1];
-    // A frame where the target's drawn point is at least 12 px from every other curve's point
-    // and from every lattice point of the frames around it.
     const int frames = f.doc.input().motion.frameCount();
-    int chosen = -1;
-    for (int frame = 2; frame + 2 < frames && chosen < 0; ++frame) {
-        const QPointF at = f.view.curvePoint(target, frame);
-        bool clear = f.view.plotArea().adjusted(200, 0, 0, 0).contains(at); // right of the legend
-        for (int other : channels)
-            for (int g = frame - 2; g <= frame + 2 && other != target; ++g)
-                clear = clear && QLineF(at, f.view.curvePoint(other, g)).length() > 12;
-        for (int d = 0; d < int(f.doc.space().deformers.size()); ++d)
-            for (int i = 0; i < 9; ++i)
-                for (int j = 0; j < 5; ++j)
-                    if (auto p = f.view.handlePosition({d, i, j}))
-                        clear = clear && QLineF(at, *p).length() > 12;
-        if (clear)
-            chosen = frame;
-    }
+    const int chosen = clearFrame(f.doc, f.view, channels, target);
     ASSERT_GE(chosen, 0);
     QSignalSpy spy(&f.view, &CurveView::activeChannelChanged);
     QTest::mouseClick(&f.view, Qt::LeftButton, {}, f.view.curvePoint(target, chosen).toPoint());
@@ -221,6 +231,63 @@ TEST(GraphEditor, ClickingACurveMakesItActiveAndClickingEmptySpaceClearsIt)
     // Empty space (the top right corner of the plot, above every curve) clears it.
     QTest::mouseClick(&f.view, Qt::LeftButton, {}, (f.view.plotArea().topRight() + QPointF(-3, 3)).toPoint());
     EXPECT_EQ(f.view.activeChannel(), -1);
+}
+
+// In the editor a clicked curve's channel becomes the Channels tree's current row, in bold and
+// scrolled into view (its collapsed joint opened), while the selection — and so every curve
+// shown — stays; clicking empty space takes the highlight away.
+TEST(GraphEditor, ClickingACurveFindsItsChannelInTheTree)
+{
+    QSettings().remove(QStringLiteral("window")); // the first-start layout
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")), true));
+    window.resize(1280, 800);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    ChannelTree* tree = window.channelTree();
+    CurveView* view = window.curveView();
+    const Document& doc = *window.document();
+    // The target is low in the tree (the right arm comes last), the others high.
+    const std::vector<int> channels{channelIndex(doc, QStringLiteral("LeftUpLeg.Xrotation")),
+                                    channelIndex(doc, QStringLiteral("Spine.Xrotation")),
+                                    channelIndex(doc, QStringLiteral("RightForeArm.Xrotation"))};
+    ASSERT_TRUE(std::is_sorted(channels.begin(), channels.end()) && channels.front() >= 0);
+    const int target = channels[2];
+    tree->selectChannels(channels);
+    ASSERT_EQ(view->channels(), channels);
+    QTreeWidgetItem* joint = nullptr;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it)
+        if ((*it)->text(0) == QStringLiteral("RightForeArm"))
+            joint = *it;
+    ASSERT_NE(joint, nullptr);
+    joint->setExpanded(false);
+    tree->scrollToTop();
+    QApplication::processEvents();
+    ASSERT_FALSE(tree->viewport()->rect().intersects(tree->visualItemRect(joint))) << "the tree should need scrolling";
+
+    const int chosen = clearFrame(doc, *view, channels, target);
+    ASSERT_GE(chosen, 0);
+    QTest::mouseClick(view, Qt::LeftButton, {}, view->curvePoint(target, chosen).toPoint());
+    ASSERT_EQ(view->activeChannel(), target);
+    EXPECT_EQ(tree->currentChannel(), target);
+    QTreeWidgetItem* current = tree->currentItem();
+    ASSERT_NE(current, nullptr);
+    EXPECT_EQ(current->parent(), joint);
+    EXPECT_EQ(current->text(0), channelName(Channel::Xrotation));
+    EXPECT_TRUE(current->font(0).bold());
+    EXPECT_TRUE(joint->isExpanded());
+    QApplication::processEvents();
+    const QRect row = tree->visualItemRect(current); // scrolled to: the row is within the viewport's height
+    EXPECT_TRUE(row.top() >= 0 && row.bottom() < tree->viewport()->height())
+        << "not scrolled to: row at y " << row.top() << ".." << row.bottom() << ", viewport " << tree->viewport()->height() << " tall";
+    EXPECT_EQ(tree->selectedChannels(), channels);
+    EXPECT_EQ(view->channels(), channels);
+
+    QTest::mouseClick(view, Qt::LeftButton, {}, (view->plotArea().topRight() + QPointF(-3, 3)).toPoint());
+    EXPECT_EQ(view->activeChannel(), -1);
+    EXPECT_EQ(tree->currentChannel(), -1);
+    EXPECT_FALSE(current->font(0).bold());
+    EXPECT_EQ(view->channels(), channels);
 }
 
 TEST(GraphEditor, ClickingAndDraggingOnTheRulerScrubs)
