@@ -6,6 +6,7 @@
 #include "libevo/motion/bodyroles.h"
 
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QTreeWidgetItemIterator>
 
 #include <algorithm>
@@ -36,6 +37,10 @@ std::vector<QString> deformedBy(const Document& document)
 
 ChannelTree::ChannelTree(Document* document, QWidget* parent) : QTreeWidget(parent), mDocument(document)
 {
+    // The second column fills what the names leave and is cut (never scrolled to) when that is
+    // little: a stretched last section keeps at least the default size it was made with.
+    header()->setMinimumSectionSize(4 * fontMetrics().averageCharWidth());
+    header()->setDefaultSectionSize(header()->minimumSectionSize());
     setHeaderLabels({tr("Joint / channel"), tr("Role / deformed by")});
     setSelectionMode(QAbstractItemView::ExtendedSelection);
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
@@ -124,6 +129,16 @@ void ChannelTree::setCurrentChannel(int channel)
     item->setFont(0, f);
     setCurrentItem(item, 0, QItemSelectionModel::NoUpdate);
     scrollToItem(item); // opens its joint if collapsed
+}
+
+int ChannelTree::contentWidth() const
+{
+    // The second column (roles, deformer names) may be long: it gets what its header needs,
+    // or up to 12 average characters of its text.
+    const int second = std::max(header()->sectionSizeHint(1),
+                                std::min(sizeHintForColumn(1), 12 * fontMetrics().averageCharWidth()));
+    return std::max(sizeHintForColumn(0), header()->sectionSizeHint(0)) + second + 2 * frameWidth()
+           + verticalScrollBar()->sizeHint().width();
 }
 
 void ChannelTree::selectChannels(const std::vector<int>& channels)

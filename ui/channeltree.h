@@ -26,6 +26,10 @@ public:
     void setCurrentChannel(int channel);
     int currentChannel() const { return mCurrent; }
 
+    // Wide enough for every row's indentation, swatch and name and for the second column's
+    // text, in pixels (the window sizes its dock from this at first start).
+    int contentWidth() const;
+
 signals:
     void channelsSelected(const std::vector<int>& channels);
 

@@ -2,6 +2,7 @@
 
 #include "ui/document.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QMessageBox>
@@ -11,20 +12,29 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <array>
+
 namespace evo {
 
 namespace {
 enum Column { Name, Target, Minimum, Maximum, Default, Value, Unit, ColumnCount };
 constexpr int kSteps = 1000;
+// A cut text column keeps this many average characters.
+constexpr int kTargetMinimumChars = 5;
+constexpr int kNameMinimumChars = 10;
 } // namespace
 
 GenePanel::GenePanel(Document* document, QWidget* parent) : QWidget(parent), mDocument(document)
 {
     mTable = new QTableWidget(0, ColumnCount, this);
     mTable->setHorizontalHeaderLabels({tr("Gene"), tr("Target"), tr("Min"), tr("Max"), tr("Default"), tr("Preview"), tr("Unit")});
-    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // Widths set by fitColumns() on every rebuild and resize; the designer may drag them between.
+    mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     mTable->horizontalHeader()->setSectionResizeMode(Value, QHeaderView::Stretch);
+    mTable->horizontalHeader()->setStretchLastSection(false);
     mTable->verticalHeader()->hide();
+    mTable->viewport()->installEventFilter(this);
     auto* reset = new QPushButton(tr("Reset preview"), this);
     reset->setToolTip(tr("Put every slider back to its gene's default"));
     auto* remove = new QPushButton(tr("Unbind"), this);
@@ -78,6 +88,8 @@ void GenePanel::rebuild()
         };
         set(Name, g.name, true);
         set(Target, deformerName(space.deformers[size_t(g.deformer)]) + QLatin1Char('.') + g.attribute, false);
+        for (int column : {Name, Target})
+            mTable->item(row, column)->setToolTip(mTable->item(row, column)->text()); // when it is cut
         set(Minimum, QString::number(g.minimum), true);
         set(Maximum, QString::number(g.maximum), true);
         set(Default, QString::number(g.defaultValue), false);
@@ -109,6 +121,54 @@ void GenePanel::rebuild()
         mTable->verticalScrollBar()->setValue(scroll);
     }
     mRebuilding = false;
+    fitColumns();
+}
+
+bool GenePanel::eventFilter(QObject* watched, QEvent* event)
+{
+    // After the resize, not in it: the table lays its scroll bars out in there, and a scroll bar
+    // that appears then narrows the viewport without another event.
+    if (watched == mTable->viewport() && event->type() == QEvent::Resize && !mFitPending) {
+        mFitPending = true;
+        QMetaObject::invokeMethod(this, [this] {
+            mFitPending = false;
+            fitColumns();
+        }, Qt::QueuedConnection);
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void GenePanel::fitColumns()
+{
+    const int available = mTable->viewport()->width();
+    if (available <= 0)
+        return;
+    QHeaderView* header = mTable->horizontalHeader();
+    const QAbstractItemView* cells = mTable; // sizeHintForColumn() is protected in QTableView
+    std::array<int, ColumnCount> width{};
+    int others = 0;
+    for (int c = 0; c < ColumnCount; ++c) {
+        if (c == Value)
+            continue;
+        width[size_t(c)] = std::max(header->sectionSizeHint(c), cells->sizeHintForColumn(c));
+        others += width[size_t(c)];
+    }
+    // What the slider column lacks is taken from the text columns: the target first (its
+    // deformer is also in the outliner), then the unit down to its header, then the gene's name,
+    // which says most and keeps the most.
+    int excess = others - (available - kSliderMinimum);
+    const int chars = fontMetrics().averageCharWidth();
+    const std::pair<int, int> floors[] = {{Target, kTargetMinimumChars * chars},
+                                          {Unit, header->sectionSizeHint(Unit)},
+                                          {Name, kNameMinimumChars * chars}};
+    for (auto [c, floor] : floors) {
+        const int give = std::clamp(width[size_t(c)] - floor, 0, std::max(0, excess));
+        width[size_t(c)] -= give;
+        excess -= give;
+    }
+    for (int c = 0; c < ColumnCount; ++c)
+        if (c != Value)
+            header->resizeSection(c, width[size_t(c)]);
 }
 
 void GenePanel::cellEdited(int row, int column)

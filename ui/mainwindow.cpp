@@ -53,6 +53,8 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include <algorithm>
+
 namespace evo {
 
 namespace {
@@ -114,6 +116,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     mPlayback = new PlaybackController(this);
     mPopulation = new PopulationView(mDocument, mPlayback, this);
     mViews->addWidget(mPopulation);
+    // Only the view shown counts toward the window's minimum width: the population view's
+    // toolbars must not squeeze the editor's docks (a stack takes the largest minimum of its pages).
+    const std::vector<QSizePolicy> policies{mCurves->sizePolicy(), mPopulation->sizePolicy()};
+    auto onlyShownCounts = [this, policies](int shown) {
+        for (int i = 0; i < mViews->count(); ++i)
+            mViews->widget(i)->setSizePolicy(i == shown ? policies[size_t(i)] : QSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored));
+    };
+    connect(mViews, &QStackedWidget::currentChanged, this, onlyShownCounts);
+    onlyShownCounts(mViews->currentIndex());
     connect(mPlayback, &PlaybackController::frameChanged, this, [this, timeline](double frame) {
         mScene->setTime(frame);
         mCurves->setPlayhead(frame);
@@ -199,9 +210,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
 
     QSettings settings;
     resize(1280, 800);
-    resizeDocks({channelDock, geneDock}, {260, 430}, Qt::Horizontal);
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // First start (no saved layout): the docks take the widths their contents need, once the
+    // window has its size — the genes and preview column 30 % of the window (400 to 640 px), and
+    // the Channels dock the open clip's joint names (up to 30 % of the window), on every new
+    // project until the designer sizes it. A saved layout is the designer's and is left alone.
+    if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
+        auto fitted = std::make_shared<int>(-1); // the Channels dock's width as last fitted
+        auto fit = [this, channelDock, geneDock, fitted] {
+            if (*fitted >= 0 && channelDock->width() != *fitted)
+                return; // the designer has sized it
+            const int frame = std::max(0, channelDock->width() - mChannels->width());
+            const int channels = std::min(mChannels->contentWidth() + frame, width() * 3 / 10);
+            if (*fitted < 0)
+                resizeDocks({channelDock, geneDock}, {channels, std::clamp(width() * 3 / 10, 400, 640)}, Qt::Horizontal);
+            else
+                resizeDocks({channelDock}, {channels}, Qt::Horizontal);
+            layout()->activate(); // the width it got, which the constraints may have changed
+            *fitted = channelDock->width();
+        };
+        connect(mDocument, &Document::projectReset, this, [this, fit] { QTimer::singleShot(0, this, fit); });
+    }
     updateRecentMenu();
 
     // Autosaves every minute. MOTIONEVO_AUTOSAVE_SECONDS (a whole number > 0) shortens the

@@ -1,17 +1,25 @@
-// The editor's layout (offscreen), on a CMU walk: a channel tree that keeps its place across
-// edits, toolbar buttons that stay put, and status messages that time out.
+// The editor's layout (offscreen), on a CMU walk: first-start dock widths that show every joint
+// name and the preview, a genes table whose sliders stay in view, a channel tree that keeps its
+// place across edits, toolbar buttons that stay put, and status messages that time out.
 
 #include "ui/channeltree.h"
 #include "ui/document.h"
+#include "ui/genepanel.h"
 #include "ui/mainwindow.h"
 #include "ui/statusline.h"
 #include "tests/support/testdata.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
+#include <QHeaderView>
 #include <QScrollBar>
 #include <QSettings>
+#include <QSlider>
+#include <QStyle>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>
@@ -27,6 +35,24 @@ QString cmuWalk()
     return test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"));
 }
 
+// How deep `item` sits in its tree (a top-level item: 0).
+int depth(const QTreeWidgetItem* item)
+{
+    int d = 0;
+    for (const QTreeWidgetItem* p = item->parent(); p; p = p->parent())
+        ++d;
+    return d;
+}
+
+// The pixels a row's first column needs: its indentation (and the root's branch when it has
+// one), its swatch and its text in its own font.
+int neededWidth(const QTreeWidget& tree, const QTreeWidgetItem* item)
+{
+    const int icon = item->icon(0).isNull() ? 0 : tree.style()->pixelMetric(QStyle::PM_SmallIconSize);
+    return tree.indentation() * (depth(item) + (tree.rootIsDecorated() ? 1 : 0)) + icon
+           + QFontMetrics(item->font(0)).horizontalAdvance(item->text(0));
+}
+
 // The joint item named `name` (a joint row: its channel rows are below it).
 QTreeWidgetItem* jointItem(QTreeWidget& tree, const QString& name)
 {
@@ -36,11 +62,40 @@ QTreeWidgetItem* jointItem(QTreeWidget& tree, const QString& name)
     return nullptr;
 }
 
+// The column of the table whose cells hold sliders, or -1.
+int sliderColumn(const QTableWidget& table)
+{
+    for (int c = 0; c < table.columnCount(); ++c)
+        if (table.rowCount() > 0 && qobject_cast<QSlider*>(table.cellWidget(0, c)))
+            return c;
+    return -1;
+}
+
+// The width column `c`'s cells need (public in QAbstractItemView, protected in QTableView).
+int contentWidth(const QTableWidget& table, int c)
+{
+    return static_cast<const QAbstractItemView&>(table).sizeHintForColumn(c);
+}
+
+// The slider column is at least GenePanel::kSliderMinimum wide and lies wholly in the viewport.
+void expectSlidersInView(const QTableWidget& table)
+{
+    const int c = sliderColumn(table);
+    ASSERT_GE(c, 0);
+    const QHeaderView* header = table.horizontalHeader();
+    EXPECT_GE(header->sectionSize(c), GenePanel::kSliderMinimum);
+    EXPECT_GE(header->sectionViewportPosition(c), 0);
+    EXPECT_LE(header->sectionViewportPosition(c) + header->sectionSize(c), table.viewport()->width());
+    EXPECT_EQ(table.horizontalScrollBar()->maximum(), 0) << "a column is off to the right";
+}
+
 void clearSavedLayout()
 {
     QSettings settings;
     settings.remove(QStringLiteral("window"));
 }
+
+class FirstStart : public ::testing::TestWithParam<QSize> {};
 
 } // namespace
 
@@ -52,6 +107,129 @@ int main(int argc, char** argv)
     QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
     QApplication::setApplicationName(QStringLiteral("test_layout"));
     return RUN_ALL_TESTS();
+}
+
+// With no saved layout the Channels dock is as wide as the CMU walk's deepest names need (no
+// name cut, nothing scrolled off to the right), the preview dock is in the window at its
+// minimum size or more, and the genes table's sliders are in view.
+TEST_P(FirstStart, TheChannelsShowEveryNameAndThePreviewAndSlidersAreInView)
+{
+    clearSavedLayout();
+    MainWindow window;
+    window.resize(GetParam());
+    ASSERT_TRUE(window.openFile(cmuWalk(), true));
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    QApplication::processEvents(); // the docks are fitted once the window has its size
+    QApplication::processEvents();
+    ASSERT_EQ(window.size(), GetParam());
+
+    ChannelTree* tree = window.channelTree();
+    const QHeaderView* header = tree->header();
+    QString longest;
+    int widest = 0;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+        if ((*it)->childCount() > 0
+            && tree->fontMetrics().horizontalAdvance((*it)->text(0)) > tree->fontMetrics().horizontalAdvance(longest))
+            longest = (*it)->text(0);
+        const int need = neededWidth(*tree, *it);
+        widest = std::max(widest, need);
+        EXPECT_GE(header->sectionSize(0), need) << qPrintable((*it)->text(0)) << " is cut";
+    }
+    ASSERT_TRUE(longest == QStringLiteral("RightHandIndex1") || longest == QStringLiteral("RightFingerBase")) << qPrintable(longest);
+    EXPECT_GE(header->sectionSize(0), tree->fontMetrics().horizontalAdvance(longest));
+    EXPECT_LE(header->sectionViewportPosition(0) + header->sectionSize(0), tree->viewport()->width())
+        << "the name column is wider than the dock";
+    EXPECT_EQ(tree->horizontalScrollBar()->maximum(), 0);
+    std::printf("[ figures  ] %dx%d: name column %d px (widest row %d px), dock %d px\n", GetParam().width(),
+                GetParam().height(), header->sectionSize(0), widest, tree->width());
+
+    auto* preview = window.findChild<QDockWidget*>(QStringLiteral("preview"));
+    ASSERT_NE(preview, nullptr);
+    EXPECT_TRUE(preview->isVisible());
+    EXPECT_TRUE(window.rect().contains(preview->geometry())) << "the preview is outside the window";
+    QWidget* scene = preview->widget();
+    EXPECT_GE(scene->width(), 320); // the 3D view's minimum size (mainwindow.cpp)
+    EXPECT_GE(scene->height(), 260);
+
+    ASSERT_GT(window.genePanel()->table()->rowCount(), 0);
+    expectSlidersInView(*window.genePanel()->table());
+
+    // EVO_LAYOUT_PNG names a folder: the window saved there, to look at (the 3D view is empty).
+    if (const QString dir = qEnvironmentVariable("EVO_LAYOUT_PNG"); !dir.isEmpty())
+        window.grab().save(QDir(dir).filePath(QStringLiteral("first-start-%1x%2.png").arg(GetParam().width()).arg(GetParam().height())));
+}
+
+INSTANTIATE_TEST_SUITE_P(Window, FirstStart, ::testing::Values(QSize(1280, 800), QSize(1920, 1080)),
+                         [](const ::testing::TestParamInfo<QSize>& info) {
+                             return std::to_string(info.param.width()) + "x" + std::to_string(info.param.height());
+                         });
+
+// Until the designer sizes the Channels dock, each new project fits it to its own names; once
+// they have, their width stays.
+TEST(DockFit, ANewProjectRefitsTheChannelsUntilTheDesignerSizesThem)
+{
+    clearSavedLayout();
+    MainWindow window;
+    window.resize(1920, 1080);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    auto* dock = window.findChild<QDockWidget*>(QStringLiteral("channels"));
+    ASSERT_NE(dock, nullptr);
+    auto openAndSettle = [&](const QString& path) {
+        ASSERT_TRUE(window.openFile(path, true));
+        QApplication::processEvents();
+        QApplication::processEvents();
+    };
+    openAndSettle(QStringLiteral(":/samples/walk.motionevo"));
+    const int sample = dock->width();
+    openAndSettle(cmuWalk());
+    const QHeaderView* header = window.channelTree()->header();
+    EXPECT_LE(header->sectionSize(0), window.channelTree()->viewport()->width()) << "the CMU names do not fit";
+    EXPECT_GT(dock->width(), sample) << "not refitted: the CMU walk's hands are deeper than the sample's";
+
+    window.resizeDocks({dock}, {200}, Qt::Horizontal); // the designer drags the splitter
+    QApplication::processEvents();
+    ASSERT_EQ(dock->width(), 200);
+    openAndSettle(QStringLiteral(":/samples/walk.motionevo"));
+    EXPECT_EQ(dock->width(), 200) << "the designer's width was replaced";
+}
+
+// A narrow table gives the sliders their minimum by cutting the text columns, never the
+// numbers; a wide one shows every column whole.
+TEST(GeneTable, TheSliderColumnKeepsItsMinimumAndTheNumbersStayWhole)
+{
+    Document doc;
+    ASSERT_TRUE(doc.open(cmuWalk()).ok());
+    GenePanel panel(&doc);
+    QTableWidget* table = panel.table();
+    ASSERT_GT(table->rowCount(), 0);
+    const QHeaderView* header = table->horizontalHeader();
+    const int slider = sliderColumn(*table);
+    ASSERT_GE(slider, 0);
+    int natural = 0; // what every other column needs in full
+    for (int c = 0; c < table->columnCount(); ++c)
+        if (c != slider)
+            natural += std::max(header->sectionSizeHint(c), contentWidth(*table, c));
+
+    panel.resize(natural / 2 + GenePanel::kSliderMinimum, 300);
+    panel.show();
+    QApplication::processEvents();
+    ASSERT_LT(table->viewport()->width(), natural + GenePanel::kSliderMinimum) << "not narrow enough to test the fit";
+    expectSlidersInView(*table);
+    for (int c = 0; c < table->columnCount(); ++c) {
+        const QString name = table->horizontalHeaderItem(c)->text();
+        if (name == QStringLiteral("Min") || name == QStringLiteral("Max") || name == QStringLiteral("Default"))
+            EXPECT_GE(header->sectionSize(c), contentWidth(*table, c)) << qPrintable(name) << " is cut";
+    }
+
+    panel.resize(natural + GenePanel::kSliderMinimum + 200, 300);
+    QApplication::processEvents();
+    expectSlidersInView(*table);
+    for (int c = 0; c < table->columnCount(); ++c)
+        if (c != slider)
+            EXPECT_GE(header->sectionSize(c), contentWidth(*table, c)) << "column " << c << " is cut in a wide table";
+    EXPECT_GE(header->sectionSize(slider), 200);
 }
 
 // Scrolled half way and with two joints collapsed, the tree stays so through a lattice added, a
