@@ -16,6 +16,7 @@ add_library(evo_ui STATIC
   inspectorpanel.cpp inspectorpanel.h
   mainwindow.cpp mainwindow.h editcommands.cpp projectfiles.cpp
   binddialog.cpp binddialog.h
+  statusline.cpp statusline.h
   takedialog.cpp takedialog.h
   populationview.cpp populationview.h populationexport.cpp populationlibrary.cpp populationtiles.cpp
   timelinebar.cpp timelinebar.h

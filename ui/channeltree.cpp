@@ -6,6 +6,7 @@
 #include "libevo/motion/bodyroles.h"
 
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QTreeWidgetItemIterator>
 
 #include <algorithm>
@@ -13,16 +14,38 @@
 namespace evo {
 
 namespace {
-constexpr int kChannelRole = Qt::UserRole + 1;
+constexpr int kChannelRole = Qt::UserRole + 1; // frame channel index, or -1 - joint index
+
+// The names of the deformers that touch each frame channel of the document's skeleton.
+std::vector<QString> deformedBy(const Document& document)
+{
+    const Skeleton& skeleton = document.input().skeleton;
+    std::vector<QStringList> by(size_t(skeleton.channelCount()));
+    for (const Deformer& d : document.space().deformers) {
+        for (const ChannelRef& ref : deformerChannels(d)) {
+            if (auto c = resolveChannel(skeleton, ref))
+                by[size_t(c.value())] << deformerName(d);
+        }
+    }
+    std::vector<QString> out;
+    out.reserve(by.size());
+    for (const QStringList& names : by)
+        out.push_back(names.join(QStringLiteral(", ")));
+    return out;
 }
+} // namespace
 
 ChannelTree::ChannelTree(Document* document, QWidget* parent) : QTreeWidget(parent), mDocument(document)
 {
+    // The second column fills what the names leave and is cut (never scrolled to) when that is
+    // little: a stretched last section keeps at least the default size it was made with.
+    header()->setMinimumSectionSize(4 * fontMetrics().averageCharWidth());
+    header()->setDefaultSectionSize(header()->minimumSectionSize());
     setHeaderLabels({tr("Joint / channel"), tr("Role / deformed by")});
     setSelectionMode(QAbstractItemView::ExtendedSelection);
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     connect(document, &Document::projectReset, this, &ChannelTree::rebuild);
-    connect(document, &Document::spaceChanged, this, &ChannelTree::rebuild);
+    connect(document, &Document::spaceChanged, this, &ChannelTree::updateDeformedBy);
     connect(this, &QTreeWidget::itemSelectionChanged, this, [this] { emit channelsSelected(selectedChannels()); });
     rebuild();
 }
@@ -32,15 +55,9 @@ void ChannelTree::rebuild()
     const std::vector<int> keep = selectedChannels();
     const QSignalBlocker blocker(this);
     clear();
+    mCurrent = -1;
     const Skeleton& skeleton = mDocument->input().skeleton;
-    // Which deformers touch each channel.
-    std::vector<QStringList> by(size_t(skeleton.channelCount()));
-    for (const Deformer& d : mDocument->space().deformers) {
-        for (const ChannelRef& ref : deformerChannels(d)) {
-            if (auto c = resolveChannel(skeleton, ref))
-                by[size_t(c.value())] << deformerName(d);
-        }
-    }
+    const std::vector<QString> by = deformedBy(*mDocument);
     // Each joint's body role, found by the skeleton's shape, beside its name.
     const std::vector<QString> roles = roleLabels(findBodyRoles(mDocument->input()), skeleton.jointCount());
     std::vector<QTreeWidgetItem*> items(size_t(skeleton.jointCount()));
@@ -52,13 +69,15 @@ void ChannelTree::rebuild()
             item->setText(1, roles[size_t(j)]);
             item->setForeground(1, palette().color(QPalette::PlaceholderText));
             item->setToolTip(0, tr("%1: the %2 (found by the skeleton's shape)").arg(joint.name, roles[size_t(j)]));
+            item->setToolTip(1, item->toolTip(0));
         }
         item->setData(0, kChannelRole, -1 - j);
         items[size_t(j)] = item;
         for (size_t c = 0; c < joint.channels.size(); ++c) {
             const int index = skeleton.firstChannel(j) + int(c);
-            auto* channel = new QTreeWidgetItem(item, {channelName(joint.channels[c]), by[size_t(index)].join(QStringLiteral(", "))});
+            auto* channel = new QTreeWidgetItem(item, {channelName(joint.channels[c]), by[size_t(index)]});
             channel->setData(0, kChannelRole, index);
+            channel->setToolTip(1, by[size_t(index)]); // the column may be cut
             // The curve's colour in the graph editor: fixed by joint and axis, not by selection.
             channel->setIcon(0, channelSwatch(channelColour(skeleton, index)));
             channel->setToolTip(0, channelLabel(skeleton, index));
@@ -68,6 +87,58 @@ void ChannelTree::rebuild()
         }
     }
     expandAll();
+    scrollToTop();
+}
+
+void ChannelTree::updateDeformedBy()
+{
+    // In place: rebuilding the items would lose the scroll position and the collapsed joints.
+    const std::vector<QString> by = deformedBy(*mDocument);
+    for (QTreeWidgetItemIterator it(this); *it; ++it) {
+        const int v = (*it)->data(0, kChannelRole).toInt();
+        if (v >= 0 && size_t(v) < by.size()) {
+            (*it)->setText(1, by[size_t(v)]);
+            (*it)->setToolTip(1, by[size_t(v)]);
+        }
+    }
+}
+
+QTreeWidgetItem* ChannelTree::channelItem(int channel) const
+{
+    if (channel < 0)
+        return nullptr;
+    for (QTreeWidgetItemIterator it(const_cast<ChannelTree*>(this)); *it; ++it)
+        if ((*it)->data(0, kChannelRole).toInt() == channel)
+            return *it;
+    return nullptr;
+}
+
+void ChannelTree::setCurrentChannel(int channel)
+{
+    if (QTreeWidgetItem* old = channelItem(mCurrent)) {
+        QFont f = old->font(0);
+        f.setBold(false);
+        old->setFont(0, f);
+    }
+    QTreeWidgetItem* item = channelItem(channel);
+    mCurrent = item ? channel : -1;
+    if (!item)
+        return;
+    QFont f = item->font(0);
+    f.setBold(true);
+    item->setFont(0, f);
+    setCurrentItem(item, 0, QItemSelectionModel::NoUpdate);
+    scrollToItem(item); // opens its joint if collapsed
+}
+
+int ChannelTree::contentWidth() const
+{
+    // The second column (roles, deformer names) may be long: it gets what its header needs,
+    // or up to 12 average characters of its text.
+    const int second = std::max(header()->sectionSizeHint(1),
+                                std::min(sizeHintForColumn(1), 12 * fontMetrics().averageCharWidth()));
+    return std::max(sizeHintForColumn(0), header()->sectionSizeHint(0)) + second + 2 * frameWidth()
+           + verticalScrollBar()->sizeHint().width();
 }
 
 void ChannelTree::selectChannels(const std::vector<int>& channels)

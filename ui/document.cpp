@@ -149,6 +149,7 @@ Status Document::save(const QString& path)
     mDirtyOutsideUndo = false;
     mUndo.setClean();
     emit modifiedChanged(false);
+    emit saved(path);
     return Ok{};
 }
 

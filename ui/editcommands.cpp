@@ -18,6 +18,7 @@
 #include "ui/curveview.h"
 #include "ui/document.h"
 #include "ui/render/playback.h"
+#include "ui/statusline.h"
 
 #include <QDialog>
 #include <QDialogButtonBox>

@@ -6,6 +6,7 @@
 #include "ui/document.h"
 #include "ui/genepanel.h"
 #include "ui/populationview.h"
+#include "ui/statusline.h"
 #include "ui/render/characterscene.h"
 #include "ui/render/playback.h"
 #include "ui/render/tileview.h"
@@ -27,6 +28,8 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace evo {
 
@@ -83,6 +86,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     mPlayback = new PlaybackController(this);
     mPopulation = new PopulationView(mDocument, mPlayback, this);
     mViews->addWidget(mPopulation);
+    // Only the view shown counts toward the window's minimum width: the population view's
+    // toolbars must not squeeze the editor's docks (a stack takes the largest minimum of its pages).
+    const std::vector<QSizePolicy> policies{mCurves->sizePolicy(), mPopulation->sizePolicy()};
+    auto onlyShownCounts = [this, policies](int shown) {
+        for (int i = 0; i < mViews->count(); ++i)
+            mViews->widget(i)->setSizePolicy(i == shown ? policies[size_t(i)] : QSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored));
+    };
+    connect(mViews, &QStackedWidget::currentChanged, this, onlyShownCounts);
+    onlyShownCounts(mViews->currentIndex());
     connect(mPlayback, &PlaybackController::frameChanged, this, [this, timeline](double frame) {
         mScene->setTime(frame);
         mCurves->setPlayhead(frame);
@@ -102,18 +114,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     });
 
     connect(mChannels, &ChannelTree::channelsSelected, mCurves, &CurveView::setChannels);
+    // A curve clicked in the graph editor is found in the tree; the selection stays.
+    connect(mCurves, &CurveView::activeChannelChanged, mChannels, &ChannelTree::setCurrentChannel);
     connect(mCurves, &CurveView::scrubbed, mPlayback, [this](double frame) { mPlayback->setFrame(frame); }); // the ruler scrubs
     connect(mDocument, &Document::projectReset, this, &MainWindow::updateTitle);
     connect(mDocument, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(mCurves, &CurveView::handleSelected, this, [this] {
         const auto h = mCurves->selectedHandle();
-        mStatus->setText(h ? tr("Control point column %1, row %2 of %3 — drag it, or bind it to a gene (Deformers menu)")
+        mStatus->setState(h ? tr("Control point column %1, row %2 of %3 — drag it, or bind it to a gene (Deformers menu)")
                                  .arg(h->column).arg(h->row).arg(deformerName(mDocument->space().deformers[size_t(h->deformer)]))
                            : QString());
     });
 
-    mStatus = new QLabel(this);
+    mStatus = new StatusLine(this);
     statusBar()->addWidget(mStatus, 1);
+    // Save and Save As alike: the file written, named.
+    connect(mDocument, &Document::saved, this, [this](const QString& path) { mStatus->setText(tr("Saved %1").arg(path)); });
     mBusy = new QWidget(this);
     auto* busyLayout = new QHBoxLayout(mBusy);
     busyLayout->setContentsMargins(0, 0, 0, 0);
@@ -130,10 +146,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
         if (mLoadCancel)
             *mLoadCancel = true;
         mBusy->hide();
+        mStatus->setState(QString());
         mStatus->setText(tr("Cancelled; the open project is unchanged"));
     });
     connect(mPopulation, &PopulationView::busyChanged, this, [this, progress](bool busy, const QString& message) {
-        mStatus->setText(message);
+        // What it is doing stays while it works; what it did is news that times out.
+        mStatus->setState(busy ? message : QString());
+        if (!busy)
+            mStatus->setText(message);
         progress->setRange(0, 0);
         mBusy->setVisible(busy);
     });
@@ -161,9 +181,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
 
     QSettings settings;
     resize(1280, 800);
-    resizeDocks({channelDock, geneDock}, {260, 430}, Qt::Horizontal);
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-    restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    // First start (no saved layout): the docks take the widths their contents need, once the
+    // window has its size — the genes and preview column 30 % of the window (400 to 640 px), and
+    // the Channels dock the open clip's joint names (up to 30 % of the window), on every new
+    // project until the designer sizes it. A saved layout is the designer's and is left alone.
+    if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
+        auto fitted = std::make_shared<int>(-1); // the Channels dock's width as last fitted
+        auto fit = [this, channelDock, geneDock, fitted] {
+            if (*fitted >= 0 && channelDock->width() != *fitted)
+                return; // the designer has sized it
+            const int frame = std::max(0, channelDock->width() - mChannels->width());
+            const int channels = std::min(mChannels->contentWidth() + frame, width() * 3 / 10);
+            if (*fitted < 0)
+                resizeDocks({channelDock, geneDock}, {channels, std::clamp(width() * 3 / 10, 400, 640)}, Qt::Horizontal);
+            else
+                resizeDocks({channelDock}, {channels}, Qt::Horizontal);
+            layout()->activate(); // the width it got, which the constraints may have changed
+            *fitted = channelDock->width();
+        };
+        connect(mDocument, &Document::projectReset, this, [this, fit] { QTimer::singleShot(0, this, fit); });
+    }
     updateRecentMenu();
 
     // Autosaves every minute. MOTIONEVO_AUTOSAVE_SECONDS (a whole number > 0) shortens the
@@ -212,6 +250,14 @@ void MainWindow::createMenus()
     redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     edit->addAction(undo);
     edit->addAction(redo);
+
+    // The clip itself: one undo step each, the search space carried along.
+    QMenu* clipMenu = menuBar()->addMenu(tr("&Clip"));
+    clipMenu->addAction(tr("Make &Loop"), this, &MainWindow::makeLoop)
+        ->setToolTip(tr("Keep the best cycle of at least 0.8 s and close it, so the clip plays on without a jump; "
+                        "the body keeps travelling and turning"));
+    clipMenu->addAction(tr("&Mirror Left and Right"), this, &MainWindow::mirrorClip)
+        ->setToolTip(tr("Mirror the clip across the body's middle: the left side does what the right side did"));
 
     QMenu* deformers = menuBar()->addMenu(tr("&Deformers"));
     QAction* lattice = deformers->addAction(tr("Add &Lattice on Selected Channels…"), this, &MainWindow::addLattice);
@@ -271,8 +317,20 @@ void MainWindow::createMenus()
     tools->setObjectName(QStringLiteral("main"));
     tools->addAction(open);
     tools->addAction(saveAction);
-    tools->addAction(undo);
-    tools->addAction(redo);
+    // Undo and Redo say what they undo ("Undo Move p2_1 of …"): in the menu that is useful, in
+    // the toolbar it would move every button after them. There they keep a fixed label and say
+    // the rest in the tooltip.
+    for (auto [full, label] : {std::pair{undo, tr("Undo")}, std::pair{redo, tr("Redo")}}) {
+        auto* fixed = new QAction(label, tools);
+        connect(fixed, &QAction::triggered, full, &QAction::trigger);
+        auto follow = [fixed, full = full] {
+            fixed->setEnabled(full->isEnabled());
+            fixed->setToolTip(full->toolTip()); // the text without its mnemonic
+        };
+        connect(full, &QAction::changed, fixed, follow);
+        follow();
+        tools->addAction(fixed);
+    }
     tools->addAction(lattice);
     tools->addAction(play);
     tools->addSeparator();

@@ -7,6 +7,7 @@
 #include "ui/channeltree.h"
 #include "ui/document.h"
 #include "ui/populationview.h"
+#include "ui/statusline.h"
 #include "ui/takedialog.h"
 
 #include <QCloseEvent>
@@ -15,7 +16,6 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
-#include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
@@ -79,7 +79,7 @@ void MainWindow::openFileInBackground(const QString& path)
     if (mLoadCancel)
         *mLoadCancel = true; // superseded
     mLoadCancel = std::make_shared<std::atomic<bool>>(false);
-    mStatus->setText(tr("Reading %1…").arg(path));
+    mStatus->setState(tr("Reading %1…").arg(path)); // until it is read, cancelled or superseded
     mBusy->show();
     // Every take is read (a file with several is small enough), so the picker can show their
     // frame counts and the chosen one needs no second read.
@@ -89,6 +89,7 @@ void MainWindow::openFileInBackground(const QString& path)
         if (ticket != mLoadTicket)
             return; // cancelled or superseded: keep what is open
         mBusy->hide();
+        mStatus->setState(QString());
         auto loaded = watcher->result();
         if (!loaded) {
             showError(tr("Cannot open"), loaded.error().toString());
@@ -179,8 +180,7 @@ bool MainWindow::save()
         showError(tr("Cannot save"), s.error().toString());
         return false;
     }
-    QFile::remove(autosavePath());
-    mStatus->setText(tr("Saved %1").arg(mDocument->filePath()));
+    QFile::remove(autosavePath()); // "Saved …" comes from Document::saved
     return true;
 }
 

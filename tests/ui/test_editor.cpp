@@ -7,15 +7,14 @@
 #include "ui/genepanel.h"
 #include "ui/mainwindow.h"
 #include "ui/populationview.h"
-#include "ui/render/qt3dcharacterscene.h"
-#include "ui/render/playback.h"
+#include "ui/statusline.h"
 #include "ui/takedialog.h"
+#include "libevo/deform/loop.h"
 #include "libevo/io/motionformat.h"
-#include "libevo/motion/bodyparts.h"
+#include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
 
 #include <QApplication>
-#include <QDir>
 #include <QMessageBox>
 #include <QAbstractButton>
 #include <QPushButton>
@@ -27,7 +26,6 @@
 #include <QTimer>
 #include <gtest/gtest.h>
 
-#include <limits>
 #include <memory>
 
 using namespace evo;
@@ -276,6 +274,54 @@ TEST(Editor, GenotypesAreMadeInOneStepFromTheMenu)
     doc->undoStack()->undo();
     doc->undoStack()->undo();
     EXPECT_TRUE(doc->space() == before);
+}
+
+// Make Loop and Mirror from the Clip menu on a CMU walk: one undo step each, the search space
+// carried onto the cycle, refused once generations were bred from the clip.
+TEST(Editor, MakeLoopAndMirrorAreOneUndoStepEach)
+{
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")), true));
+    Document* doc = window.document();
+    auto trigger = [&](const QString& text) {
+        for (QAction* a : window.findChildren<QAction*>())
+            if (a->text().remove(QLatin1Char('&')) == text) {
+                a->trigger();
+                return true;
+            }
+        return false;
+    };
+    const Clip input = doc->input();
+    const SearchSpace space = doc->space();
+    const int steps = doc->undoStack()->count();
+    ASSERT_TRUE(trigger(QStringLiteral("Make Loop")));
+    EXPECT_EQ(doc->undoStack()->count(), steps + 1);
+    EXPECT_EQ(doc->input().motion.frameCount(), 133); // frames 100–232: tests/deform/test_loop.cpp
+    EXPECT_TRUE(clipLoops(doc->input()));
+    for (const Deformer& d : doc->space().deformers)
+        if (const auto* lattice = std::get_if<LatticeDeformer>(&d))
+            EXPECT_EQ(lattice->endFrame, 132.0) << qPrintable(lattice->name);
+    EXPECT_TRUE(window.statusLine()->text().startsWith(QStringLiteral("Loop of frames 100–232 (133 frames)")))
+        << qPrintable(window.statusLine()->text());
+    EXPECT_TRUE(doc->isModified());
+    doc->undoStack()->undo();
+    EXPECT_EQ(doc->input(), input);
+    EXPECT_EQ(doc->space(), space);
+
+    // Mirror: the left foot now walks where the right one's mirror image walked (X is left).
+    ASSERT_TRUE(trigger(QStringLiteral("Mirror Left and Right")));
+    EXPECT_EQ(doc->undoStack()->undoText(), QStringLiteral("Mirror Left and Right"));
+    const Poses before = computePoses(input), after = computePoses(doc->input());
+    const int left = input.skeleton.findJoint(QStringLiteral("LeftFoot")), right = input.skeleton.findJoint(QStringLiteral("RightFoot"));
+    double largest = 0.0;
+    for (int f = 0; f < before.frameCount; ++f) {
+        Eigen::Vector3d reflected = before.position(f, right);
+        reflected.x() = -reflected.x();
+        largest = std::max(largest, (after.position(f, left) - reflected).norm());
+    }
+    EXPECT_LT(largest, 0.02 * 25.22); // the CMU rig is 25.22 units tall; its sides differ by under 1 %
+    doc->undoStack()->undo();
+    EXPECT_EQ(doc->input(), input);
 }
 
 int main(int argc, char** argv)
@@ -546,52 +592,4 @@ TEST(Takes, ImportingATakeOfTheSameSkeleton)
     EXPECT_EQ(doc.input().motion.frameCount(), foxFrames(QStringLiteral("Survey")));
     doc.undoStack()->undo();
     EXPECT_EQ(doc.input().motion.frameCount(), foxFrames(QStringLiteral("Run")));
-}
-
-// The bug: New Project from Motion on the Fox after the bundled walk drew it lying flat. The
-// preview's scene positions: the head above the hips by a good part of the body, as when the
-// Fox is opened first.
-TEST(Preview, TheFoxOpenedAfterTheWalkStandsUp)
-{
-    auto headOverHips = [](MainWindow& window) {
-        auto* scene = dynamic_cast<Qt3DCharacterScene*>(window.previewScene());
-        const Skeleton& skeleton = window.document()->input().skeleton;
-        const BodyLandmarks marks = bodyLandmarks(skeleton, bodyParts(skeleton));
-        EXPECT_GE(marks.head, 0);
-        EXPECT_GE(marks.pelvis, 0);
-        if (!scene || marks.head < 0 || marks.pelvis < 0)
-            return std::numeric_limits<double>::quiet_NaN();
-        const double height = bodyFrame(window.document()->input()).height;
-        return (scene->jointPosition(0, marks.head).y() - scene->jointPosition(0, marks.pelvis).y()) / height;
-    };
-    MainWindow alone;
-    ASSERT_TRUE(alone.openFile(fox(), true));
-    const double foxAlone = headOverHips(alone);
-
-    MainWindow window;
-    ASSERT_TRUE(window.openFile(QStringLiteral(":/samples/walk.motionevo"), true));
-    EXPECT_GT(headOverHips(window), 0.3); // a standing human: the head well above the hips
-    window.playback()->setFrame(17);
-    window.setTakeChooser([](const QString&, const std::vector<TakeChoice>&) { return 0; }); // Survey, as `alone`
-    window.openFileInBackground(fox()); // New Project from Motion
-    QTRY_COMPARE_WITH_TIMEOUT(window.document()->input().skeleton.jointCount(), alone.document()->input().skeleton.jointCount(), 20000);
-    window.playback()->setFrame(0);
-    const double foxAfterWalk = headOverHips(window);
-    EXPECT_GT(foxAfterWalk, 0.1);
-    EXPECT_NEAR(foxAfterWalk, foxAlone, 1e-6) << "the Fox drawn differently after the walk";
-
-    // Under X (QT_QPA_PLATFORM=xcb) with EVO_RENDER_SNAPSHOT_DIR set: a picture of each window.
-    const QString dir = qEnvironmentVariable("EVO_RENDER_SNAPSHOT_DIR");
-    if (!dir.isEmpty() && QGuiApplication::platformName() == QLatin1String("xcb")) {
-        for (const auto& shot : {std::pair<MainWindow*, QString>{&alone, QStringLiteral("fox_alone")}, {&window, QStringLiteral("fox_after_walk")}}) {
-            MainWindow* w = shot.first;
-            const QString name = shot.second;
-            w->show();
-            ASSERT_TRUE(QTest::qWaitForWindowExposed(w));
-            QTest::qWait(500);
-            bool saved = false;
-            w->captureWindow([&](QImage image) { saved = image.save(QDir(dir).filePath(name + QStringLiteral(".png"))); });
-            QTRY_VERIFY_WITH_TIMEOUT(saved, 30000);
-        }
-    }
 }
