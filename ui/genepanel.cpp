@@ -18,7 +18,19 @@
 namespace evo {
 
 namespace {
-enum Column { Name, Target, Minimum, Maximum, Default, Value, Unit, ColumnCount };
+enum Column { Name, Target, Minimum, Maximum, Default, Value, Now, ColumnCount };
+
+// A gene value with its unit as the designer reads it: "12.5°", "104%", "3.20 frames" (a
+// no-break space: the cell never wraps the unit onto a line of its own).
+QString withUnit(double value, const QString& unit)
+{
+    const QString number = QString::number(value, 'f', std::abs(value) >= 100 ? 0 : std::abs(value) >= 10 ? 1 : 2);
+    if (unit.isEmpty())
+        return number;
+    if (unit == QStringLiteral("°") || unit == QStringLiteral("%"))
+        return number + unit;
+    return number + QChar(0x00A0) + unit; // no break between them
+}
 constexpr int kSteps = 1000;
 // A cut text column keeps this many average characters.
 constexpr int kTargetMinimumChars = 5;
@@ -28,7 +40,7 @@ constexpr int kNameMinimumChars = 10;
 GenePanel::GenePanel(Document* document, QWidget* parent) : QWidget(parent), mDocument(document)
 {
     mTable = new QTableWidget(0, ColumnCount, this);
-    mTable->setHorizontalHeaderLabels({tr("Gene"), tr("Target"), tr("Min"), tr("Max"), tr("Default"), tr("Preview"), tr("Unit")});
+    mTable->setHorizontalHeaderLabels({tr("Gene"), tr("Target"), tr("Min"), tr("Max"), tr("Default"), tr("Preview"), tr("Value")});
     // Widths set by fitColumns() on every rebuild and resize; the designer may drag them between.
     mTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
     mTable->horizontalHeader()->setSectionResizeMode(Value, QHeaderView::Stretch);
@@ -66,6 +78,10 @@ GenePanel::GenePanel(Document* document, QWidget* parent) : QWidget(parent), mDo
                 const QSignalBlocker b(slider);
                 slider->setValue(int(std::lround((g[size_t(row)] - gene.minimum) / (gene.maximum - gene.minimum) * kSteps)));
             }
+            if (QTableWidgetItem* now = mTable->item(row, Now)) {
+                const QSignalBlocker b(mTable);
+                now->setText(withUnit(g[size_t(row)], gene.unit));
+            }
         }
     });
     rebuild();
@@ -93,9 +109,11 @@ void GenePanel::rebuild()
         set(Minimum, QString::number(g.minimum), true);
         set(Maximum, QString::number(g.maximum), true);
         set(Default, QString::number(g.defaultValue), false);
-        // "°", "frames", "%": what Min, Max, Default and the slider are in; empty when the gene
-        // is in its attribute's own units (box heights, scale factors).
-        set(Unit, g.unit.isEmpty() ? tr("(attribute)") : g.unit, false);
+        // "°", "frames", "%": what Min, Max, Default and the slider are in (the Value column
+        // shows it); none when the gene is in its attribute's own units (box heights, factors).
+        const QString unitText = g.unit.isEmpty() ? tr("the attribute's own units") : g.unit;
+        for (int column : {Minimum, Maximum, Default})
+            mTable->item(row, column)->setToolTip(tr("In %1").arg(unitText));
         auto* slider = new QSlider(Qt::Horizontal);
         slider->setRange(0, kSteps);
         const double value = row < int(mDocument->previewGenome().size()) ? mDocument->previewGenome()[size_t(row)] : g.defaultValue;
@@ -108,6 +126,10 @@ void GenePanel::rebuild()
             mDocument->setPreviewGene(row, gene.minimum + (gene.maximum - gene.minimum) * v / kSteps);
         });
         mTable->setCellWidget(row, Value, slider);
+        // The slider's value in the gene's unit, kept up to date by previewChanged.
+        set(Now, withUnit(value, g.unit), false);
+        mTable->item(row, Now)->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        mTable->item(row, Now)->setToolTip(tr("The value the preview shows for %1, in %2").arg(g.name, unitText));
     }
     // Genes just bound (a gene, a genotype's many) are selected and shown; otherwise the table
     // stays where it was.
@@ -154,12 +176,12 @@ void GenePanel::fitColumns()
         others += width[size_t(c)];
     }
     // What the slider column lacks is taken from the text columns: the target first (its
-    // deformer is also in the outliner), then the unit down to its header, then the gene's name,
-    // which says most and keeps the most.
+    // deformer is also in the outliner), then the value's unit (the number stays), then the
+    // gene's name, which says most and keeps the most.
     int excess = others - (available - kSliderMinimum);
     const int chars = fontMetrics().averageCharWidth();
     const std::pair<int, int> floors[] = {{Target, kTargetMinimumChars * chars},
-                                          {Unit, header->sectionSizeHint(Unit)},
+                                          {Now, fontMetrics().horizontalAdvance(QStringLiteral("-0.00°")) + 6},
                                           {Name, kNameMinimumChars * chars}};
     for (auto [c, floor] : floors) {
         const int give = std::clamp(width[size_t(c)] - floor, 0, std::max(0, excess));

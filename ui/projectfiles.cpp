@@ -140,15 +140,38 @@ void MainWindow::afterOpen(const QString& path)
 {
     if (!path.startsWith(QLatin1Char(':')))
         addRecent(path);
-    // Start on something to look at: the channels of the first deformer.
+    // Start on something to look at: the channels of the lattice whose curves move most (a
+    // thigh's swing, not a clavicle that barely moves; not the body-wide timing lattice), the
+    // first one on a tie.
     const SearchSpace& space = mDocument->space();
-    if (!space.deformers.empty()) {
+    const Motion& motion = mDocument->input().motion;
+    std::vector<int> shown;
+    double most = -1.0;
+    for (const Deformer& d : space.deformers) {
+        if (!std::holds_alternative<LatticeDeformer>(d))
+            continue;
         std::vector<int> channels;
-        for (const ChannelRef& ref : deformerChannels(space.deformers.front()))
-            if (auto c = resolveChannel(mDocument->input().skeleton, ref))
-                channels.push_back(c.value());
-        mChannels->selectChannels(channels);
+        double range = 0.0;
+        for (const ChannelRef& ref : deformerChannels(d)) {
+            auto c = resolveChannel(mDocument->input().skeleton, ref);
+            if (!c)
+                continue;
+            channels.push_back(c.value());
+            double lo = 0.0, hi = 0.0;
+            for (int f = 0; f < motion.frameCount(); ++f) {
+                const double v = motion.value(f, c.value());
+                lo = f == 0 ? v : std::min(lo, v);
+                hi = f == 0 ? v : std::max(hi, v);
+            }
+            range = std::max(range, hi - lo);
+        }
+        if (!channels.empty() && channels.size() <= 4 && range > most + 1e-9) {
+            most = range;
+            shown = std::move(channels);
+        }
     }
+    if (!shown.empty())
+        mChannels->selectChannels(shown);
     // Say what body was found: a clip read as "other" gets no foot-based filters, and the
     // designer should know why before breeding.
     const BodyRoles roles = findBodyRoles(mDocument->input());

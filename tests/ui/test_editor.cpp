@@ -9,6 +9,7 @@
 #include "ui/populationview.h"
 #include "ui/statusline.h"
 #include "ui/takedialog.h"
+#include "libevo/deform/channelref.h"
 #include "libevo/deform/loop.h"
 #include "libevo/io/motionformat.h"
 #include "libevo/motion/forwardkinematics.h"
@@ -70,7 +71,12 @@ TEST(Editor, DragALatticePointUndoRedoSaveReopen)
     window.show();
     Document* doc = window.document();
     CurveView* view = window.curveView();
-    // Opening shows the first lattice's channels (leftArm: LeftArm and LeftForeArm).
+    // The first lattice's channels (leftArm: LeftArm and LeftForeArm); opening shows the
+    // lattice whose curves move most.
+    std::vector<int> armChannels;
+    for (const ChannelRef& ref : deformerChannels(doc->space().deformers[0]))
+        armChannels.push_back(resolveChannel(doc->input().skeleton, ref).value());
+    window.findChild<ChannelTree*>()->selectChannels(armChannels);
     ASSERT_EQ(view->channels().size(), 2u);
     view->resize(900, 500);
     view->frameAll();
@@ -147,6 +153,7 @@ TEST(Editor, GeneSlidersPreviewAndBadRangesAreRefused)
     const Motion before = doc->previewMotion();
     slider->setValue(slider->maximum()); // leftArm.swing to 1.6
     EXPECT_DOUBLE_EQ(doc->previewGenome()[0], 1.6);
+    EXPECT_EQ(table->item(0, 6)->text(), QStringLiteral("1.60")); // the slider's value beside it (this old gene has no unit)
     EXPECT_NE(doc->previewMotion(), before);
     EXPECT_EQ(doc->undoStack()->count(), 0); // previewing is not an edit
 
@@ -174,7 +181,7 @@ TEST(Editor, GeneTableShowsUnitsAndEditsKeepThem)
     Document* doc = window.document();
     QTableWidget* table = window.genePanel()->table();
     ASSERT_EQ(table->rowCount(), int(doc->space().genes.size()));
-    EXPECT_EQ(table->horizontalHeaderItem(6)->text(), QStringLiteral("Unit"));
+    EXPECT_EQ(table->horizontalHeaderItem(6)->text(), QStringLiteral("Value"));
     auto row = [&](const char* name) {
         for (int r = 0; r < table->rowCount(); ++r)
             if (table->item(r, 0)->text() == QLatin1String(name))
@@ -182,10 +189,14 @@ TEST(Editor, GeneTableShowsUnitsAndEditsKeepThem)
         ADD_FAILURE() << name;
         return 0;
     };
-    EXPECT_EQ(table->item(row("leftThigh.pitch"), 6)->text(), QStringLiteral("°"));
-    EXPECT_EQ(table->item(row("leftThigh.swing"), 6)->text(), QStringLiteral("%"));
-    EXPECT_EQ(table->item(row("timing.t2"), 6)->text(), QStringLiteral("frames"));
-    EXPECT_EQ(table->item(row("tempo"), 6)->text(), QStringLiteral("%"));
+    // Beside each slider, its value in the gene's unit (the defaults here); the range's cells
+    // say the unit in their tooltips.
+    EXPECT_EQ(table->item(row("leftThigh.pitch"), 6)->text(), QStringLiteral("0.00°"));
+    EXPECT_EQ(table->item(row("leftThigh.swing"), 6)->text(), QStringLiteral("100%"));
+    EXPECT_EQ(table->item(row("timing.t2"), 6)->text(), QStringLiteral("0.00\u00A0frames")); // a no-break space
+    EXPECT_EQ(table->item(row("tempo"), 6)->text(), QStringLiteral("100%"));
+    EXPECT_EQ(table->item(row("leftThigh.pitch"), 2)->toolTip(), QStringLiteral("In °"));
+    EXPECT_EQ(table->item(row("timing.t2"), 3)->toolTip(), QStringLiteral("In frames"));
 
     // The lattice's offset is in box heights; the gene in degrees: +0.05 box heights is
     // 0.05 × height degrees (the pitch's sign aside).
@@ -202,7 +213,7 @@ TEST(Editor, GeneTableShowsUnitsAndEditsKeepThem)
     // A project saved before units shows none.
     MainWindow old;
     ASSERT_TRUE(old.openFile(QStringLiteral(EVO_TEST_DATA "/projects/seed1_walk.motionevo"), true));
-    EXPECT_EQ(old.genePanel()->table()->item(0, 6)->text(), QStringLiteral("(attribute)"));
+    EXPECT_EQ(old.genePanel()->table()->item(0, 2)->toolTip(), QStringLiteral("In the attribute's own units"));
 }
 
 TEST(Editor, AddingAndBindingALattice)
