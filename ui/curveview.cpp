@@ -23,6 +23,7 @@ namespace evo {
 namespace {
 
 constexpr double kRulerHeight = 22.0;
+constexpr int kLegendRows = 8; // the legend's most rows (the last says how many more)
 constexpr double kKeysFromPixelsPerFrame = 12.0;    // keys drawn when a frame is wider
 constexpr double kHandlesFromPixelsPerFrame = 36.0; // and their tangent handles
 
@@ -718,14 +719,20 @@ void CurveView::paintLegend(QPainter& p) const
     const QRectF area = plotArea();
     const QFontMetrics fm = p.fontMetrics();
     const int lineHeight = fm.height() + 1;
-    const int fits = std::max(1, int((area.height() - 12) / lineHeight));
+    // At most kLegendRows rows, so many curves are not hidden under their names; the active
+    // curve's name is always among them (hovering names the others).
+    const int fits = std::max(1, std::min(kLegendRows, int((area.height() - 12) / lineHeight)));
     const int shown = int(mChannels.size()) <= fits ? int(mChannels.size()) : fits - 1;
+    std::vector<int> listed(mChannels.begin(), mChannels.begin() + shown);
+    if (shown > 0 && mActive >= 0 && std::find(listed.begin(), listed.end(), mActive) == listed.end()
+        && std::find(mChannels.begin(), mChannels.end(), mActive) != mChannels.end())
+        listed.back() = mActive;
     QFont bold = font();
     bold.setBold(true);
     const QFontMetrics boldMetrics(bold);
     int widest = 0;
-    for (int k = 0; k < shown; ++k) // bold: the active curve's name
-        widest = std::max(widest, boldMetrics.horizontalAdvance(channelLabel(skeleton, mChannels[size_t(k)])));
+    for (int ch : listed) // bold: the active curve's name
+        widest = std::max(widest, boldMetrics.horizontalAdvance(channelLabel(skeleton, ch)));
     const int rows = shown + (shown < int(mChannels.size()) ? 1 : 0);
     const QRectF box(area.left() + 6, area.top() + 6, widest + 30, rows * lineHeight + 6);
     QColor background = palette().base().color();
@@ -734,7 +741,7 @@ void CurveView::paintLegend(QPainter& p) const
     p.setBrush(background);
     p.drawRect(box);
     for (int k = 0; k < shown; ++k) {
-        const int ch = mChannels[size_t(k)];
+        const int ch = listed[size_t(k)];
         const double y = box.top() + 3 + k * lineHeight;
         const QColor c = channelColour(skeleton, ch);
         const bool dim = mActive >= 0 && ch != mActive;
