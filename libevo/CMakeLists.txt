@@ -60,6 +60,7 @@ set(EVO_SOURCES
   io/sessionfile.cpp
   evolve/benchmark.cpp
   evolve/amplify.cpp
+  evolve/footlock.cpp
   evolve/variety.cpp
   io/amplifyfolder.cpp
   io/bodyreport.cpp

@@ -291,7 +291,7 @@ QIcon PopulationView::thumbnail(int generation)
     if (auto it = mThumbnails.constFind(key); it != mThumbnails.constEnd())
         return *it;
     const Phenotyper& phenotyper = session->evaluator().phenotyper();
-    const Poses poses = computePoses(mController->clipWith(phenotyper.applyValid(*genome)), true);
+    const Poses poses = computePoses(mController->clipWith(session->evaluator().phenotype(*genome, session->filters)), true);
     const QIcon icon(QPixmap::fromImage(poseImage(phenotyper.input().skeleton, poses, poses.frameCount / 3, QSize(64, 64))));
     mThumbnails.insert(key, icon);
     return icon;

@@ -93,7 +93,7 @@ bool FilterSettings::operator==(const FilterSettings& o) const
            && collision.enabled == o.collision.enabled && same(collision.tolerance, o.collision.tolerance)
            && s.enabled == os.enabled && same(s.tolerance, os.tolerance) && same(s.contactHeight, os.contactHeight)
            && same(s.contactSpeed, os.contactSpeed) && s.upAxis == os.upAxis && same(s.groundLevel, os.groundLevel)
-           && same(s.maxSoleOffset, os.maxSoleOffset) && dispersion == o.dispersion && maxTries == o.maxTries;
+           && same(s.maxSoleOffset, os.maxSoleOffset) && dispersion == o.dispersion && maxTries == o.maxTries && footLock == o.footLock;
 }
 
 double FilterScores::excess(const FilterSettings& settings) const
@@ -118,6 +118,7 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
     const BodyFrame body = bodyFrame(roles, input.skeleton);
     e.mMass = massModel(input.skeleton, roles);
     e.mFeet = footPoints(input.skeleton, bodyParts(input.skeleton, roles));
+    e.mFootLock = std::make_shared<const FootLock>(FootLock::prepare(input));
     e.mUpAxis = body.upAxis;
     e.mCmPerUnit = centimetresPerUnit(body);
     e.mReferences = std::make_shared<References>();
@@ -266,10 +267,20 @@ QString IndividualEvaluator::pairName(const std::pair<int, int>& pair) const
     return mCollision[kFullRate].boneName(pair.first) + QStringLiteral(" \u00d7 ") + mCollision[kFullRate].boneName(pair.second);
 }
 
+Motion IndividualEvaluator::phenotype(const Genome& genome, const FilterSettings& settings) const
+{
+    Motion motion = mPhenotyper.applyValid(genome);
+    if (settings.footLock && mFootLock)
+        mFootLock->apply(motion);
+    return motion;
+}
+
 Evaluated IndividualEvaluator::evaluate(const Genome& genome, const FilterSettings& settings) const
 {
     Evaluated out;
     mPhenotyper.applyInto(genome, out.motion);
+    if (settings.footLock && mFootLock)
+        mFootLock->apply(out.motion);
     const Skeleton& skeleton = mPhenotyper.input().skeleton;
     if (mStride <= 1) {
         ForwardKinematicsJob fk{&skeleton, &out.motion, 0, -1, true, &out.poses};

@@ -3,6 +3,7 @@
 #include "libevo/core/error.h"
 #include "libevo/deform/searchspace.h"
 #include "libevo/evolve/dispersion.h"
+#include "libevo/evolve/footlock.h"
 #include "libevo/filters/balance.h"
 #include "libevo/filters/footskate.h"
 #include "libevo/filters/selfcollision.h"
@@ -23,6 +24,11 @@ struct FilterSettings {
     FootSkateSettings skate;
     DispersionSettings dispersion;
     int maxTries = 8;
+    // Before the filters judge a child, its ankles are held over the input's ground contacts
+    // (FootLock: two-bone IK on the legs); the child's motion is the locked one. Off by default:
+    // holding the ankles alone does not yet bring children's low-foot slide down to the input's
+    // (toes and the heel-off phase are not held; README, Planted feet).
+    bool footLock = false;
 
     // Defaults for a clip (each filter's own: contact thresholds relative to its body height,
     // tolerances in cm, cm³ and cm/s of what a child adds over the input), with balance and
@@ -123,6 +129,9 @@ public:
     // Phenotype, FK (with End Sites) and the enabled filters, for a genome valid for the space,
     // at the filters' rate (kFilterFrameTime; worst frames given in the motion's own frames).
     Evaluated evaluate(const Genome& genome, const FilterSettings& settings) const;
+    // The motion evaluate() judges for this genome: the phenotype, its feet locked when
+    // settings.footLock is on (what the designer sees and exports).
+    Motion phenotype(const Genome& genome, const FilterSettings& settings) const;
     // The filters only, on a motion with the input's layout (e.g. a library motion).
     FilterScores score(const Motion& motion, const Poses& poses, const FilterSettings& settings) const;
     // The enabled, applicable filters with every detail, on a motion with the input's layout.
@@ -147,6 +156,7 @@ private:
     Phenotyper mPhenotyper;
     MassModel mMass;
     FootPoints mFeet; // the contact candidates, found once
+    std::shared_ptr<const FootLock> mFootLock; // the input's legs and contact spans
     SelfCollisionModel mCollision[2]; // at kFullRate and kFilterRate
     int mStride = 1;                  // input frames per filter frame
     FilterApplicability mApplicable;

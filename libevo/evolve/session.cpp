@@ -126,7 +126,7 @@ Status EvolutionSession::backstep(int generation)
 
 Motion EvolutionSession::motionOf(int individual) const
 {
-    return mEvaluator.phenotyper().applyValid(currentGeneration().individuals[size_t(individual)].genome);
+    return mEvaluator.phenotype(currentGeneration().individuals[size_t(individual)].genome, filters);
 }
 
 EvolutionState EvolutionSession::state() const

@@ -43,7 +43,8 @@ QJsonObject filtersJson(const FilterSettings& f)
                                   {"maxSoleOffset", finiteOrNull(f.skate.maxSoleOffset)}}},
             {"dispersion", QJsonObject{{"enabled", f.dispersion.enabled}, {"level", f.dispersion.level},
                                        {"maxReplacements", f.dispersion.maxReplacements}, {"joints", joints}}},
-            {"maxTries", f.maxTries}};
+            {"maxTries", f.maxTries},
+            {"footLock", f.footLock}};
 }
 
 QJsonObject scoresJson(const FilterScores& s)
@@ -148,6 +149,8 @@ public:
         f.dispersion.maxReplacements = integer(d, dp, "maxReplacements", 0, 100000);
         f.dispersion.joints = indices(d, dp, "joints", jointCount);
         f.maxTries = integer(o, path, "maxTries", 1, 1000);
+        if (o.contains(QLatin1String("footLock"))) // absent in projects from before it: off
+            f.footLock = boolean(o, path, "footLock");
         return f;
     }
     FilterScores scores(const QJsonObject& o, const QString& path)

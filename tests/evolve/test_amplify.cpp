@@ -146,7 +146,7 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
 
         // The file is the genome's phenotype, and re-scoring it gives the manifest's scores.
         const Clip clip = test::loadOrFail(dir.filePath(file)).clip;
-        EXPECT_EQ(clip.motion.values(), evaluator.phenotyper().applyValid(genome).values());
+        EXPECT_EQ(clip.motion.values(), evaluator.phenotype(genome, report.filters).values()); // with its feet locked
         const FilterScores again = evaluator.score(clip.motion, computePoses(clip, true), report.filters);
         const QJsonObject s = v[QStringLiteral("scores")].toObject();
         EXPECT_TRUE(nearRelative(s[QStringLiteral("balance")].toDouble(), again.balance, 1e-9)) << k;
