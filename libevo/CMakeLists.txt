@@ -6,6 +6,8 @@ set(EVO_SOURCES
   motion/skeleton.cpp
   motion/motion.cpp
   motion/rotation.cpp
+  motion/signedaxis.cpp
+  motion/reframe.cpp
   motion/forwardkinematics.cpp
   curves/channelcurve.cpp
   deform/channelref.cpp

@@ -340,6 +340,27 @@ QString jointName(const aiNode* node, int index)
 
 } // namespace
 
+namespace {
+
+// What the file says one of its units is: glTF is metres by its specification; FBX says its
+// centimetres per unit (GlobalSettings UnitScaleFactor, which Assimp keeps as metadata without
+// applying it); 0 for anything else.
+double fileMetresPerUnit(const aiScene& scene, const QString& file)
+{
+    const QString suffix = QFileInfo(file).suffix().toLower();
+    if (suffix == QLatin1String("glb") || suffix == QLatin1String("gltf"))
+        return 1.0;
+    if (suffix != QLatin1String("fbx") || !scene.mMetaData)
+        return 0.0;
+    double centimetres = 0.0;
+    float single = 0.0f;
+    if (!scene.mMetaData->Get("UnitScaleFactor", centimetres) && scene.mMetaData->Get("UnitScaleFactor", single))
+        centimetres = single;
+    return std::isfinite(centimetres) && centimetres > 0.0 ? centimetres / 100.0 : 0.0;
+}
+
+} // namespace
+
 Result<LoadedClip> clipFromScene(const aiScene& scene, const ReadOptions& options)
 {
     const QString& file = options.fileName;
@@ -524,6 +545,7 @@ Result<LoadedClip> clipFromScene(const aiScene& scene, const ReadOptions& option
                                                                  : QFileInfo(file).completeBaseName();
     result.clip.skeleton = std::move(skeleton);
     result.clip.motion = std::move(motion);
+    result.clip.metresPerUnit = fileMetresPerUnit(scene, file);
     if (Status s = result.clip.validate(); !s)
         return Error{file, 0, QStringLiteral("the imported animation is not usable: %1").arg(s.error().message)};
     return result;

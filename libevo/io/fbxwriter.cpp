@@ -328,16 +328,28 @@ private:
         FbxNode& settings = root.add("GlobalSettings");
         settings.add("Version").i32(1000);
         FbxNode& p = settings.add("Properties70");
-        // Y up, -Z forward (front axis +Z), X right: the file's own coordinates.
-        const std::array<std::pair<const char*, int>, 8> axes{{{"UpAxis", 1}, {"UpAxisSign", 1}, {"FrontAxis", 2},
-                                                               {"FrontAxisSign", 1}, {"CoordAxis", 0}, {"CoordAxisSign", 1},
-                                                               {"OriginalUpAxis", 1}, {"OriginalUpAxisSign", 1}}};
+        // The clip's axes when a profile set them, else Y up, front +Z, X right (the file's own
+        // coordinates). FrontAxis is the way the character faces and CoordAxis = up × front, as
+        // the FBX SDK and Blender's importer (fbx_utils.py RIGHT_HAND_AXES) read them.
+        const ClipAxes declared = mClip.axes.value_or(ClipAxes{});
+        const Eigen::Vector3d coord = declared.up.vector().cross(declared.forward.vector());
+        const int coordAxis = std::abs(coord.x()) > 0.5 ? 0 : std::abs(coord.y()) > 0.5 ? 1 : 2;
+        const std::array<std::pair<const char*, int>, 8> axes{{{"UpAxis", declared.up.axis},
+                                                               {"UpAxisSign", declared.up.sign},
+                                                               {"FrontAxis", declared.forward.axis},
+                                                               {"FrontAxisSign", declared.forward.sign},
+                                                               {"CoordAxis", coordAxis},
+                                                               {"CoordAxisSign", coord[coordAxis] > 0 ? 1 : -1},
+                                                               {"OriginalUpAxis", declared.up.axis},
+                                                               {"OriginalUpAxisSign", declared.up.sign}}};
         for (const auto& [name, value] : axes)
             prop(p, name, "int", "Integer").i32(value);
-        // 1 file unit = 1 cm: readers that honour units (Blender: × 0.01 into metres) scale
+        // Centimetres per file unit: the clip's units when known, else 1 (one file unit read as
+        // one centimetre). Readers that honour units (Blender: × 0.01 into metres) scale
         // uniformly, those that do not (Assimp) keep the file's numbers.
-        prop(p, "UnitScaleFactor", "double", "Number").f64(1.0);
-        prop(p, "OriginalUnitScaleFactor", "double", "Number").f64(1.0);
+        const double unit = mClip.metresPerUnit > 0.0 ? mClip.metresPerUnit * 100.0 : 1.0;
+        prop(p, "UnitScaleFactor", "double", "Number").f64(unit);
+        prop(p, "OriginalUnitScaleFactor", "double", "Number").f64(unit);
         prop(p, "AmbientColor", "ColorRGB", "Color").f64(0).f64(0).f64(0);
         prop(p, "DefaultCamera", "KString").str("Producer Perspective");
         prop(p, "TimeMode", "enum").i32(timeMode(mFps));

@@ -31,8 +31,10 @@ long long fbxKeyTime(int frame, double frameTime);
 // - rotations use each joint's own Euler order (its rotation channels in listed order, missing
 //   axes appended in X, Y, Z order), converted frame by frame with continuity (no ±180°/360°
 //   jumps between keys), declared as the Model's RotationOrder (RotationActive on);
-// - axes as in the file, declared Y up, -Z forward, X right; UnitScaleFactor 1, so one file unit
-//   is read as one centimetre (Assimp keeps the numbers; Blender scales by 0.01 into metres);
+// - axes as in the file, declared as the clip's axes (Clip::axes: up, front = the way the body
+//   faces, coord = up × front), by default Y up, front +Z, X right; UnitScaleFactor the clip's
+//   centimetres per unit (Clip::metresPerUnit × 100), by default 1, so one file unit is read as
+//   one centimetre (Assimp keeps the numbers; Blender scales by UnitScaleFactor / 100 into metres);
 // - TimeMode is the standard FBX rate equal to 1 / frameTime when there is one, else custom
 //   (14) with CustomFrameRate = 1 / frameTime; the time span runs from 0 to the last key;
 // - byte-for-byte reproducible: fixed ids, file id and creation time.

@@ -24,6 +24,8 @@
 
 #include "libevo/io/gltfwriter.h"
 
+#include "libevo/motion/reframe.h"
+
 #include "libevo/io/floatrange.h"
 
 #include "libevo/motion/forwardkinematics.h"
@@ -287,7 +289,13 @@ Status writeGltf(QIODevice& device, const Clip& clip, const QString& fileName, b
         return Error{fileName, 0, QStringLiteral("cannot write an invalid clip: %1").arg(s.error().message)};
     if (!device.isWritable())
         return Error{fileName, 0, QStringLiteral("cannot write: the device is not open for writing")};
-    auto parts = buildGltf(clip, fileName);
+    // glTF is metres, +Y up, front +Z: a clip that says its units or axes is turned into them.
+    std::optional<Clip> turned;
+    if (clip.axes || (clip.metresPerUnit > 0.0 && clip.metresPerUnit != 1.0)) {
+        const Eigen::Matrix3d rotation = axesRotation(clip.axes.value_or(ClipAxes{}), ClipAxes{});
+        turned = reframeClip(clip, rotation, clip.metresPerUnit > 0.0 ? clip.metresPerUnit : 1.0);
+    }
+    auto parts = buildGltf(turned ? *turned : clip, fileName);
     if (!parts)
         return parts.error();
     QJsonObject& json = parts->json;

@@ -12,8 +12,10 @@ namespace evo {
 // Writes a clip as glTF 2.0: binary GLB when `binary`, otherwise a .gltf JSON file with its
 // buffer embedded as a base64 data URI (so the one device holds everything).
 //
-// What the file holds (units are the clip's file units, axes as in the clip, i.e. Y up for
-// BVH; glTF readers take them as metres):
+// What the file holds (glTF's metres, +Y up and front +Z when the clip says its units
+// (Clip::metresPerUnit) or axes (Clip::axes): the clip is turned and scaled into them by
+// reframeClip(); otherwise the clip's numbers and axes as they are, i.e. Y up for BVH, which
+// glTF readers take as metres):
 // - one node per joint (named after it, rest translation = OFFSET, rest rotation identity)
 //   and one leaf node "<joint>_end" per End Site, all children of their parent joint; the
 //   scene's top nodes are the root joint and the anchor below;

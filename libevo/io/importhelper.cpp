@@ -71,7 +71,7 @@ QByteArray encodeImport(const Result<LoadedClip>& result)
     const std::vector<double>& values = motion.values();
     out << qint32(motion.channelCount()) << motion.frameTime() << quint64(values.size());
     out.writeRawData(reinterpret_cast<const char*>(values.data()), int(values.size() * sizeof(double)));
-    out << result->warnings << result->takes;
+    out << result->warnings << result->takes << clip.metresPerUnit;
     return answer;
 }
 
@@ -144,7 +144,7 @@ Result<LoadedClip> decodeImport(const QByteArray& answer, const QString& fileNam
     if (in.readRawData(reinterpret_cast<char*>(values.data()), int(bytes)) != bytes)
         return fail(QStringLiteral("a truncated motion"));
     loaded.clip.motion = Motion(channelCount, frameTime, std::move(values));
-    in >> loaded.warnings >> loaded.takes;
+    in >> loaded.warnings >> loaded.takes >> loaded.clip.metresPerUnit;
     if (in.status() != QDataStream::Ok)
         return fail(QStringLiteral("truncated after the motion"));
     if (!in.atEnd())

@@ -30,6 +30,15 @@ constexpr int kMaxHarmonics = 16;
 // ---------------------------------------------------------------------------------------
 // Writing
 
+// The input clip: its name, its BVH text and, when the file it came from said, its units.
+QJsonObject clipJson(const Clip& clip)
+{
+    QJsonObject o{{"name", clip.name}, {"bvh", QString::fromUtf8(writeBvh(clip))}};
+    if (clip.metresPerUnit > 0.0)
+        o[QStringLiteral("metresPerUnit")] = clip.metresPerUnit;
+    return o;
+}
+
 QJsonObject attributesJson(const QStringList& names, const std::vector<double>& values)
 {
     QJsonObject o;
@@ -317,7 +326,7 @@ QByteArray writeProject(const Project& project)
     const QJsonObject root{
         {"format", kFormat},
         {"version", kProjectVersion},
-        {"clip", QJsonObject{{"name", project.input.name}, {"bvh", QString::fromUtf8(writeBvh(project.input))}}},
+        {"clip", clipJson(project.input)},
         {"searchSpace", QJsonObject{{"deformers", deformers}, {"genes", genes}}},
         {"settings", evolution.settings},
         {"history", evolution.history},
@@ -373,6 +382,12 @@ Result<Project> readProject(const QByteArray& text, const QString& fileName)
     }
     project.input = std::move(loaded).value().clip;
     project.input.name = clipName;
+    if (clip.contains(QLatin1String("metresPerUnit"))) {
+        const double metres = in.number(clip["metresPerUnit"], QStringLiteral("clip.metresPerUnit"));
+        if (!in.failed() && !(metres > 0.0 && std::isfinite(metres)))
+            return Error{fileName, 0, QStringLiteral("clip.metresPerUnit: %1 is not a positive length").arg(metres)};
+        project.input.metresPerUnit = metres;
+    }
 
     const QJsonObject space = in.object(root["searchSpace"], QStringLiteral("searchSpace"));
     const QString deformersPath = QStringLiteral("searchSpace.deformers");

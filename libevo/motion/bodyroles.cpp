@@ -12,11 +12,6 @@
 
 namespace evo {
 
-QString SignedAxis::name() const
-{
-    return QStringLiteral("%1%2").arg(sign < 0 ? QLatin1Char('-') : QLatin1Char('+')).arg(QLatin1Char(char('X' + axis)));
-}
-
 QString bodyKindName(BodyKind kind)
 {
     switch (kind) {

@@ -2,6 +2,7 @@
 
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/motion.h"
+#include "libevo/motion/signedaxis.h"
 #include "libevo/motion/skeleton.h"
 
 #include <Eigen/Core>
@@ -27,14 +28,6 @@ namespace evo {
 // toe direction), or, without feet, the way the head's chain leans off the body's plane;
 // left = up × forward, and the left limbs are those standing on that side.
 enum class BodyKind : unsigned char { Biped, Quadruped, Other };
-
-struct SignedAxis {
-    int axis = 1;  // 0 = X, 1 = Y, 2 = Z
-    int sign = 1;  // +1 or -1
-    Eigen::Vector3d vector() const { Eigen::Vector3d v = Eigen::Vector3d::Zero(); v[axis] = sign; return v; }
-    QString name() const; // "+Y", "-Z"
-    bool operator==(const SignedAxis&) const = default;
-};
 
 struct BodyRoles {
     struct Arm {

@@ -1,9 +1,12 @@
 #pragma once
 
 #include "libevo/core/error.h"
+#include "libevo/motion/signedaxis.h"
 #include "libevo/motion/skeleton.h"
 
 #include <QString>
+
+#include <optional>
 
 #include <span>
 #include <vector>
@@ -55,6 +58,13 @@ struct Clip {
     QString name; // the take / animation name, or the file's base name
     Skeleton skeleton;
     Motion motion;
+    // Metres per file unit when the file says (FBX unit scale, glTF's metres), else 0. Writers
+    // declare it (FBX UnitScaleFactor; glTF is written in metres).
+    double metresPerUnit = 0.0;
+    // The axes the numbers are in when an export profile put them there; writers declare them
+    // (FBX GlobalSettings; glTF turns them to its own +Y up, +Z front). Unset: as read, and
+    // writers keep the numbers as they are.
+    std::optional<ClipAxes> axes;
 
     // Skeleton::validate() plus: at least one channel, channel counts agree, at least one
     // frame, frame time > 0 and finite, every value finite.
