@@ -41,6 +41,7 @@ set(EVO_SOURCES
   io/jsonreader.cpp
   io/filterreport.cpp
   io/pipeline.cpp
+  io/exportprofile.cpp
   filters/obb.cpp
   filters/selfcollision.cpp
   motion/bodyparts.cpp

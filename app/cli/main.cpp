@@ -7,6 +7,7 @@
 #include "libevo/evolve/filtertable.h"
 #include "libevo/io/amplifyfolder.h"
 #include "libevo/io/bodyreport.h"
+#include "libevo/io/exportprofile.h"
 #include "libevo/io/filterreport.h"
 #include "libevo/io/jsonreport.h"
 #include "libevo/io/pipeline.h"
@@ -98,14 +99,76 @@ std::optional<evo::Genome> parseGenome(const QString& text)
     return genome;
 }
 
+// --profile, with --root-motion and --height: nullopt without --profile; false after printing
+// what is wrong.
+struct ProfileArguments {
+    bool ok = true;
+    std::optional<evo::ExportProfile> profile;
+};
+ProfileArguments parseProfile(const QCommandLineParser& parser, const QCommandLineOption& profile,
+                              const QCommandLineOption& rootMotion, const QCommandLineOption& height)
+{
+    ProfileArguments result;
+    if (!parser.isSet(profile)) {
+        if (parser.isSet(rootMotion) || parser.isSet(height)) {
+            printError(QStringLiteral("--root-motion and --height go with --profile"));
+            result.ok = false;
+        }
+        return result;
+    }
+    result.profile = evo::findExportProfile(parser.value(profile));
+    if (!result.profile) {
+        printError(QStringLiteral("--profile: \"%1\" is not one of %2").arg(parser.value(profile), evo::exportProfileNames().join(QStringLiteral(", "))));
+        result.ok = false;
+        return result;
+    }
+    if (parser.isSet(rootMotion)) {
+        const auto mode = evo::parseRootMotion(parser.value(rootMotion));
+        if (!mode) {
+            printError(QStringLiteral("--root-motion: \"%1\" is not keep, in-place or root-bone").arg(parser.value(rootMotion)));
+            result.ok = false;
+            return result;
+        }
+        result.profile->rootMotion = *mode;
+    }
+    if (parser.isSet(height)) {
+        bool number = false;
+        const double metres = parser.value(height).toDouble(&number);
+        if (!number || !(metres > 0.0) || metres > 1000.0) {
+            printError(QStringLiteral("--height: \"%1\" is not a height in metres (more than 0, at most 1000)").arg(parser.value(height)));
+            result.ok = false;
+            return result;
+        }
+        result.profile->heightMetres = metres;
+    }
+    return result;
+}
+
+// The plan of a profile for `input`, its note (how big the character was taken to be) on
+// stderr; nullopt after printing the error.
+std::optional<evo::ProfilePlan> planAndNote(const evo::Clip& input, const evo::ExportProfile& profile, const QString& what)
+{
+    auto plan = evo::planProfile(input, profile);
+    if (!plan) {
+        printError(QStringLiteral("%1: %2").arg(what, plan.error().message));
+        return std::nullopt;
+    }
+    if (!plan->size.note.isEmpty())
+        std::fprintf(stderr, "note: %s: %s\n", qUtf8Printable(what), qUtf8Printable(plan->size.note));
+    return std::move(plan.value());
+}
+
 constexpr const char* kUsage =
     "Commands:\n"
     "  info FILE                    joints, frames, frame time, channels and End Sites as JSON\n"
     "  positions FILE               world joint positions per frame as JSON (file units)\n"
     "  body FILE [--json]           the body found by its shape: kind, up and forward axes,\n"
     "                               height and which joint plays which role\n"
-    "  convert IN OUT               write IN (a motion file or a project's clip) as OUT\n"
-    "                               (.bvh, .fbx, .glb, .gltf or .dae)\n"
+    "  convert IN OUT [--profile blender|unity|unreal|maya [--root-motion keep|in-place|root-bone]\n"
+    "          [--height M]]        write IN (a motion file or a project's clip) as OUT\n"
+    "                               (.bvh, .fbx, .glb, .gltf or .dae); --profile: in that engine's\n"
+    "                               units, up and forward axes and root motion, sized by the\n"
+    "                               file's units, else a person 1.75 m tall (--height M sets it)\n"
     "  loop IN --out OUT [--json]   the best cycle of IN (at least 0.8 s, the body travels, each\n"
     "                               foot has a stance) closed into a seamless loop; prints start,\n"
     "                               end, frames and the wrap step before and after (fractions of\n"
@@ -130,7 +193,8 @@ constexpr const char* kUsage =
     "  evolve P.motionevo --generations N --population P --select K --filters a,b --seed S --out DIR\n"
     "                               breed N generations with a scripted selection\n"
     "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
-    "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] --out DIR\n"
+    "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] [--profile P [--root-motion R]\n"
+    "          [--height M]] --out DIR\n"
     "                               breed N variants around the library motions (or the\n"
     "                               current generation) into DIR with a manifest.json\n"
     "  sheet FILE_OR_DIR --out sheet.png [--columns N] [--cell WxH] [--limit N]\n"
@@ -201,11 +265,19 @@ int main(int argc, char* argv[])
                                   QStringLiteral("320x220"));
     const QCommandLineOption limit(QStringLiteral("limit"), QStringLiteral("Most motions on a contact sheet."), QStringLiteral("N"),
                                    QStringLiteral("100"));
+    const QCommandLineOption profile(QStringLiteral("profile"),
+                                     QStringLiteral("convert, amplify: write for this engine: %1.").arg(evo::exportProfileNames().join(QStringLiteral(", "))),
+                                     QStringLiteral("engine"));
+    const QCommandLineOption rootMotion(QStringLiteral("root-motion"),
+                                        QStringLiteral("With --profile: keep, in-place or root-bone (the profile's own by default)."),
+                                        QStringLiteral("mode"));
+    const QCommandLineOption height(QStringLiteral("height"), QStringLiteral("With --profile: the character's height in metres."),
+                                    QStringLiteral("M"));
     for (const QCommandLineOption& o : tolerances)
         parser.addOption(o);
     parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
-                       columns, cell, limit});
+                       columns, cell, limit, profile, rootMotion, height});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
     parser.process(app);
 
@@ -249,8 +321,23 @@ int main(int argc, char* argv[])
     if (command == QLatin1String("convert")) {
         if (args.size() != 3)
             return usage("expected IN and OUT");
+        const ProfileArguments engine = parseProfile(parser, profile, rootMotion, height);
+        if (!engine.ok)
+            return 2;
         const auto clip = load(args[1], parser.value(take));
-        return clip ? writeClip(args[2], *clip) : 1;
+        if (!clip)
+            return 1;
+        if (!engine.profile)
+            return writeClip(args[2], *clip);
+        const auto plan = planAndNote(*clip, *engine.profile, args[1]);
+        if (!plan)
+            return 1;
+        auto profiled = evo::applyProfile(*clip, *plan);
+        if (!profiled) {
+            printError(QStringLiteral("%1: %2").arg(args[1], profiled.error().message));
+            return 1;
+        }
+        return writeClip(args[2], profiled.value());
     }
     if (command == QLatin1String("loop")) {
         if (args.size() != 2 || !parser.isSet(out))
@@ -472,6 +559,9 @@ int main(int argc, char* argv[])
                 return 2;
             }
         }
+        const ProfileArguments engine = parseProfile(parser, profile, rootMotion, height);
+        if (!engine.ok)
+            return 2;
         const auto project = loadProject(args[1]);
         if (!project)
             return 1;
@@ -479,6 +569,9 @@ int main(int argc, char* argv[])
         output.outDir = parser.value(out);
         output.format = parser.value(format);
         output.projectName = QFileInfo(args[1]).fileName();
+        output.profile = engine.profile;
+        if (engine.profile && !planAndNote(project->input, *engine.profile, args[1]))
+            return 1;
         // At most one progress line every half second, from whichever worker reports.
         std::mutex progressLock;
         QElapsedTimer clock, sinceLine;

@@ -81,7 +81,8 @@ QString manifestFileName(int shardIndex, int shardCount)
     return QStringLiteral("manifest.shard-%1-of-%2.json").arg(shardIndex).arg(shardCount);
 }
 
-QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output)
+QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
+                           const ProfilePlan* plan)
 {
     const QString format = output.format.toLower();
     QJsonArray variants;
@@ -120,6 +121,8 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
                                          {"maxSpeed", options.timing.maxSpeed}}},
                   {"parents", parents},
                   {"variants", variants}};
+    if (plan)
+        o[QStringLiteral("profile")] = profilePlanJson(*plan);
     if (options.shardCount > 1)
         o[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(options.shardIndex).arg(options.shardCount);
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
@@ -139,10 +142,23 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
         return Error{output.outDir, 0, QStringLiteral("cannot create the output folder")};
 
     const Clip& input = session.evaluator().phenotyper().input();
+    std::optional<ProfilePlan> plan;
+    if (output.profile) {
+        auto planned = planProfile(input, *output.profile);
+        if (!planned)
+            return planned.error();
+        plan = std::move(planned.value());
+    }
     const int count = options.count;
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
-        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion};
+        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit};
+        if (plan) {
+            auto profiled = applyProfile(clip, *plan);
+            if (!profiled)
+                return Error{dir.filePath(name), 0, profiled.error().message};
+            clip = std::move(profiled.value());
+        }
         return writeVariant(*writer, dir.filePath(name), clip);
     };
     auto report = amplify(session, options, sink, control);
@@ -152,7 +168,7 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     QSaveFile file(manifest);
     if (!file.open(QIODevice::WriteOnly))
         return Error{manifest, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
-    file.write(amplifyManifest(report.value(), options, output));
+    file.write(amplifyManifest(report.value(), options, output, plan ? &*plan : nullptr));
     if (!file.commit())
         return Error{manifest, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
     return report;

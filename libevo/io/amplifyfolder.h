@@ -1,6 +1,7 @@
 #pragma once
 
 #include "libevo/evolve/amplify.h"
+#include "libevo/io/exportprofile.h"
 #include "libevo/io/projectfile.h"
 
 #include <QByteArray>
@@ -16,6 +17,9 @@ struct AmplifyOutput {
     QString outDir;
     QString format = QStringLiteral("bvh"); // "bvh", "fbx", "glb" or "dae" (case-insensitive)
     QString projectName;                    // the manifest's "project", e.g. "walk.motionevo"
+    // When set, every variant is written through this engine profile (planned once on the
+    // input, so all variants share one size and axes).
+    std::optional<ExportProfile> profile;
 };
 
 // "variant_<k + 1>.<format>", the number zero-padded to as many digits as `count` has
@@ -29,6 +33,7 @@ QString manifestFileName(int shardIndex, int shardCount);
 //    "filters": [names on], "applicable": {filter: bool}, "notes": {filter: why not},
 //    "units": {"balance": "cm", "collision": "cm3", "skate": "cm/s"},
 //    "timing": {"maxOffset", "minSpeed", "maxSpeed"},
+//    ["profile": profilePlanJson() when written through a profile,]
 //    "parents": [sources],
 //    "variants": [{"file", "genome": [...], "parents": [sources], "seed",
 //                  "scores": {"balance", "collision", "skate", "pass", "tries", "bestEffort"},
@@ -36,7 +41,8 @@ QString manifestFileName(int shardIndex, int shardCount);
 // 64-bit seeds are decimal strings (JSON numbers are doubles). Scores are the bred motion's,
 // before timing. Merge rule: the shards' manifests have the same fields but "shard", and
 // their "variants" concatenated in shard order are the unsharded run's "variants".
-QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output);
+QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
+                           const ProfilePlan* plan = nullptr);
 
 // Amplifies and writes: the output folder is created; a format this build cannot write, or
 // not one of the three, is refused before any work ("unknown format \"obj\"; expected bvh,
