@@ -60,6 +60,8 @@ evo_add_test(test_fbx SOURCES io/test_fbxwriter.cpp)
 evo_add_test(test_fbx_interop SOURCES io/test_fbx_interop.cpp LABELS interop)
 evo_add_test(test_collada SOURCES io/test_colladawriter.cpp)
 evo_add_test(test_collada_interop SOURCES io/test_collada_interop.cpp LABELS interop)
+evo_add_test(test_exportprofile SOURCES io/test_exportprofile.cpp)
+evo_add_test(test_profile_interop SOURCES io/test_profile_interop.cpp LABELS interop)
 # The Debian package (cpack from this build tree), label package.
 evo_add_test(test_package SOURCES packaging/test_package.cpp LIBS Qt6::Core Qt6::Gui LABELS package)
 target_compile_definitions(test_package PRIVATE EVO_BUILD_DIR="${CMAKE_BINARY_DIR}")
