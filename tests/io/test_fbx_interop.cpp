@@ -83,7 +83,10 @@ TEST_P(FbxInterop, BlenderSeesTheSameJointPositions)
     const double scale = dot / norm;
     const double power = std::pow(10.0, std::round(std::log10(scale)));
     EXPECT_NEAR(scale / power, 1.0, 1e-4) << "Blender's scale " << scale << " is not a power of ten";
-    EXPECT_EQ(power, 0.01) << "UnitScaleFactor 1 (centimetres) read into Blender's metres";
+    // The file's UnitScaleFactor is the clip's centimetres per unit (1 when its file had no units):
+    // Blender reads it into metres.
+    const double metresPerUnit = clip.metresPerUnit > 0.0 ? clip.metresPerUnit : 0.01;
+    EXPECT_NEAR(power, metresPerUnit, 1e-12 * metresPerUnit) << "UnitScaleFactor read into Blender's metres";
 
     double worst = 0.0;
     for (int f = 0; f < poses.frameCount; ++f)

@@ -389,7 +389,8 @@ TEST_P(FbxExport, IsWellFormedFbx74)
         ASSERT_TRUE(settings->p(name)) << name;
     EXPECT_EQ(settings->p("UpAxis")->props[4].integer, 1);
     EXPECT_EQ(settings->p("FrontAxis")->props[4].integer, 2);
-    EXPECT_EQ(settings->p("UnitScaleFactor")->props[4].number, 1.0);
+    // The clip's centimetres per unit when its file said (glTF: metres, 100), else 1.
+    EXPECT_EQ(settings->p("UnitScaleFactor")->props[4].number, clip.metresPerUnit > 0.0 ? clip.metresPerUnit * 100.0 : 1.0);
     EXPECT_EQ(settings->p("CustomFrameRate")->props[4].number, 1.0 / frameTime);
     EXPECT_EQ(settings->p("TimeSpanStop")->props[4].integer, std::llround((frames - 1) * frameTime * 46186158000.0));
 
