@@ -6,6 +6,8 @@ set(EVO_SOURCES
   motion/skeleton.cpp
   motion/motion.cpp
   motion/rotation.cpp
+  motion/signedaxis.cpp
+  motion/reframe.cpp
   motion/forwardkinematics.cpp
   curves/channelcurve.cpp
   deform/channelref.cpp
@@ -39,6 +41,7 @@ set(EVO_SOURCES
   io/jsonreader.cpp
   io/filterreport.cpp
   io/pipeline.cpp
+  io/exportprofile.cpp
   filters/obb.cpp
   filters/selfcollision.cpp
   motion/bodyparts.cpp
