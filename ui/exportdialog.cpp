@@ -90,6 +90,16 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     mFormat->addItem(tr("Collada 1.4 (.dae) — Blender, older tools"), QStringLiteral("dae"));
     mFormat->setCurrentIndex(std::max(0, mFormat->findData(settings.value(QStringLiteral("export/format"), QStringLiteral("bvh")))));
 
+    mProfile = new QComboBox(this);
+    mProfile->addItem(tr("None — the numbers as they are"), QString());
+    mProfile->addItem(tr("Blender — metres, Z up, facing −Y"), QStringLiteral("blender"));
+    mProfile->addItem(tr("Unity — metres, Y up, facing +Z"), QStringLiteral("unity"));
+    mProfile->addItem(tr("Unreal — centimetres, Z up, facing +X, root motion on a root bone"), QStringLiteral("unreal"));
+    mProfile->addItem(tr("Maya — centimetres, Y up, facing +Z"), QStringLiteral("maya"));
+    mProfile->setToolTip(tr("Units, axes and root motion the engine expects; a character without units in its file is "
+                            "taken to be 1.75 m tall"));
+    mProfile->setCurrentIndex(std::max(0, mProfile->findData(settings.value(QStringLiteral("export/profile"), QString()))));
+
     mPattern = new QLineEdit(settings.value(QStringLiteral("export/pattern"), ExportRequest().pattern).toString(), this);
     mPattern->setToolTip(tr("{project}, {generation}, {index} and {name} are replaced; a name that is taken gets a number"));
     mKeepSpaces = new QCheckBox(tr("Keep spaces"), this);
@@ -105,6 +115,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     form->addRow(tr("Export"), sources);
     form->addRow(tr("Folder"), folderRow);
     form->addRow(tr("Format"), mFormat);
+    form->addRow(tr("Engine"), mProfile);
     form->addRow(tr("File names"), mPattern);
     form->addRow(QString(), mKeepSpaces);
     form->addRow(QString(), mPreview);
@@ -130,6 +141,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
         settings.setValue(QStringLiteral("export/format"), mFormat->currentData());
         settings.setValue(QStringLiteral("export/pattern"), mPattern->text());
         settings.setValue(QStringLiteral("export/keepSpaces"), mKeepSpaces->isChecked());
+        settings.setValue(QStringLiteral("export/profile"), mProfile->currentData());
         accept();
     });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -146,6 +158,7 @@ ExportRequest ExportDialog::request() const
     r.extension = mFormat->currentData().toString();
     r.pattern = mPattern->text();
     r.keepSpaces = mKeepSpaces->isChecked();
+    r.profile = mProfile->currentData().toString();
     return r;
 }
 

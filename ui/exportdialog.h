@@ -27,6 +27,9 @@ struct ExportRequest {
     // Spaces in names are kept only when asked: by default they become '_' like the
     // characters no file system takes.
     bool keepSpaces = false;
+    // An engine profile ("blender", "unity", "unreal", "maya"; libevo/io/exportprofile.h):
+    // units, axes and root motion for that engine. Empty: the numbers as they are.
+    QString profile;
 };
 
 // One motion to write.
@@ -69,6 +72,7 @@ public:
 
 private:
     void updatePreview();
+    QComboBox* mProfile = nullptr;
 
     QString mProject;
     FirstItem mFirstItem;

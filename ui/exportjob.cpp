@@ -7,9 +7,19 @@
 
 namespace evo {
 
-ExportPlan planExport(std::vector<ExportItem> items, const ExportRequest& request, const QString& project)
+Result<ExportPlan> planExport(std::vector<ExportItem> items, const ExportRequest& request, const QString& project,
+                              const Clip& input)
 {
     ExportPlan plan;
+    if (!request.profile.isEmpty()) {
+        const std::optional<ExportProfile> profile = findExportProfile(request.profile);
+        if (!profile)
+            return Error{QString(), 0, QStringLiteral("there is no engine profile \"%1\"").arg(request.profile)};
+        auto planned = planProfile(input, *profile);
+        if (!planned)
+            return planned.error();
+        plan.profile = std::move(planned.value());
+    }
     const QDir folder(request.folder);
     for (const QString& name : exportFileNames(request.pattern, project, items, request.extension, request.keepSpaces)) {
         const QString path = folder.filePath(name);
@@ -38,7 +48,11 @@ ExportOutcome runExport(const ExportPlan& plan, bool overwrite, const std::atomi
         const QString& path = plan.paths[i];
         if (!overwrite && QFileInfo::exists(path)) {
             ++outcome.skipped;
-        } else if (Status s = writeMotionFile(path, plan.items[size_t(i)].clip); !s) {
+        } else if (auto clip = plan.profile ? applyProfile(plan.items[size_t(i)].clip, *plan.profile)
+                                            : Result<Clip>(plan.items[size_t(i)].clip);
+                   !clip) {
+            outcome.errors << QStringLiteral("%1: %2").arg(path, clip.error().message);
+        } else if (Status s = writeMotionFile(path, clip.value()); !s) {
             outcome.errors << QStringLiteral("%1: %2").arg(path, s.error().message);
         } else {
             ++outcome.written;

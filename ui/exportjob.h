@@ -2,10 +2,13 @@
 
 #include "ui/exportdialog.h"
 
+#include "libevo/io/exportprofile.h"
+
 #include <QStringList>
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace evo {
@@ -16,8 +19,12 @@ struct ExportPlan {
     std::vector<ExportItem> items;
     QStringList paths;
     QStringList existing; // paths that exist now
+    std::optional<ProfilePlan> profile; // the request's engine profile, planned on the input
 };
-ExportPlan planExport(std::vector<ExportItem> items, const ExportRequest& request, const QString& project);
+// `input`: the clip the items were bred from, which the profile is planned on (the same size
+// and axes for every item). Errors: an unknown profile, one that cannot be planned on it.
+Result<ExportPlan> planExport(std::vector<ExportItem> items, const ExportRequest& request, const QString& project,
+                              const Clip& input);
 
 // What an export did.
 struct ExportOutcome {

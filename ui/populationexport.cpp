@@ -98,7 +98,10 @@ Status PopulationView::startExport(const ExportRequest& request, Existing existi
         return Error{QString(), 0, tr("wait for the current job to finish, or cancel it")};
     if (request.folder.isEmpty())
         return Error{QString(), 0, tr("choose a folder to export to")};
-    ExportPlan plan = planExport(exportItems(request.source), request, projectName());
+    auto planned = planExport(exportItems(request.source), request, projectName(), mDocument->input());
+    if (!planned)
+        return planned.error();
+    ExportPlan plan = std::move(planned.value());
     if (plan.items.empty())
         return Error{QString(), 0, tr("there is nothing to export: select individuals, save to the library or breed first")};
     bool replace = existing == Existing::Replace;

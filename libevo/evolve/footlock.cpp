@@ -128,7 +128,7 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
     const Skeleton& s = *mSkeleton;
     const int frames = motion.frameCount();
     const int blend = std::max(1, int(std::lround(blendSeconds / motion.frameTime())));
-    Clip clip{QString(), s, motion};
+    Clip clip{QString(), s, motion, 0.0, std::nullopt};
     Poses poses = computePoses(clip);
     for (const LegContacts& leg : mLegs) {
         // Per frame: the lock's weight and where the ankle is held (horizontally).

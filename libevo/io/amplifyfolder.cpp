@@ -152,7 +152,7 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     const int count = options.count;
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
-        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit};
+        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes};
         if (plan) {
             auto profiled = applyProfile(clip, *plan);
             if (!profiled)

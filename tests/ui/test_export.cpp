@@ -2,6 +2,7 @@
 // without being told to, cancelling between files.
 
 #include "ui/exportjob.h"
+#include "libevo/motion/bodyroles.h"
 #include "tests/support/testdata.h"
 
 #include <QApplication>
@@ -75,7 +76,7 @@ TEST(Export, ExistingFilesAreKeptUnlessOverwriting)
     request.folder = dir.filePath(QStringLiteral("out")); // created by the export
     request.pattern = QStringLiteral("{project}_{index}");
     std::vector<ExportItem> items{individual(walk, 0, 0), individual(walk, 0, 1)};
-    ExportPlan plan = planExport(items, request, QStringLiteral("walk"));
+    ExportPlan plan = planExport(items, request, QStringLiteral("walk"), walk).value();
     ASSERT_EQ(plan.paths.size(), 2);
     EXPECT_TRUE(plan.existing.isEmpty());
     ExportOutcome first = runExport(plan, false);
@@ -88,7 +89,7 @@ TEST(Export, ExistingFilesAreKeptUnlessOverwriting)
 
     // Again, with a different motion: the plan sees both files; without overwrite they stay.
     std::vector<ExportItem> again{individual(faster, 0, 0), individual(faster, 0, 1)};
-    ExportPlan second = planExport(again, request, QStringLiteral("walk"));
+    ExportPlan second = planExport(again, request, QStringLiteral("walk"), walk).value();
     EXPECT_EQ(second.existing, second.paths);
     ExportOutcome kept = runExport(second, false);
     EXPECT_EQ(kept.written, 0);
@@ -109,7 +110,7 @@ TEST(Export, CancelStopsBetweenFiles)
     std::vector<ExportItem> items;
     for (int i = 0; i < 5; ++i)
         items.push_back(individual(walk, 1, i));
-    const ExportPlan plan = planExport(items, request, QStringLiteral("walk"));
+    const ExportPlan plan = planExport(items, request, QStringLiteral("walk"), walk).value();
     std::atomic<bool> cancel{false};
     int calls = 0;
     const ExportOutcome outcome = runExport(plan, false, &cancel, [&](int done, int total) {
@@ -125,6 +126,35 @@ TEST(Export, CancelStopsBetweenFiles)
     EXPECT_FALSE(QFile::exists(plan.paths[2]));
 }
 
+// An engine profile: every file written in the engine's units and axes, planned once on the
+// input (the CMU walk, 25 units tall and without units, arrives 1.75 m tall in metres, Z up for
+// Blender); an unknown profile is refused before anything is written.
+TEST(Export, AnEngineProfileWritesEveryFileInItsUnitsAndAxes)
+{
+    const Clip walk = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"))).clip;
+    QTemporaryDir dir;
+    ExportRequest request;
+    request.folder = dir.path();
+    request.pattern = QStringLiteral("{index}");
+    request.extension = QStringLiteral("bvh");
+    request.profile = QStringLiteral("blender");
+    auto plan = planExport({individual(walk, 0, 0), individual(walk, 0, 1)}, request, QStringLiteral("walk"), walk);
+    ASSERT_TRUE(plan.ok()) << qPrintable(plan.error().message);
+    ASSERT_TRUE(plan->profile.has_value());
+    EXPECT_NEAR(plan->profile->size.heightMetres, 1.75, 1e-9);
+    const ExportOutcome outcome = runExport(plan.value(), false);
+    EXPECT_EQ(outcome.written, 2);
+    ASSERT_TRUE(outcome.errors.isEmpty()) << outcome.errors.join('\n').toStdString();
+    const Clip written = test::loadOrFail(plan->paths[0]).clip;
+    const BodyRoles roles = findBodyRoles(written);
+    EXPECT_EQ(roles.up.name(), QStringLiteral("+Z"));
+    EXPECT_NEAR(roles.height, 1.75, 0.02); // metres (what the body finder measures, as the plan did)
+    request.profile = QStringLiteral("godot");
+    auto refused = planExport({individual(walk, 0, 0)}, request, QStringLiteral("walk"), walk);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_TRUE(refused.error().message.contains(QStringLiteral("godot")));
+}
+
 TEST(Export, AnUnwritableFolderIsReported)
 {
     const Clip walk = test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
@@ -134,7 +164,7 @@ TEST(Export, AnUnwritableFolderIsReported)
     blocker.close();
     ExportRequest request;
     request.folder = dir.filePath(QStringLiteral("file/sub")); // a file where a folder should be
-    const ExportPlan plan = planExport({individual(walk, 0, 0)}, request, QStringLiteral("walk"));
+    const ExportPlan plan = planExport({individual(walk, 0, 0)}, request, QStringLiteral("walk"), walk).value();
     const ExportOutcome outcome = runExport(plan, false);
     EXPECT_EQ(outcome.written, 0);
     ASSERT_EQ(outcome.errors.size(), 1);
@@ -196,9 +226,9 @@ TEST(Export, TheDialogPreviewsTheRealFirstFileName)
     ExportRequest request = again.request();
     request.folder = QStringLiteral("/tmp/out");
     ExportItem entry = firstItem(ExportRequest::Source::Library);
-    EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk")).paths, QStringList{QStringLiteral("/tmp/out/Proud walk.fbx")});
+    EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk"), entry.clip).value().paths, QStringList{QStringLiteral("/tmp/out/Proud walk.fbx")});
     request.keepSpaces = false;
-    EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk")).paths, QStringList{QStringLiteral("/tmp/out/Proud_walk.fbx")});
+    EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk"), entry.clip).value().paths, QStringList{QStringLiteral("/tmp/out/Proud_walk.fbx")});
     QSettings().remove(QStringLiteral("export"));
 }
 
