@@ -6,6 +6,7 @@
 #include "libevo/motion/bodyroles.h"
 
 #include <QHeaderView>
+#include <QMenu>
 #include <QScrollBar>
 #include <QTreeWidgetItemIterator>
 
@@ -47,6 +48,14 @@ ChannelTree::ChannelTree(Document* document, QWidget* parent) : QTreeWidget(pare
     connect(document, &Document::projectReset, this, &ChannelTree::rebuild);
     connect(document, &Document::spaceChanged, this, &ChannelTree::updateDeformedBy);
     connect(this, &QTreeWidget::itemSelectionChanged, this, [this] { emit channelsSelected(selectedChannels()); });
+    connect(this, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
+        const int v = item->data(0, kChannelRole).toInt();
+        const bool hidden = std::find(mHidden.begin(), mHidden.end(), v) != mHidden.end();
+        if (column == 0 && v >= 0 && (item->checkState(0) == Qt::Unchecked) != hidden)
+            setChannelShown(v, item->checkState(0) == Qt::Checked);
+    });
+    setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(this, &QWidget::customContextMenuRequested, this, &ChannelTree::contextMenu);
     rebuild();
 }
 
@@ -56,6 +65,12 @@ void ChannelTree::rebuild()
     const QSignalBlocker blocker(this);
     clear();
     mCurrent = -1;
+    const bool had = !mHidden.empty() || !mSolo.empty() || !mLocked.empty();
+    mHidden.clear();
+    mSolo.clear();
+    mLocked.clear();
+    if (had)
+        emit channelStatesChanged();
     const Skeleton& skeleton = mDocument->input().skeleton;
     const std::vector<QString> by = deformedBy(*mDocument);
     // Each joint's body role, found by the skeleton's shape, beside its name.
@@ -82,6 +97,8 @@ void ChannelTree::rebuild()
             channel->setIcon(0, channelSwatch(channelColour(skeleton, index)));
             channel->setToolTip(0, channelLabel(skeleton, index));
             channel->setForeground(0, palette().color(QPalette::PlaceholderText));
+            channel->setFlags(channel->flags() | Qt::ItemIsUserCheckable);
+            channel->setCheckState(0, Qt::Checked); // shown
             if (std::find(keep.begin(), keep.end(), index) != keep.end())
                 channel->setSelected(true);
         }
@@ -97,10 +114,83 @@ void ChannelTree::updateDeformedBy()
     for (QTreeWidgetItemIterator it(this); *it; ++it) {
         const int v = (*it)->data(0, kChannelRole).toInt();
         if (v >= 0 && size_t(v) < by.size()) {
-            (*it)->setText(1, by[size_t(v)]);
             (*it)->setToolTip(1, by[size_t(v)]);
+            showStates(v, *it, by[size_t(v)]);
         }
     }
+}
+
+namespace {
+void toggle(std::vector<int>& set, int channel, bool on)
+{
+    const auto it = std::find(set.begin(), set.end(), channel);
+    if (on && it == set.end())
+        set.push_back(channel);
+    else if (!on && it != set.end())
+        set.erase(it);
+}
+} // namespace
+
+void ChannelTree::showStates(int channel, QTreeWidgetItem* item, const QString& deformers)
+{
+    if (!item)
+        return;
+    const QSignalBlocker blocker(this);
+    auto in = [](const std::vector<int>& v, int ch) { return std::find(v.begin(), v.end(), ch) != v.end(); };
+    QStringList marks;
+    if (in(mSolo, channel))
+        marks << tr("solo");
+    if (in(mLocked, channel))
+        marks << tr("locked");
+    item->setText(1, marks.isEmpty() ? deformers : marks.join(QStringLiteral(", ")) + QStringLiteral(" · ") + deformers);
+    item->setCheckState(0, in(mHidden, channel) ? Qt::Unchecked : Qt::Checked);
+}
+
+void ChannelTree::setChannelShown(int channel, bool shown)
+{
+    toggle(mHidden, channel, !shown);
+    showStates(channel, channelItem(channel), channelItem(channel) ? channelItem(channel)->toolTip(1) : QString());
+    emit channelStatesChanged();
+}
+
+void ChannelTree::setChannelSolo(int channel, bool solo)
+{
+    toggle(mSolo, channel, solo);
+    showStates(channel, channelItem(channel), channelItem(channel) ? channelItem(channel)->toolTip(1) : QString());
+    emit channelStatesChanged();
+}
+
+void ChannelTree::setChannelLocked(int channel, bool locked)
+{
+    toggle(mLocked, channel, locked);
+    showStates(channel, channelItem(channel), channelItem(channel) ? channelItem(channel)->toolTip(1) : QString());
+    emit channelStatesChanged();
+}
+
+void ChannelTree::contextMenu(const QPoint& at)
+{
+    QTreeWidgetItem* item = itemAt(at);
+    const int channel = item ? item->data(0, kChannelRole).toInt() : -1;
+    if (channel < 0)
+        return;
+    auto in = [](const std::vector<int>& v, int ch) { return std::find(v.begin(), v.end(), ch) != v.end(); };
+    QMenu menu(this);
+    QAction* shown = menu.addAction(tr("Show Curve"));
+    shown->setCheckable(true);
+    shown->setChecked(!in(mHidden, channel));
+    QAction* solo = menu.addAction(tr("Solo (Only Solo Curves Drawn)"));
+    solo->setCheckable(true);
+    solo->setChecked(in(mSolo, channel));
+    QAction* locked = menu.addAction(tr("Lock (Its Lattice Points Stay Put)"));
+    locked->setCheckable(true);
+    locked->setChecked(in(mLocked, channel));
+    QAction* chosen = menu.exec(viewport()->mapToGlobal(at));
+    if (chosen == shown)
+        setChannelShown(channel, shown->isChecked());
+    else if (chosen == solo)
+        setChannelSolo(channel, solo->isChecked());
+    else if (chosen == locked)
+        setChannelLocked(channel, locked->isChecked());
 }
 
 QTreeWidgetItem* ChannelTree::channelItem(int channel) const

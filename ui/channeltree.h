@@ -30,16 +30,33 @@ public:
     // text, in pixels (the window sizes its dock from this at first start).
     int contentWidth() const;
 
+    // The graph editor's switches per channel, as in Blender's and Maya's channel lists: the
+    // check box before a channel shows or hides its curve; its context menu makes it solo (only
+    // solo curves are drawn while any is) or locked (its lattice points cannot be dragged). The
+    // second column says "solo" / "locked". A new project clears them.
+    void setChannelShown(int channel, bool shown);
+    void setChannelSolo(int channel, bool solo);
+    void setChannelLocked(int channel, bool locked);
+    std::vector<int> hiddenChannels() const { return mHidden; }
+    std::vector<int> soloChannels() const { return mSolo; }
+    std::vector<int> lockedChannels() const { return mLocked; }
+
 signals:
     void channelsSelected(const std::vector<int>& channels);
+    void channelStatesChanged(); // hidden, solo or locked changed
 
 private:
     void rebuild();
     void updateDeformedBy();
     QTreeWidgetItem* channelItem(int channel) const;
 
+    // The row's check box and its second column ("solo, locked · deformers").
+    void showStates(int channel, QTreeWidgetItem* item, const QString& deformers);
+    void contextMenu(const QPoint& at);
+
     Document* mDocument;
     int mCurrent = -1;
+    std::vector<int> mHidden, mSolo, mLocked;
 };
 
 } // namespace evo

@@ -88,6 +88,7 @@ CurveView::CurveView(Document* document, QWidget* parent) : QWidget(parent), mDo
     connect(document, &Document::spaceChanged, this, qOverload<>(&QWidget::update));
     connect(document, &Document::projectReset, this, [this] {
         mChannels.clear();
+        mSet.clear();
         mSelected.reset();
         mActive = -1;
         frameAll();
@@ -96,12 +97,34 @@ CurveView::CurveView(Document* document, QWidget* parent) : QWidget(parent), mDo
 
 void CurveView::setChannels(const std::vector<int>& channels)
 {
-    mChannels = channels;
+    mSet = channels;
+    applyChannelStates();
     mSelected.reset();
     mSelectedChannel = -1;
     if (std::find(mChannels.begin(), mChannels.end(), mActive) == mChannels.end())
         setActiveChannel(-1);
     frameAll();
+}
+
+void CurveView::setChannelStates(const std::vector<int>& hidden, const std::vector<int>& solo, const std::vector<int>& locked)
+{
+    mHidden = hidden;
+    mSolo = solo;
+    mLocked = locked;
+    applyChannelStates();
+    if (std::find(mChannels.begin(), mChannels.end(), mActive) == mChannels.end())
+        setActiveChannel(-1);
+    update();
+}
+
+void CurveView::applyChannelStates()
+{
+    auto in = [](const std::vector<int>& v, int ch) { return std::find(v.begin(), v.end(), ch) != v.end(); };
+    const bool anySolo = std::any_of(mSet.begin(), mSet.end(), [&](int ch) { return in(mSolo, ch); });
+    mChannels.clear();
+    for (int ch : mSet)
+        if (!in(mHidden, ch) && (!anySolo || in(mSolo, ch)))
+            mChannels.push_back(ch);
 }
 
 void CurveView::setActiveChannel(int channel)
@@ -791,11 +814,17 @@ void CurveView::mousePressEvent(QMouseEvent* e)
     mSelectedChannel = channel;
     ++mDragId; // a new drag: a new undo step
     mDragMovedTime = false;
-    if (mDragging)
+    const bool locked = mDragging && std::find(mLocked.begin(), mLocked.end(), channel) != mLocked.end();
+    if (locked)
+        mDragging.reset(); // selected (it can still be bound to a gene), not dragged
+    if (mSelected)
         setActiveChannel(channel);
     else
         setActiveChannel(curveAt(e->position(), 6.0));
     emit handleSelected();
+    if (locked) // after the selection's own status: the newest text shows
+        emit editRefused(tr("%1 is locked: unlock it in the Channels list to move its lattice points")
+                             .arg(channelLabel(mDocument->input().skeleton, channel)));
     update();
 }
 

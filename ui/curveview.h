@@ -41,7 +41,12 @@ public:
     explicit CurveView(Document* document, QWidget* parent = nullptr);
 
     void setChannels(const std::vector<int>& channels); // frame channel indices
+    // The channels drawn: those set, less the hidden ones, and only the solo ones when any is.
     const std::vector<int>& channels() const { return mChannels; }
+    // The channel list's switches (ChannelTree): hidden channels are not drawn, solo ones are
+    // drawn alone, locked ones are drawn but their lattice points cannot be dragged (a press on
+    // one says so through editRefused).
+    void setChannelStates(const std::vector<int>& hidden, const std::vector<int>& solo, const std::vector<int>& locked);
     void setPlayhead(double frame); // in frames
     double playhead() const { return mPlayhead; }
     void frameAll();
@@ -96,6 +101,7 @@ signals:
     // the clip. The view moves its own playhead; the window should move the clip's.
     void scrubbed(double frame);
     void activeChannelChanged(int channel);
+    void editRefused(const QString& why);
 
 protected:
     bool event(QEvent*) override;
@@ -142,6 +148,9 @@ private:
     std::optional<Handle> mSelected;
     int mSelectedChannel = -1; // the box the selected point was picked on
     std::optional<Handle> mDragging;
+    std::vector<int> mSet;                    // the channels asked for (setChannels)
+    std::vector<int> mHidden, mSolo, mLocked; // the channel list's switches
+    void applyChannelStates();
     std::optional<QPoint> mPanFrom;
     bool mScrubbing = false;
     int mDragId = 0;

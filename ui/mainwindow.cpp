@@ -114,6 +114,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), mDocument(new Doc
     });
 
     connect(mChannels, &ChannelTree::channelsSelected, mCurves, &CurveView::setChannels);
+    connect(mChannels, &ChannelTree::channelStatesChanged, this, [this] {
+        mCurves->setChannelStates(mChannels->hiddenChannels(), mChannels->soloChannels(), mChannels->lockedChannels());
+    });
+    connect(mCurves, &CurveView::editRefused, this, [this](const QString& why) { mStatus->setText(why); });
     // A curve clicked in the graph editor is found in the tree; the selection stays.
     connect(mCurves, &CurveView::activeChannelChanged, mChannels, &ChannelTree::setCurrentChannel);
     connect(mCurves, &CurveView::scrubbed, mPlayback, [this](double frame) { mPlayback->setFrame(frame); }); // the ruler scrubs

@@ -7,6 +7,7 @@
 #include "ui/curveview.h"
 #include "ui/document.h"
 #include "ui/mainwindow.h"
+#include "ui/statusline.h"
 #include "tests/support/testdata.h"
 
 #include "libevo/deform/channelref.h"
@@ -89,6 +90,81 @@ struct Fixture {
 };
 
 } // namespace
+
+// The channel list's switches on the CMU walk: unticking a channel hides its curve, solo draws
+// the solo curves alone, and a locked channel's lattice points do not move when dragged (the
+// status says why); a new project clears them.
+TEST(GraphEditor, ChannelsCanBeHiddenSoloedAndLocked)
+{
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")), true));
+    window.resize(1280, 800);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    ChannelTree* tree = window.channelTree();
+    CurveView* view = window.curveView();
+    Document& doc = *window.document();
+    const int thigh = channelIndex(doc, QStringLiteral("LeftUpLeg.Xrotation")), knee = channelIndex(doc, QStringLiteral("LeftLeg.Xrotation")),
+              spine = channelIndex(doc, QStringLiteral("Spine.Xrotation"));
+    tree->selectChannels({thigh, knee, spine});
+    ASSERT_EQ(view->channels(), (std::vector<int>{thigh, knee, spine}));
+
+    // Hidden by its check box.
+    QTreeWidgetItem* kneeRow = nullptr;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it)
+        if ((*it)->toolTip(0) == QStringLiteral("LeftLeg.Xrotation"))
+            kneeRow = *it;
+    ASSERT_NE(kneeRow, nullptr);
+    kneeRow->setCheckState(0, Qt::Unchecked);
+    EXPECT_EQ(view->channels(), (std::vector<int>{thigh, spine}));
+    kneeRow->setCheckState(0, Qt::Checked);
+    EXPECT_EQ(view->channels(), (std::vector<int>{thigh, knee, spine}));
+
+    // Solo: only the solo curves.
+    tree->setChannelSolo(spine, true);
+    EXPECT_EQ(view->channels(), std::vector<int>{spine});
+    tree->setChannelSolo(thigh, true);
+    EXPECT_EQ(view->channels(), (std::vector<int>{thigh, spine}));
+    tree->setChannelSolo(spine, false);
+    tree->setChannelSolo(thigh, false);
+    EXPECT_EQ(view->channels(), (std::vector<int>{thigh, knee, spine}));
+
+    // Locked: a drag on the thigh's lattice point moves nothing, and says why.
+    tree->selectChannels({thigh});
+    view->resize(900, 500);
+    view->frameAll();
+    QApplication::processEvents();
+    tree->setChannelLocked(thigh, true);
+    EXPECT_TRUE(tree->lockedChannels() == std::vector<int>{thigh});
+    EXPECT_TRUE(tree->topLevelItem(0) != nullptr);
+    int lattice = -1;
+    for (int d : view->drawnLattices())
+        if (std::get<LatticeDeformer>(doc.space().deformers[size_t(d)]).channels.size() == 1)
+            lattice = d;
+    ASSERT_GE(lattice, 0);
+    const auto at = view->handlePosition({lattice, 1, 0});
+    ASSERT_TRUE(at.has_value());
+    const SearchSpace before = doc.space();
+    QTest::mousePress(view, Qt::LeftButton, {}, at->toPoint());
+    for (int dy = 5; dy <= 40; dy += 5)
+        QTest::mouseMove(view, at->toPoint() - QPoint(0, dy));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, at->toPoint() - QPoint(0, 40));
+    EXPECT_EQ(doc.space(), before);
+    EXPECT_TRUE(window.statusLine()->text().startsWith(QStringLiteral("LeftUpLeg.Xrotation is locked"))) << qPrintable(window.statusLine()->text());
+    ASSERT_TRUE(view->selectedHandle().has_value()); // still selected: it can be bound
+    // Unlocked, the same drag moves it.
+    tree->setChannelLocked(thigh, false);
+    QTest::mousePress(view, Qt::LeftButton, {}, at->toPoint());
+    for (int dy = 5; dy <= 40; dy += 5)
+        QTest::mouseMove(view, at->toPoint() - QPoint(0, dy));
+    QTest::mouseRelease(view, Qt::LeftButton, {}, at->toPoint() - QPoint(0, 40));
+    EXPECT_FALSE(doc.space() == before);
+
+    // A new project clears the switches.
+    tree->setChannelShown(spine, false);
+    ASSERT_TRUE(window.openFile(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")), true));
+    EXPECT_TRUE(tree->hiddenChannels().empty());
+}
 
 int main(int argc, char** argv)
 {
