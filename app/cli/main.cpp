@@ -192,6 +192,7 @@ constexpr const char* kUsage =
     "                               skeleton and frame count, frames compared by index)\n"
     "  evolve P.motionevo --generations N --population P --select K --filters a,b --seed S --out DIR\n"
     "                               breed N generations with a scripted selection\n"
+    "  (evolve and amplify: --foot-lock on holds the ankles over the input's ground contacts)\n"
     "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
     "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] [--profile P [--root-motion R]\n"
     "          [--height M]] --out DIR\n"
@@ -250,6 +251,8 @@ int main(int argc, char* argv[])
     const QCommandLineOption generations(QStringLiteral("generations"), QStringLiteral("Generations to breed."), QStringLiteral("N"), QStringLiteral("3"));
     const QCommandLineOption population(QStringLiteral("population"), QStringLiteral("Population size."), QStringLiteral("P"), QStringLiteral("25"));
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Parents picked per generation."), QStringLiteral("K"), QStringLiteral("3"));
+    const QCommandLineOption footLock(QStringLiteral("foot-lock"), QStringLiteral("on: hold the ankles over the input's contacts (off by default)."),
+                                      QStringLiteral("on|off"));
     const QCommandLineOption filterList(QStringLiteral("filters"), QStringLiteral("Filters on: balance,collision,skate,dispersion."), QStringLiteral("list"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("S"), QStringLiteral("1"));
     const QCommandLineOption count(QStringLiteral("count"), QStringLiteral("Variants to breed."), QStringLiteral("N"));
@@ -276,7 +279,7 @@ int main(int argc, char* argv[])
     for (const QCommandLineOption& o : tolerances)
         parser.addOption(o);
     parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
-                       generations, population, select, filterList, seed, count, fromLibrary, format, shard, timing,
+                       generations, population, select, filterList, footLock, seed, count, fromLibrary, format, shard, timing,
                        columns, cell, limit, profile, rootMotion, height});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
     parser.process(app);
@@ -296,6 +299,14 @@ int main(int argc, char* argv[])
         return 0;
     };
 
+    // --foot-lock on|off (evolve, amplify); nullopt when not given, else whether it is on.
+    std::optional<bool> footLockValue;
+    if (parser.isSet(footLock)) {
+        const QString v = parser.value(footLock);
+        if (v != QLatin1String("on") && v != QLatin1String("off"))
+            return usage("--foot-lock: expected on or off");
+        footLockValue = v == QLatin1String("on");
+    }
     if (command == QLatin1String("info") || command == QLatin1String("positions")) {
         if (args.size() != 2)
             return usage("expected one FILE");
@@ -493,6 +504,7 @@ int main(int argc, char* argv[])
         evo::ScriptedEvolution run;
         run.outDir = parser.value(out);
         run.filters = parser.value(filterList).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        run.footLock = footLockValue.value_or(false);
         bool seeded = false;
         run.seed = parser.value(seed).toULongLong(&seeded);
         if (!seeded) {
@@ -517,6 +529,7 @@ int main(int argc, char* argv[])
         options.fromLibrary = parser.isSet(fromLibrary);
         if (parser.isSet(filterList))
             options.enabledFilters = parser.value(filterList).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        options.footLock = footLockValue;
         bool seeded = false;
         options.seed = parser.value(seed).toULongLong(&seeded);
         if (!seeded) {

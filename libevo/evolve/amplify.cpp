@@ -184,6 +184,8 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
         if (Status s = enableFilters(filters, *options.enabledFilters); !s)
             return s.error();
     }
+    if (options.footLock)
+        filters.footLock = *options.footLock;
     const IndividualEvaluator& evaluator = session.evaluator();
     const SearchSpace& space = evaluator.phenotyper().space();
     const Clip& input = evaluator.phenotyper().input();

@@ -57,6 +57,9 @@ struct AmplifyOptions {
     // others off), with the session's thresholds and maxTries. nullopt: the session's filter
     // settings as they are (stored in the project, else FilterSettings::defaults).
     std::optional<QStringList> enabledFilters;
+    // Overrides the session's FilterSettings::footLock (the ankles held over the input's
+    // contacts before the filters judge, and in the written motion) when set.
+    std::optional<bool> footLock;
     std::uint64_t seed = 1;
     int shardIndex = 1; // 1-based, 1 … shardCount
     int shardCount = 1;

@@ -116,6 +116,7 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
                   {"format", format},
                   {"block", kAmplifyBlock},
                   {"filters", QJsonArray::fromStringList(enabledNames(report.filters))},
+                  {"footLock", report.filters.footLock},
                   {"timing", QJsonObject{{"maxOffset", options.timing.maxOffset},
                                          {"minSpeed", options.timing.minSpeed},
                                          {"maxSpeed", options.timing.maxSpeed}}},

@@ -30,6 +30,7 @@ Status runScriptedEvolution(const Project& project, const QString& projectName, 
     EvolutionSession& session = opened.value();
     session.ga.populationSize = run.population;
     (void)enableFilters(session.filters, run.filters); // exactly the ones listed, checked above
+    session.filters.footLock = run.footLock;
 
     const QDir out(run.outDir);
     if (!out.mkpath(QStringLiteral(".")))

@@ -649,3 +649,24 @@ TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
     EXPECT_EQ(standing.exitCode, 1);
     EXPECT_TRUE(standing.err.contains("no cycle found")) << standing.err.constData();
 }
+
+TEST(Cli, FootLockIsAnAmplifyOptionRecordedInTheManifest)
+{
+    QTemporaryDir dir;
+    const QString project = dir.filePath(QStringLiteral("walk.motionevo"));
+    ASSERT_EQ(cli({QStringLiteral("init"), test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")), QStringLiteral("--out"), project}).exitCode, 0);
+    const QString on = dir.filePath(QStringLiteral("on")), off = dir.filePath(QStringLiteral("off"));
+    ASSERT_EQ(cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--foot-lock"),
+                   QStringLiteral("on"), QStringLiteral("--out"), on})
+                  .exitCode,
+              0);
+    ASSERT_EQ(cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--out"), off}).exitCode, 0);
+    EXPECT_TRUE(json(fileBytes(on + QStringLiteral("/manifest.json")))[QStringLiteral("footLock")].toBool());
+    EXPECT_FALSE(json(fileBytes(off + QStringLiteral("/manifest.json")))[QStringLiteral("footLock")].toBool());
+    // The same genomes (the lock changes no draw), the legs held: the files differ.
+    EXPECT_NE(fileBytes(on + QStringLiteral("/variant_1.bvh")), fileBytes(off + QStringLiteral("/variant_1.bvh")));
+    const CliRun bad = cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--foot-lock"),
+                            QStringLiteral("maybe"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x"))});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(bad.err.startsWith("motionevo-cli: --foot-lock: expected on or off")) << bad.err.constData();
+}
