@@ -221,6 +221,10 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
                           "one is kept and marked as best effort"));
     auto* tries = new QFormLayout;
     tries->addRow(tr("Breed again up to"), mTries);
+    mFootLock = new QCheckBox(tr("Plant the feet before judging"), this);
+    mFootLock->setToolTip(tr("Hold each child's ankles where the input's feet stand on the ground (the legs bent to "
+                             "reach), before the filters judge it; what you see and export is that motion"));
+    tries->addRow(QString(), mFootLock);
     auto* hint = new QLabel(tr("Tip: keep the filters on from the start; switch dispersion on later, once the characters "
                                "move roughly as you want."), this);
     hint->setWordWrap(true);
@@ -248,6 +252,7 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
         show(mSettings);
         emit edited(f);
     });
+    connect(mFootLock, &QCheckBox::toggled, this, [this, f = field++] { read(f); });
     connect(FieldKeys::install(this), &FieldKeys::editingDone, this, &FilterPanel::editingDone);
 }
 
@@ -276,7 +281,8 @@ void FilterPanel::setSettings(const FilterSettings& settings, const FilterSettin
 
 void FilterPanel::show(const FilterSettings& s)
 {
-    const QSignalBlocker b0(mBalance), b1(mCollision), b2(mSkate), b3(mDispersion), b4(mTries);
+    const QSignalBlocker b0(mBalance), b1(mCollision), b2(mSkate), b3(mDispersion), b4(mTries), b5(mFootLock);
+    mFootLock->setChecked(s.footLock);
     mBalance->setChecked(s.balance.enabled);
     setQuietly(mBalanceTolerance, s.balance.tolerance);
     setQuietly(mSupportScale, s.balance.supportScale);
@@ -307,6 +313,7 @@ void FilterPanel::read(int field)
     mSettings.collision.tolerance = mCollisionTolerance->value();
     mSettings.skate.enabled = mSkate->isChecked();
     mSettings.skate.tolerance = mSkateTolerance->value();
+    mSettings.footLock = mFootLock->isChecked();
     mSettings.dispersion.enabled = mDispersion->isChecked();
     if (field == kLevelField) // the others keep their exact value (it shows rounded)
         mSettings.dispersion.level = mLevel->value() / 100.0;

@@ -81,6 +81,7 @@ private:
     QDoubleSpinBox* mLevel;
     QCheckBox* mParts[3];
     QSpinBox* mTries;
+    QCheckBox* mFootLock; // FilterSettings::footLock
 };
 
 } // namespace evo

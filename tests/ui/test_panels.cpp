@@ -13,6 +13,7 @@
 #include "libevo/io/sessionfile.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
@@ -448,6 +449,19 @@ TEST(Panels, DockFieldsSpeakToDesigners)
     EXPECT_EQ(collision->text(), QStringLiteral("135 cm³"));
     EXPECT_EQ(balance->text(), QStringLiteral("3 cm"));
     EXPECT_DOUBLE_EQ(filters.settings().collision.tolerance, 135.354); // shown rounded, kept exact
+    // Planted feet: off as the defaults say, one edit when ticked, the rest kept.
+    QCheckBox* plant = nullptr;
+    for (QCheckBox* box : filters.findChildren<QCheckBox*>())
+        if (box->text() == QStringLiteral("Plant the feet before judging"))
+            plant = box;
+    ASSERT_NE(plant, nullptr);
+    EXPECT_FALSE(plant->isChecked());
+    int edits = 0;
+    QObject::connect(&filters, &FilterPanel::edited, [&edits](int) { ++edits; });
+    plant->setChecked(true);
+    EXPECT_TRUE(filters.settings().footLock);
+    EXPECT_EQ(edits, 1);
+    EXPECT_DOUBLE_EQ(filters.settings().collision.tolerance, 135.354);
 
     for (QWidget* panel : std::initializer_list<QWidget*>{&ga, &filters}) {
         for (QWidget* w : panel->findChildren<QWidget*>()) {
