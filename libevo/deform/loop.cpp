@@ -237,6 +237,11 @@ Result<LoopResult> makeLoop(const Clip& clip, const LoopOptions& options)
     // Up in the mover's parent frame (its channels' axes), from the first frame of the cycle.
     const Eigen::Matrix3d parentRotation = moverParent >= 0 ? poses.rotation(bestStart, moverParent) : Eigen::Matrix3d::Identity();
     const Eigen::Vector3d localUp = parentRotation.transpose() * up;
+    // One channel of the cycle, moved by the elapsed fraction of `difference`.
+    auto ramp = [&](int ch, double difference) {
+        for (int k = 0; k < n; ++k)
+            out.motion.setValue(k, ch, clip.motion.value(bestStart + k, ch) - difference * double(k) / double(n));
+    };
     for (int ch = 0; ch < skeleton.channelCount(); ++ch) {
         const Channel c = channelRefAt(skeleton, ch).channel;
         const bool moverChannel = ch >= moverFirst && ch < moverFirst + int(moving.channels.size());
@@ -248,8 +253,7 @@ Result<LoopResult> makeLoop(const Clip& clip, const LoopOptions& options)
                 continue; // below
             difference *= localUp[channelAxis(c)] * localUp[channelAxis(c)]; // only the height closes
         }
-        for (int k = 0; k < n; ++k)
-            out.motion.setValue(k, ch, clip.motion.value(bestStart + k, ch) - difference * double(k) / double(n));
+        ramp(ch, difference);
     }
     // The mover's rotation: heading (the turn about up) kept, tilt closed by a growing turn.
     std::vector<int> turns;
@@ -293,11 +297,8 @@ Result<LoopResult> makeLoop(const Clip& clip, const LoopOptions& options)
                 out.motion.setValue(k, turns[size_t(i)], previous[i]);
         }
     } else {
-        for (int ch : turns) {
-            const double difference = std::remainder(clip.motion.value(bestEnd, ch) - clip.motion.value(bestStart, ch), 360.0);
-            for (int k = 0; k < n; ++k)
-                out.motion.setValue(k, ch, clip.motion.value(bestStart + k, ch) - difference * double(k) / double(n));
-        }
+        for (int ch : turns)
+            ramp(ch, std::remainder(clip.motion.value(bestEnd, ch) - clip.motion.value(bestStart, ch), 360.0));
     }
     LoopResult result;
     result.start = bestStart;

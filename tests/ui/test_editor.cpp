@@ -60,6 +60,17 @@ int pointIndex(const Document& doc, int column, int row)
     return std::get<LatticeDeformer>(doc.space().deformers[0]).pointIndex(column, row);
 }
 
+// Triggers the window's action with this text (menu accelerators ignored); false when none has it.
+bool triggerAction(const QWidget& window, const QString& text)
+{
+    for (QAction* a : window.findChildren<QAction*>())
+        if (a->text().remove(QLatin1Char('&')) == text) {
+            a->trigger();
+            return true;
+        }
+    return false;
+}
+
 } // namespace
 
 // The editor's mechanics on seed 1's setup (the bundled sample as it was before the starter
@@ -253,14 +264,7 @@ TEST(Editor, GenotypesAreMadeInOneStepFromTheMenu)
     ASSERT_GE(knee, 0);
     const int first = skeleton.firstChannel(knee);
     channels->selectChannels({first, first + 1});
-    auto trigger = [&](const QString& text) {
-        for (QAction* a : window.findChildren<QAction*>())
-            if (a->text().remove(QLatin1Char('&')) == text) {
-                a->trigger();
-                return true;
-            }
-        return false;
-    };
+    auto trigger = [&](const QString& text) { return triggerAction(window, text); };
     const SearchSpace before = doc->space();
     const int steps = doc->undoStack()->count();
     ASSERT_TRUE(trigger(QStringLiteral("Add Blueprint Genotype on Selected Joints")));
@@ -294,14 +298,7 @@ TEST(Editor, MakeLoopAndMirrorAreOneUndoStepEach)
     MainWindow window;
     ASSERT_TRUE(window.openFile(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")), true));
     Document* doc = window.document();
-    auto trigger = [&](const QString& text) {
-        for (QAction* a : window.findChildren<QAction*>())
-            if (a->text().remove(QLatin1Char('&')) == text) {
-                a->trigger();
-                return true;
-            }
-        return false;
-    };
+    auto trigger = [&](const QString& text) { return triggerAction(window, text); };
     const Clip input = doc->input();
     const SearchSpace space = doc->space();
     const int steps = doc->undoStack()->count();
