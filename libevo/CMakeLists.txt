@@ -6,6 +6,7 @@ set(EVO_SOURCES
   motion/skeleton.cpp
   motion/motion.cpp
   motion/rotation.cpp
+  motion/rotationchannels.cpp
   motion/signedaxis.cpp
   motion/reframe.cpp
   motion/forwardkinematics.cpp
@@ -47,6 +48,7 @@ set(EVO_SOURCES
   motion/bodyparts.cpp
   motion/bodyroles.cpp
   motion/mirror.cpp
+  motion/retarget.cpp
   motion/massmodel.cpp
   filters/convexhull.cpp
   filters/contacts.cpp

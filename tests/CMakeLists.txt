@@ -33,7 +33,8 @@ evo_add_test(test_motion SOURCES
   motion/test_forwardkinematics.cpp
   motion/test_skeleton.cpp
   motion/test_bodyroles.cpp
-  motion/test_mirror.cpp)
+  motion/test_mirror.cpp
+  motion/test_retarget.cpp)
 evo_add_test(test_io SOURCES
   io/test_bvh_shared.cpp
   io/test_bvh_malformed.cpp

@@ -2,7 +2,7 @@
 
 #include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
-#include "libevo/motion/rotation.h"
+#include "libevo/motion/rotationchannels.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -216,6 +216,9 @@ Result<Clip> mirrorClip(const Clip& clip)
     std::vector<Eigen::Matrix3d> world(static_cast<size_t>(n));
     std::vector<Eigen::Vector3d> at(static_cast<size_t>(n));
     std::vector<Eigen::Vector3d> previous(size_t(n), Eigen::Vector3d::Zero());
+    std::vector<RotationChannels> writers;
+    for (int k = 0; k < n; ++k)
+        writers.push_back(RotationChannels::of(s, k));
     for (int f = 0; f < frames; ++f) {
         for (int k = 0; k < n; ++k) {
             const int src = map[size_t(k)];
@@ -232,31 +235,11 @@ Result<Clip> mirrorClip(const Clip& clip)
             const Eigen::Vector3d translation =
                 p < 0 ? at[size_t(k)]
                       : Eigen::Vector3d(world[size_t(p)].transpose() * m * (poses.position(f, src) - poses.position(f, srcParent)));
-            // The rotation channels' axes in listed order, completed to three for the Euler
-            // decomposition (the missing axes' angles are dropped).
-            std::vector<int> rotationChannels;
-            RotationOrder order{};
-            int count = 0;
-            for (size_t c = 0; c < joint.channels.size(); ++c)
-                if (isRotation(joint.channels[c])) {
-                    order[size_t(count++)] = channelAxis(joint.channels[c]);
-                    rotationChannels.push_back(int(c));
-                }
-            const int first = s.firstChannel(k);
-            if (count > 0) {
-                const int present = count;
-                for (int a = 0; a < 3 && count < 3; ++a)
-                    if (std::find(order.begin(), order.begin() + count, a) == order.begin() + count)
-                        order[size_t(count++)] = a;
-                Eigen::Vector3d start = previous[size_t(k)];
-                if (f == 0)
-                    for (int i = 0; i < present; ++i)
-                        start[i] = clip.motion.value(0, first + rotationChannels[size_t(i)]);
-                const Eigen::Vector3d angles = matrixToEuler(order, local, start);
-                previous[size_t(k)] = angles;
-                for (int i = 0; i < present; ++i)
-                    out.motion.setValue(f, first + rotationChannels[size_t(i)], angles[i]);
+            if (!writers[size_t(k)].empty()) {
+                const Eigen::Vector3d start = f == 0 ? writers[size_t(k)].read(clip.motion, 0) : previous[size_t(k)];
+                previous[size_t(k)] = writers[size_t(k)].write(out.motion, f, local, start);
             }
+            const int first = s.firstChannel(k);
             // A bone's own translation stays when its counterpart cannot carry this one's (it has
             // no position channel on that axis): each side keeps its length, and mirroring twice
             // still restores it.
