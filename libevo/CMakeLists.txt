@@ -69,6 +69,7 @@ set(EVO_SOURCES
   evolve/variety.cpp
   io/amplifyfolder.cpp
   io/bodyreport.cpp
+  io/retargetmap.cpp
 )
 list(TRANSFORM EVO_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 set(EVO_SOURCES "${EVO_SOURCES}" CACHE INTERNAL "libevo sources")

@@ -15,6 +15,9 @@
 #include "libevo/io/projectfile.h"
 #include "libevo/io/sessionfile.h"
 #include "libevo/motion/mirror.h"
+#include "libevo/motion/retarget.h"
+#include "libevo/io/retargetmap.h"
+#include "libevo/io/atomicsave.h"
 #include "ui/render/sheet.h"
 
 #include <QCommandLineParser>
@@ -99,6 +102,16 @@ std::optional<evo::Genome> parseGenome(const QString& text)
     return genome;
 }
 
+// Writes `bytes` to `path` atomically (the previous file stays on any error).
+evo::Status saveBytes(const QString& path, const QByteArray& bytes)
+{
+    return evo::saveAtomically(path, [&](QIODevice& device) -> evo::Status {
+        if (device.write(bytes) != bytes.size())
+            return evo::Error{path, 0, device.errorString()};
+        return evo::Ok{};
+    });
+}
+
 // --profile, with --root-motion and --height: nullopt without --profile; false after printing
 // what is wrong.
 struct ProfileArguments {
@@ -176,6 +189,12 @@ constexpr const char* kUsage =
     "  mirror IN --out OUT          IN mirrored left to right (across the body's up-forward plane\n"
     "                               through the origin, sides swapped by body role); prints the\n"
     "                               joint pairs as JSON\n"
+    "  retarget IN --to TARGET --out OUT [--map MAP.json] [--save-map MAP.json] [--json]\n"
+    "                               IN's motion on TARGET's skeleton (a motion file whose skeleton\n"
+    "                               and rest pose are used): joints matched by body role (MAP.json\n"
+    "                               overrides; --save-map writes the map used, to edit), each limb\n"
+    "                               pointing as IN's, travel scaled by the legs' length; prints the\n"
+    "                               leg ratio and how far each limb points from IN's\n"
     "  init CLIP --out P.motionevo [--symmetric]\n"
     "                               a project with a starter search space for CLIP: a lattice\n"
     "                               per joint of the arms, legs, spine and head found by shape,\n"
@@ -276,11 +295,17 @@ int main(int argc, char* argv[])
                                         QStringLiteral("mode"));
     const QCommandLineOption height(QStringLiteral("height"), QStringLiteral("With --profile: the character's height in metres."),
                                     QStringLiteral("M"));
+    const QCommandLineOption to(QStringLiteral("to"), QStringLiteral("retarget: the motion file whose skeleton the motion goes onto."),
+                                QStringLiteral("TARGET"));
+    const QCommandLineOption jointMap(QStringLiteral("map"), QStringLiteral("retarget: a joint map (JSON) that overrides the body roles."),
+                                      QStringLiteral("MAP.json"));
+    const QCommandLineOption saveMap(QStringLiteral("save-map"), QStringLiteral("retarget: write the joint map used (JSON)."),
+                                     QStringLiteral("MAP.json"));
     for (const QCommandLineOption& o : tolerances)
         parser.addOption(o);
     parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, footLock, seed, count, fromLibrary, format, shard, timing,
-                       columns, cell, limit, profile, rootMotion, height});
+                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
     parser.process(app);
 
@@ -391,6 +416,47 @@ int main(int argc, char* argv[])
         if (const int written = writeClip(parser.value(out), mirrored.value()); written != 0)
             return written;
         printLine(evo::mirrorMapJson(clip->skeleton, map.value()));
+        return 0;
+    }
+    if (command == QLatin1String("retarget")) {
+        if (args.size() != 2 || !parser.isSet(out) || !parser.isSet(to))
+            return usage("expected IN, --to TARGET and --out OUT");
+        const auto clip = load(args[1], parser.value(take));
+        const auto target = clip ? load(parser.value(to), QString()) : std::nullopt;
+        if (!clip || !target)
+            return 1;
+        auto map = evo::matchByRole(*clip, *target);
+        if (!map) {
+            printError(QStringLiteral("%1 onto %2: %3").arg(args[1], parser.value(to), map.error().message));
+            return 1;
+        }
+        if (parser.isSet(jointMap))
+            if (evo::Status s = evo::applyRetargetMap(parser.value(jointMap), clip->skeleton, target->skeleton, map.value()); !s) {
+                printError(s.error().toString());
+                return 1;
+            }
+        auto result = evo::retarget(*clip, *target, map.value());
+        if (!result) {
+            printError(QStringLiteral("%1 onto %2: %3").arg(args[1], parser.value(to), result.error().message));
+            return 1;
+        }
+        if (const int written = writeClip(parser.value(out), result->clip); written != 0)
+            return written;
+        if (parser.isSet(saveMap))
+            if (evo::Status s = saveBytes(parser.value(saveMap), evo::retargetMapJson(clip->skeleton, target->skeleton, map.value())); !s) {
+                printError(s.error().toString());
+                return 1;
+            }
+        const std::vector<evo::LimbAngle> limbs = evo::limbAngles(*clip, result->clip, map.value());
+        if (parser.isSet(json)) {
+            printLine(evo::retargetReportJson(clip->skeleton, target->skeleton, map.value(), result->legRatio, limbs, result->note));
+        } else {
+            std::printf("leg ratio %.4f\n", result->legRatio);
+            for (const evo::LimbAngle& l : limbs)
+                std::printf("%-16s %.2f deg from the source on average (at most %.2f)\n", qPrintable(l.limb), l.meanDegrees, l.maxDegrees);
+            if (!result->note.isEmpty())
+                std::printf("note: %s\n", qPrintable(result->note));
+        }
         return 0;
     }
     if (command == QLatin1String("init")) {
