@@ -214,7 +214,7 @@ constexpr const char* kUsage =
     "  (evolve and amplify: --foot-lock on holds the ankles over the input's ground contacts)\n"
     "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
     "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] [--profile P [--root-motion R]\n"
-    "          [--height M]] --out DIR\n"
+    "          [--height M]] [--target TARGET [--map MAP.json]] --out DIR\n"
     "                               breed N variants around the library motions (or the\n"
     "                               current generation) into DIR with a manifest.json\n"
     "  sheet FILE_OR_DIR --out sheet.png [--columns N] [--cell WxH] [--limit N]\n"
@@ -301,11 +301,14 @@ int main(int argc, char* argv[])
                                       QStringLiteral("MAP.json"));
     const QCommandLineOption saveMap(QStringLiteral("save-map"), QStringLiteral("retarget: write the joint map used (JSON)."),
                                      QStringLiteral("MAP.json"));
+    const QCommandLineOption targetOption(QStringLiteral("target"),
+                                          QStringLiteral("amplify: write every variant on this motion file's skeleton (retargeted)."),
+                                          QStringLiteral("TARGET"));
     for (const QCommandLineOption& o : tolerances)
         parser.addOption(o);
     parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, footLock, seed, count, fromLibrary, format, shard, timing,
-                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap});
+                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap, targetOption});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
     parser.process(app);
 
@@ -649,7 +652,27 @@ int main(int argc, char* argv[])
         output.format = parser.value(format);
         output.projectName = QFileInfo(args[1]).fileName();
         output.profile = engine.profile;
-        if (engine.profile && !planAndNote(project->input, *engine.profile, args[1]))
+        if (parser.isSet(targetOption)) {
+            const auto target = load(parser.value(targetOption), QString());
+            if (!target)
+                return 1;
+            auto map = evo::matchByRole(project->input, *target);
+            if (!map) {
+                printError(QStringLiteral("--target %1: %2").arg(parser.value(targetOption), map.error().message));
+                return 1;
+            }
+            if (parser.isSet(jointMap))
+                if (evo::Status s = evo::applyRetargetMap(parser.value(jointMap), project->input.skeleton, target->skeleton, map.value()); !s) {
+                    printError(s.error().toString());
+                    return 1;
+                }
+            output.target = *target;
+            output.targetMap = std::move(map.value());
+            output.targetName = QFileInfo(parser.value(targetOption)).fileName();
+        } else if (parser.isSet(jointMap)) {
+            return usage("--map goes with --target (amplify) or --to (retarget)");
+        }
+        if (engine.profile && !output.target && !planAndNote(project->input, *engine.profile, args[1]))
             return 1;
         // At most one progress line every half second, from whichever worker reports.
         std::mutex progressLock;

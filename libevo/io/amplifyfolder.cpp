@@ -82,7 +82,7 @@ QString manifestFileName(int shardIndex, int shardCount)
 }
 
 QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
-                           const ProfilePlan* plan)
+                           const ProfilePlan* plan, const Retargeter* retargeter)
 {
     const QString format = output.format.toLower();
     QJsonArray variants;
@@ -124,6 +124,10 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
                   {"variants", variants}};
     if (plan)
         o[QStringLiteral("profile")] = profilePlanJson(*plan);
+    if (retargeter && output.target)
+        o[QStringLiteral("target")] = QJsonObject{{"skeleton", output.targetName},
+                                                  {"joints", output.target->skeleton.jointCount()},
+                                                  {"legRatio", retargeter->legRatio()}};
     if (options.shardCount > 1)
         o[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(options.shardIndex).arg(options.shardCount);
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
@@ -143,9 +147,17 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
         return Error{output.outDir, 0, QStringLiteral("cannot create the output folder")};
 
     const Clip& input = session.evaluator().phenotyper().input();
+    std::optional<Retargeter> retargeter;
+    if (output.target) {
+        auto prepared = Retargeter::prepare(input, *output.target, output.targetMap);
+        if (!prepared)
+            return Error{output.targetName, 0, prepared.error().message};
+        retargeter = std::move(prepared.value());
+    }
     std::optional<ProfilePlan> plan;
     if (output.profile) {
-        auto planned = planProfile(input, *output.profile);
+        // Planned on what is written: the input on the target's skeleton when retargeted.
+        auto planned = planProfile(retargeter ? retargeter->apply(input.motion, input.name) : input, *output.profile);
         if (!planned)
             return planned.error();
         plan = std::move(planned.value());
@@ -153,7 +165,8 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     const int count = options.count;
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
-        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes};
+        Clip clip = retargeter ? retargeter->apply(motion, QFileInfo(name).completeBaseName())
+                               : Clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes};
         if (plan) {
             auto profiled = applyProfile(clip, *plan);
             if (!profiled)
@@ -169,7 +182,7 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     QSaveFile file(manifest);
     if (!file.open(QIODevice::WriteOnly))
         return Error{manifest, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
-    file.write(amplifyManifest(report.value(), options, output, plan ? &*plan : nullptr));
+    file.write(amplifyManifest(report.value(), options, output, plan ? &*plan : nullptr, retargeter ? &*retargeter : nullptr));
     if (!file.commit())
         return Error{manifest, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
     return report;

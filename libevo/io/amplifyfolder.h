@@ -3,6 +3,7 @@
 #include "libevo/evolve/amplify.h"
 #include "libevo/io/exportprofile.h"
 #include "libevo/io/projectfile.h"
+#include "libevo/motion/retarget.h"
 
 #include <QByteArray>
 #include <QString>
@@ -20,6 +21,12 @@ struct AmplifyOutput {
     // When set, every variant is written through this engine profile (planned once on the
     // input, so all variants share one size and axes).
     std::optional<ExportProfile> profile;
+    // When set, every variant is written on this clip's skeleton (retargeted: Retargeter, prepared
+    // once from the input, with `targetMap` when it is not empty, else by body role), before the
+    // profile; `targetName` names it in the manifest.
+    std::optional<Clip> target;
+    RetargetMap targetMap;
+    QString targetName;
 };
 
 // "variant_<k + 1>.<format>", the number zero-padded to as many digits as `count` has
@@ -34,6 +41,7 @@ QString manifestFileName(int shardIndex, int shardCount);
 //    "units": {"balance": "cm", "collision": "cm3", "skate": "cm/s"},
 //    "timing": {"maxOffset", "minSpeed", "maxSpeed"},
 //    ["profile": profilePlanJson() when written through a profile,]
+//    ["target": {"skeleton": targetName, "joints": N, "legRatio": r} when retargeted,]
 //    "parents": [sources],
 //    "variants": [{"file", "genome": [...], "parents": [sources], "seed",
 //                  "scores": {"balance", "collision", "skate", "pass", "tries", "bestEffort"},
@@ -42,10 +50,10 @@ QString manifestFileName(int shardIndex, int shardCount);
 // before timing. Merge rule: the shards' manifests have the same fields but "shard", and
 // their "variants" concatenated in shard order are the unsharded run's "variants".
 QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
-                           const ProfilePlan* plan = nullptr);
+                           const ProfilePlan* plan = nullptr, const Retargeter* retargeter = nullptr);
 
 // Amplifies and writes: the output folder is created; a format this build cannot write, or
-// not one of the three, is refused before any work ("unknown format \"obj\"; expected bvh,
+// not one of the three, or a target the input's motion cannot go onto, is refused before any work ("unknown format \"obj\"; expected bvh,
 // fbx or glb"). Errors of amplify() and of writing (naming the file) are returned; files
 // written before an error or a cancel stay, and no manifest is written then.
 Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const AmplifyOptions& options,

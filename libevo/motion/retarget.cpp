@@ -242,7 +242,35 @@ std::vector<double> referenceFrame(const Clip& clip)
     return frame;
 }
 
-Result<RetargetResult> retarget(const Clip& source, const Clip& target, RetargetMap map)
+// Everything apply() needs, computed once by prepare().
+struct Retargeter::State {
+    Skeleton source, target;
+    double metresPerUnit = 0.0;
+    std::optional<ClipAxes> axes;
+    RetargetMap map;
+    Matrix3d c = Matrix3d::Identity();            // source body frame to target body frame
+    std::vector<Matrix3d> sourceRefRotations;     // per source joint, world, in its reference pose
+    std::vector<Matrix3d> targetRefRotations;     // per target joint, world, in its reference pose
+    std::vector<Matrix3d> aligned;                // per matched target joint: A_k
+    std::vector<Matrix3d> refLocal;               // per target joint, its reference local rotation
+    std::vector<Vector3d> refTranslation;         // and translation
+    std::vector<Vector3d> sourceRefTranslation;   // per source joint, its reference local translation
+    std::vector<bool> stretches;                  // per target joint: carries its source's translation change
+    int pelvis = -1, sourcePelvis = -1, carrier = -1;
+    std::vector<double> refTargetValues;          // the target's reference frame
+    double legRatio = 1.0;
+    QString note;
+};
+
+double Retargeter::legRatio() const { return mState ? mState->legRatio : 1.0; }
+QString Retargeter::note() const { return mState ? mState->note : QString(); }
+const RetargetMap& Retargeter::map() const
+{
+    static const RetargetMap none;
+    return mState ? mState->map : none;
+}
+
+Result<Retargeter> Retargeter::prepare(const Clip& source, const Clip& target, RetargetMap map)
 {
     const Skeleton& ts = target.skeleton;
     const Skeleton& ss = source.skeleton;
@@ -264,9 +292,9 @@ Result<RetargetResult> retarget(const Clip& source, const Clip& target, Retarget
     const std::vector<double> refSourceValues = referenceFrame(source), refTargetValues = referenceFrame(target);
     const Pose refS = poseOf(ss, refSourceValues), refT = poseOf(ts, refTargetValues);
 
-    RetargetResult result;
+    auto st = std::make_shared<State>();
     const double ls = legLength(rs, refS), lt = legLength(rt, refT);
-    result.legRatio = ls > 0 && lt > 0 ? lt / ls : rt.height / std::max(rs.height, 1e-12);
+    st->legRatio = ls > 0 && lt > 0 ? lt / ls : rt.height / std::max(rs.height, 1e-12);
 
     // Each target joint's nearest matched ancestor (-1 for none), and the bones from every
     // matched joint to the matched joints right below it, laid once along the source's.
@@ -288,7 +316,7 @@ Result<RetargetResult> retarget(const Clip& source, const Clip& target, Retarget
         mine[size_t(k)].push_back(a);
         theirs[size_t(k)].push_back(b);
     }
-    std::vector<Matrix3d> lay(size_t(n), Matrix3d::Identity()), aligned(static_cast<size_t>(n));
+    std::vector<Matrix3d> lay(size_t(n), Matrix3d::Identity()), aligned(static_cast<size_t>(n), Matrix3d::Identity());
     for (int k = 0; k < n; ++k) { // pre-order: an ancestor's laying is known
         const int s = map.sourceOf[size_t(k)];
         if (s < 0)
@@ -333,26 +361,73 @@ Result<RetargetResult> retarget(const Clip& source, const Clip& target, Retarget
         stretches[size_t(k)] = src > 0 && hasPosition(k) && sourceHasPosition(src);
     }
     const int pelvis = rt.pelvis, sourcePelvis = pelvis >= 0 ? map.sourceOf[size_t(pelvis)] : -1;
-    int carrier = pelvis;
-    while (carrier >= 0 && !hasPosition(carrier))
-        carrier = ts.joint(carrier).parent;
+    // The travel goes to the topmost joint from the root down to the pelvis that has position
+    // channels, so that a rig's root and the helpers hanging off it (Kenney's IK controls) come
+    // along with the body instead of staying at the origin.
+    int carrier = -1;
+    for (int j = pelvis; j >= 0; j = ts.joint(j).parent)
+        if (hasPosition(j))
+            carrier = j;
     if (sourcePelvis < 0)
-        result.note = QStringLiteral("the target's pelvis has no source joint: the body does not travel");
+        st->note = QStringLiteral("the target's pelvis has no source joint: the body does not travel");
     else if (carrier < 0)
-        result.note = QStringLiteral("no joint from the target's root to its pelvis has position channels: the body does not travel");
+        st->note = QStringLiteral("no joint from the target's root to its pelvis has position channels: the body does not travel");
 
-    const int frames = source.motion.frameCount();
-    const Poses sp = computePoses(source);
-    Clip& out = result.clip;
-    out.name = source.name;
+    st->source = ss;
+    st->target = ts;
+    st->metresPerUnit = target.metresPerUnit;
+    st->axes = target.axes;
+    st->map = std::move(map);
+    st->c = c;
+    st->sourceRefRotations = refS.rotations;
+    st->targetRefRotations = refT.rotations;
+    st->aligned = std::move(aligned);
+    st->refLocal = std::move(refLocal);
+    st->refTranslation = std::move(refTranslation);
+    st->sourceRefTranslation = std::move(sourceRefTranslation);
+    st->stretches = std::move(stretches);
+    st->pelvis = pelvis;
+    st->sourcePelvis = sourcePelvis;
+    st->carrier = carrier;
+    st->refTargetValues = refTargetValues;
+    Retargeter out;
+    out.mState = std::move(st);
+    return out;
+}
+
+Clip Retargeter::apply(const Motion& motion, const QString& name) const
+{
+    const State& st = *mState;
+    const Skeleton& ss = st.source;
+    const Skeleton& ts = st.target;
+    const int n = ts.jointCount();
+    const RetargetMap& map = st.map;
+    const Matrix3d& c = st.c;
+    const auto& refTargetValues = st.refTargetValues;
+    const auto& refLocal = st.refLocal;
+    const auto& refTranslation = st.refTranslation;
+    const auto& sourceRefTranslation = st.sourceRefTranslation;
+    const auto& stretches = st.stretches;
+    const auto& aligned = st.aligned;
+    const int pelvis = st.pelvis, sourcePelvis = st.sourcePelvis, carrier = st.carrier;
+    const int frames = motion.frameCount();
+    Poses sp;
+    ForwardKinematicsJob job;
+    job.skeleton = &ss;
+    job.motion = &motion;
+    job.output = &sp;
+    if (!job.run())
+        return {};
+    Clip out;
+    out.name = name;
     out.skeleton = ts;
-    out.metresPerUnit = target.metresPerUnit;
-    out.axes = target.axes;
+    out.metresPerUnit = st.metresPerUnit;
+    out.axes = st.axes;
     std::vector<double> values;
     values.reserve(refTargetValues.size() * size_t(frames));
     for (int f = 0; f < frames; ++f)
         values.insert(values.end(), refTargetValues.begin(), refTargetValues.end());
-    out.motion = Motion(ts.channelCount(), source.motion.frameTime(), std::move(values));
+    out.motion = Motion(ts.channelCount(), motion.frameTime(), std::move(values));
 
     std::vector<RotationChannels> writers;
     std::vector<Vector3d> previous(static_cast<size_t>(n));
@@ -366,20 +441,20 @@ Result<RetargetResult> retarget(const Clip& source, const Clip& target, Retarget
         for (int k = 0; k < n; ++k) {
             const int s = map.sourceOf[size_t(k)], p = ts.joint(k).parent;
             if (s >= 0)
-                world[size_t(k)] = c * sp.rotation(f, s) * refS.rotations[size_t(s)].transpose() * c.transpose() * aligned[size_t(k)];
+                world[size_t(k)] = c * sp.rotation(f, s) * st.sourceRefRotations[size_t(s)].transpose() * c.transpose() * aligned[size_t(k)];
             else
-                world[size_t(k)] = p < 0 ? refT.rotations[size_t(k)] : Matrix3d(world[size_t(p)] * refLocal[size_t(k)]);
+                world[size_t(k)] = p < 0 ? st.targetRefRotations[size_t(k)] : Matrix3d(world[size_t(p)] * refLocal[size_t(k)]);
             translation[size_t(k)] = refTranslation[size_t(k)];
             if (stretches[size_t(k)]) {
                 const int sParent = ss.joint(s).parent;
                 const Vector3d moved = sp.position(f, s) - sp.position(f, sParent) - sp.rotation(f, sParent) * sourceRefTranslation[size_t(s)];
-                translation[size_t(k)] += world[size_t(p)].transpose() * (result.legRatio * (c * moved));
+                translation[size_t(k)] += world[size_t(p)].transpose() * (st.legRatio * (c * moved));
             }
             at[size_t(k)] = p < 0 ? translation[size_t(k)] : Vector3d(at[size_t(p)] + world[size_t(p)] * translation[size_t(k)]);
         }
         Vector3d carried = Vector3d::Zero(); // the carrier's translation change, in its parent's frame
         if (sourcePelvis >= 0 && carrier >= 0) {
-            const Vector3d want = result.legRatio * (c * sp.position(f, sourcePelvis));
+            const Vector3d want = st.legRatio * (c * sp.position(f, sourcePelvis));
             const int p = ts.joint(carrier).parent;
             const Vector3d delta = want - at[size_t(pelvis)];
             carried = p < 0 ? delta : Vector3d(world[size_t(p)].transpose() * delta);
@@ -399,6 +474,18 @@ Result<RetargetResult> retarget(const Clip& source, const Clip& target, Retarget
                     out.motion.setValue(f, ts.firstChannel(k) + int(ch), t[channelAxis(joint.channels[ch])]);
         }
     }
+    return out;
+}
+
+Result<RetargetResult> retarget(const Clip& source, const Clip& target, RetargetMap map)
+{
+    auto prepared = Retargeter::prepare(source, target, std::move(map));
+    if (!prepared)
+        return prepared.error();
+    RetargetResult result;
+    result.clip = prepared->apply(source.motion, source.name);
+    result.legRatio = prepared->legRatio();
+    result.note = prepared->note();
     return result;
 }
 

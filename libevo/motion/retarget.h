@@ -11,6 +11,7 @@
 
 #include <QString>
 
+#include <memory>
 #include <vector>
 
 namespace evo {
@@ -54,10 +55,29 @@ struct RetargetResult {
 // Kabsch). So every matched bone points exactly as its source's does, whatever the two rest
 // poses. Joints without a source keep their reference local rotation; every bone keeps the
 // target's length. The pelvis goes where the source's goes, scaled about the ground by legRatio
-// (through the root's, or the nearest ancestor's, position channels). Errors: those of
+// (through the position channels of the topmost joint from the root to the pelvis that has them). Errors: those of
 // matchByRole when `map` is empty, a map whose size is not the target's joint count or whose
 // source joints are out of range.
 Result<RetargetResult> retarget(const Clip& source, const Clip& target, RetargetMap map = {});
+
+// The same, prepared once and applied to many motions of the source's skeleton (amplify's
+// variants): prepare() reads the roles, reference poses and map from the source and target
+// clips (retarget()'s errors); apply() is pure, thread-safe and cheap (forward kinematics of the
+// motion and one pass over its frames). A default-constructed Retargeter must not be applied.
+class Retargeter {
+public:
+    static Result<Retargeter> prepare(const Clip& source, const Clip& target, RetargetMap map = {});
+    // `motion` in the source's channel layout; the clip is the target's skeleton with its units
+    // and axes, the motion's frame count and frame time.
+    Clip apply(const Motion& motion, const QString& name) const;
+    double legRatio() const;
+    QString note() const;
+    const RetargetMap& map() const;
+
+private:
+    struct State;
+    std::shared_ptr<const State> mState;
+};
 
 // How far a retargeted clip's limbs point from the source's, per limb (thigh, shin, upper arm,
 // forearm of each side, by the target's roles and the map): the mean over frames of the angle
