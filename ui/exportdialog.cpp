@@ -5,6 +5,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -100,7 +101,19 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
                             "taken to be 1.75 m tall"));
     mProfile->setCurrentIndex(std::max(0, mProfile->findData(settings.value(QStringLiteral("export/profile"), QString()))));
 
+    mTarget = new QLineEdit(settings.value(QStringLiteral("export/target")).toString(), this);
+    mTarget->setObjectName(QStringLiteral("targetSkeleton"));
+    mTarget->setPlaceholderText(tr("The input's own skeleton"));
+    mTarget->setClearButtonEnabled(true);
+    mTarget->setToolTip(tr("A motion file (BVH, FBX, glTF) whose skeleton every motion is written on: joints are matched "
+                           "by body role, each limb points as in the bred motion, the travel is scaled by the legs' length"));
+    auto* browseTarget = new QPushButton(tr("Choose…"), this);
+    auto* targetRow = new QHBoxLayout;
+    targetRow->addWidget(mTarget, 1);
+    targetRow->addWidget(browseTarget);
+
     mPattern = new QLineEdit(settings.value(QStringLiteral("export/pattern"), ExportRequest().pattern).toString(), this);
+    mPattern->setObjectName(QStringLiteral("pattern"));
     mPattern->setToolTip(tr("{project}, {generation}, {index} and {name} are replaced; a name that is taken gets a number"));
     mKeepSpaces = new QCheckBox(tr("Keep spaces"), this);
     mKeepSpaces->setChecked(settings.value(QStringLiteral("export/keepSpaces"), false).toBool());
@@ -116,6 +129,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     form->addRow(tr("Folder"), folderRow);
     form->addRow(tr("Format"), mFormat);
     form->addRow(tr("Engine"), mProfile);
+    form->addRow(tr("Skeleton"), targetRow);
     form->addRow(tr("File names"), mPattern);
     form->addRow(QString(), mKeepSpaces);
     form->addRow(QString(), mPreview);
@@ -130,6 +144,12 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
         if (!dir.isEmpty())
             mFolder->setText(dir);
     });
+    connect(browseTarget, &QPushButton::clicked, this, [this] {
+        const QString file = QFileDialog::getOpenFileName(this, tr("Skeleton to Write On"), QFileInfo(mTarget->text()).absolutePath(),
+                                                          tr("Motion files (*.bvh *.fbx *.glb *.gltf *.dae);;All files (*)"));
+        if (!file.isEmpty())
+            mTarget->setText(file);
+    });
     connect(mFormat, &QComboBox::currentIndexChanged, this, &ExportDialog::updatePreview);
     connect(mPattern, &QLineEdit::textChanged, this, &ExportDialog::updatePreview);
     connect(mKeepSpaces, &QCheckBox::toggled, this, &ExportDialog::updatePreview);
@@ -142,6 +162,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
         settings.setValue(QStringLiteral("export/pattern"), mPattern->text());
         settings.setValue(QStringLiteral("export/keepSpaces"), mKeepSpaces->isChecked());
         settings.setValue(QStringLiteral("export/profile"), mProfile->currentData());
+        settings.setValue(QStringLiteral("export/target"), mTarget->text().trimmed());
         accept();
     });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -159,6 +180,7 @@ ExportRequest ExportDialog::request() const
     r.pattern = mPattern->text();
     r.keepSpaces = mKeepSpaces->isChecked();
     r.profile = mProfile->currentData().toString();
+    r.targetSkeleton = mTarget->text().trimmed();
     return r;
 }
 

@@ -30,6 +30,9 @@ struct ExportRequest {
     // An engine profile ("blender", "unity", "unreal", "maya"; libevo/io/exportprofile.h):
     // units, axes and root motion for that engine. Empty: the numbers as they are.
     QString profile;
+    // A motion file whose skeleton every motion is written on (retargeted by body role before
+    // the profile; libevo/motion/retarget.h). Empty: the input's own skeleton.
+    QString targetSkeleton;
 };
 
 // One motion to write.
@@ -73,6 +76,7 @@ public:
 private:
     void updatePreview();
     QComboBox* mProfile = nullptr;
+    QLineEdit* mTarget = nullptr; // ExportRequest::targetSkeleton
 
     QString mProject;
     FirstItem mFirstItem;

@@ -11,11 +11,20 @@ Result<ExportPlan> planExport(std::vector<ExportItem> items, const ExportRequest
                               const Clip& input)
 {
     ExportPlan plan;
+    if (!request.targetSkeleton.isEmpty()) {
+        auto target = readMotionFile(request.targetSkeleton);
+        if (!target)
+            return target.error();
+        auto prepared = Retargeter::prepare(input, target->clip);
+        if (!prepared)
+            return Error{request.targetSkeleton, 0, prepared.error().message};
+        plan.retargeter = std::move(prepared.value());
+    }
     if (!request.profile.isEmpty()) {
         const std::optional<ExportProfile> profile = findExportProfile(request.profile);
         if (!profile)
             return Error{QString(), 0, QStringLiteral("there is no engine profile \"%1\"").arg(request.profile)};
-        auto planned = planProfile(input, *profile);
+        auto planned = planProfile(plan.retargeter ? plan.retargeter->apply(input.motion, input.name) : input, *profile);
         if (!planned)
             return planned.error();
         plan.profile = std::move(planned.value());
@@ -30,6 +39,17 @@ Result<ExportPlan> planExport(std::vector<ExportItem> items, const ExportRequest
     plan.items = std::move(items);
     return plan;
 }
+
+namespace {
+
+// The item as it goes to the file: on the target skeleton, then through the profile.
+Result<Clip> written(const ExportPlan& plan, const Clip& clip)
+{
+    const Clip onTarget = plan.retargeter ? plan.retargeter->apply(clip.motion, clip.name) : clip;
+    return plan.profile ? applyProfile(onTarget, *plan.profile) : Result<Clip>(onTarget);
+}
+
+} // namespace
 
 ExportOutcome runExport(const ExportPlan& plan, bool overwrite, const std::atomic<bool>* cancel,
                         const std::function<void(int, int)>& progress)
@@ -48,9 +68,7 @@ ExportOutcome runExport(const ExportPlan& plan, bool overwrite, const std::atomi
         const QString& path = plan.paths[i];
         if (!overwrite && QFileInfo::exists(path)) {
             ++outcome.skipped;
-        } else if (auto clip = plan.profile ? applyProfile(plan.items[size_t(i)].clip, *plan.profile)
-                                            : Result<Clip>(plan.items[size_t(i)].clip);
-                   !clip) {
+        } else if (auto clip = written(plan, plan.items[size_t(i)].clip); !clip) {
             outcome.errors << QStringLiteral("%1: %2").arg(path, clip.error().message);
         } else if (Status s = writeMotionFile(path, clip.value()); !s) {
             outcome.errors << QStringLiteral("%1: %2").arg(path, s.error().message);

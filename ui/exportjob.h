@@ -3,6 +3,7 @@
 #include "ui/exportdialog.h"
 
 #include "libevo/io/exportprofile.h"
+#include "libevo/motion/retarget.h"
 
 #include <QStringList>
 
@@ -19,10 +20,12 @@ struct ExportPlan {
     std::vector<ExportItem> items;
     QStringList paths;
     QStringList existing; // paths that exist now
-    std::optional<ProfilePlan> profile; // the request's engine profile, planned on the input
+    std::optional<Retargeter> retargeter; // onto the request's target skeleton, prepared on the input
+    std::optional<ProfilePlan> profile;   // the request's engine profile, planned on the input (retargeted)
 };
 // `input`: the clip the items were bred from, which the profile is planned on (the same size
-// and axes for every item). Errors: an unknown profile, one that cannot be planned on it.
+// and axes for every item) and the retargeter prepared from. Errors: an unknown profile, one
+// that cannot be planned on it, a target skeleton that cannot be read or take the motion.
 Result<ExportPlan> planExport(std::vector<ExportItem> items, const ExportRequest& request, const QString& project,
                               const Clip& input);
 

@@ -155,6 +155,36 @@ TEST(Export, AnEngineProfileWritesEveryFileInItsUnitsAndAxes)
     EXPECT_TRUE(refused.error().message.contains(QStringLiteral("godot")));
 }
 
+// A target skeleton: every file is the motion on that skeleton (the CMU walk on MakeHuman's Z-up
+// rig: its joints, each limb pointing as the walk's, the profile sized on the retargeted input);
+// a skeleton the motion cannot go onto is refused before anything is written, naming the file.
+TEST(Export, ATargetSkeletonWritesEveryFileOnIt)
+{
+    const Clip walk = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"))).clip;
+    const Clip makehuman = test::loadOrFail(test::sharedMotion(QStringLiteral("makehuman_walk1.bvh"))).clip;
+    QTemporaryDir dir;
+    ExportRequest request;
+    request.folder = dir.path();
+    request.pattern = QStringLiteral("{index}");
+    request.extension = QStringLiteral("bvh");
+    request.targetSkeleton = test::sharedMotion(QStringLiteral("makehuman_walk1.bvh"));
+    auto plan = planExport({individual(walk, 0, 0), individual(walk, 0, 1)}, request, QStringLiteral("walk"), walk);
+    ASSERT_TRUE(plan.ok()) << qPrintable(plan.error().message);
+    ASSERT_TRUE(plan->retargeter.has_value());
+    const ExportOutcome outcome = runExport(plan.value(), false);
+    EXPECT_EQ(outcome.written, 2);
+    const Clip written = test::loadOrFail(plan->paths[1]).clip;
+    EXPECT_EQ(written.skeleton.jointCount(), makehuman.skeleton.jointCount());
+    EXPECT_EQ(written.motion.frameCount(), walk.motion.frameCount());
+    for (const LimbAngle& limb : limbAngles(walk, written, plan->retargeter->map()))
+        EXPECT_LT(limb.meanDegrees, 0.05) << qPrintable(limb.limb); // the file's 6 decimals only
+    request.targetSkeleton = test::sharedMotion(QStringLiteral("khronos_fox.glb"));
+    auto refused = planExport({individual(walk, 0, 0)}, request, QStringLiteral("walk"), walk);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_TRUE(refused.error().message.contains(QStringLiteral("quadruped"))) << qPrintable(refused.error().message);
+    EXPECT_TRUE(refused.error().file.endsWith(QStringLiteral("khronos_fox.glb")));
+}
+
 TEST(Export, AnUnwritableFolderIsReported)
 {
     const Clip walk = test::loadOrFail(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh")).clip;
@@ -203,7 +233,7 @@ TEST(Export, TheDialogPreviewsTheRealFirstFileName)
         EXPECT_EQ(dialog.preview(), QStringLiteral("First file: walk_g8_4.fbx (and 1 more)"));
         radio(dialog, QStringLiteral("The whole generation"))->setChecked(true);
         EXPECT_EQ(dialog.preview(), QStringLiteral("First file: walk_g8_0.fbx (and 24 more)"));
-        auto* pattern = dialog.findChildren<QLineEdit*>().at(1); // after the folder
+        auto* pattern = dialog.findChild<QLineEdit*>(QStringLiteral("pattern"));
         pattern->setText(QStringLiteral("{name}"));
         radio(dialog, QStringLiteral("The library"))->setChecked(true);
         EXPECT_EQ(dialog.preview(), QStringLiteral("First file: Proud_walk.fbx (and 2 more)"));
@@ -214,6 +244,11 @@ TEST(Export, TheDialogPreviewsTheRealFirstFileName)
         EXPECT_EQ(dialog.preview(), QStringLiteral("First file: Proud walk.fbx (and 2 more)"));
         EXPECT_TRUE(dialog.request().keepSpaces);
         EXPECT_EQ(dialog.request().source, ExportRequest::Source::Library);
+        auto* target = dialog.findChild<QLineEdit*>(QStringLiteral("targetSkeleton"));
+        ASSERT_NE(target, nullptr);
+        EXPECT_EQ(dialog.request().targetSkeleton, QString()); // the input's own skeleton by default
+        target->setText(QStringLiteral(" /rigs/hero.fbx "));
+        EXPECT_EQ(dialog.request().targetSkeleton, QStringLiteral("/rigs/hero.fbx"));
         dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
         EXPECT_EQ(dialog.result(), QDialog::Accepted);
     }
@@ -221,10 +256,12 @@ TEST(Export, TheDialogPreviewsTheRealFirstFileName)
     ExportDialog again(0, 1, 0, QStringLiteral("walk"), firstItem);
     EXPECT_TRUE(again.request().keepSpaces);
     EXPECT_EQ(again.request().extension, QStringLiteral("fbx"));
+    EXPECT_EQ(again.request().targetSkeleton, QStringLiteral("/rigs/hero.fbx"));
     EXPECT_EQ(again.preview(), QStringLiteral("File: Proud walk.fbx"));
     // And a plan made from the request keeps them in its paths.
     ExportRequest request = again.request();
     request.folder = QStringLiteral("/tmp/out");
+    request.targetSkeleton.clear();
     ExportItem entry = firstItem(ExportRequest::Source::Library);
     EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk"), entry.clip).value().paths, QStringList{QStringLiteral("/tmp/out/Proud walk.fbx")});
     request.keepSpaces = false;
