@@ -616,6 +616,81 @@ TEST(Cli, MirrorSwapsTheSidesAndTwiceGivesTheInput)
     EXPECT_EQ(cli({QStringLiteral("mirror"), in}).exitCode, 2); // no --out: usage
 }
 
+// retarget: the CMU walk onto MakeHuman's rig, each limb pointing as the walk's, the map saved
+// as JSON; an edited map (the left thigh unmatched) is followed; a biped onto the Fox is refused
+// with the reason; amplify --target writes every variant on the target's skeleton.
+TEST(Cli, RetargetWritesTheMotionOnTheTargetSkeletonAndFollowsAnEditedMap)
+{
+    QTemporaryDir dir;
+    const QString in = test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"));
+    const QString to = test::sharedMotion(QStringLiteral("makehuman_walk1.bvh"));
+    const QString out = dir.filePath(QStringLiteral("on_makehuman.bvh")), mapFile = dir.filePath(QStringLiteral("map.json"));
+    const CliRun r = cli({QStringLiteral("retarget"), in, QStringLiteral("--to"), to, QStringLiteral("--out"), out,
+                          QStringLiteral("--save-map"), mapFile, QStringLiteral("--json")});
+    ASSERT_EQ(r.exitCode, 0) << r.err.constData();
+    const QJsonObject report = json(r.out);
+    EXPECT_NEAR(report[QStringLiteral("leg_ratio")].toDouble(), 0.5515, 0.001);
+    const QJsonArray limbs = report[QStringLiteral("limbs")].toArray();
+    EXPECT_EQ(limbs.size(), 8);
+    for (const QJsonValue& limb : limbs)
+        EXPECT_LT(limb[QStringLiteral("mean_degrees")].toDouble(), 1e-6) << qPrintable(limb[QStringLiteral("limb")].toString());
+    const Clip written = test::loadOrFail(out).clip, target = test::loadOrFail(to).clip;
+    EXPECT_EQ(written.skeleton.jointCount(), target.skeleton.jointCount());
+    EXPECT_EQ(written.motion.frameCount(), 344);
+    // The saved map, edited: the left thigh keeps its reference pose.
+    QFile file(mapFile);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    QJsonObject map = QJsonDocument::fromJson(file.readAll()).object();
+    file.close();
+    QJsonArray joints = map[QStringLiteral("joints")].toArray();
+    bool found = false;
+    for (qsizetype i = 0; i < joints.size(); ++i) {
+        QJsonObject entry = joints[i].toObject();
+        if (entry[QStringLiteral("target")].toString() == QLatin1String("UpLeg_L")) {
+            EXPECT_EQ(entry[QStringLiteral("source")].toString(), QStringLiteral("LeftUpLeg"));
+            EXPECT_EQ(entry[QStringLiteral("role")].toString(), QStringLiteral("left thigh"));
+            entry[QStringLiteral("source")] = QJsonValue::Null;
+            joints[i] = entry;
+            found = true;
+        }
+    }
+    ASSERT_TRUE(found);
+    map[QStringLiteral("joints")] = joints;
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write(QJsonDocument(map).toJson());
+    file.close();
+    const CliRun edited = cli({QStringLiteral("retarget"), in, QStringLiteral("--to"), to, QStringLiteral("--out"), out,
+                               QStringLiteral("--map"), mapFile, QStringLiteral("--json")});
+    ASSERT_EQ(edited.exitCode, 0) << edited.err.constData();
+    EXPECT_EQ(json(edited.out)[QStringLiteral("limbs")].toArray().size(), 7); // the left thigh is not driven
+    // A map naming a joint the target lacks is refused with its name.
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write(R"({"version": 1, "joints": [{"target": "Tail", "source": "Hips"}]})");
+    file.close();
+    const CliRun bad = cli({QStringLiteral("retarget"), in, QStringLiteral("--to"), to, QStringLiteral("--out"), out,
+                            QStringLiteral("--map"), mapFile});
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_TRUE(bad.err.contains("no joint \"Tail\"")) << bad.err.constData();
+
+    const CliRun fox = cli({QStringLiteral("retarget"), in, QStringLiteral("--to"), test::sharedMotion(QStringLiteral("khronos_fox.glb")),
+                            QStringLiteral("--out"), dir.filePath(QStringLiteral("fox.bvh"))});
+    EXPECT_EQ(fox.exitCode, 1);
+    EXPECT_TRUE(fox.err.contains("the source is a biped and the target a quadruped")) << fox.err.constData();
+    EXPECT_EQ(cli({QStringLiteral("retarget"), in, QStringLiteral("--out"), out}).exitCode, 2); // no --to: usage
+
+    const QString crowd = dir.filePath(QStringLiteral("crowd"));
+    const CliRun amplified = cli({QStringLiteral("amplify"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"), QStringLiteral("--count"),
+                                  QStringLiteral("4"), QStringLiteral("--target"), to, QStringLiteral("--out"), crowd});
+    ASSERT_EQ(amplified.exitCode, 0) << amplified.err.constData();
+    QFile manifestFile(QDir(crowd).filePath(QStringLiteral("manifest.json")));
+    ASSERT_TRUE(manifestFile.open(QIODevice::ReadOnly));
+    const QJsonObject manifest = QJsonDocument::fromJson(manifestFile.readAll()).object();
+    EXPECT_EQ(manifest[QStringLiteral("target")][QStringLiteral("skeleton")].toString(), QStringLiteral("makehuman_walk1.bvh"));
+    EXPECT_EQ(manifest[QStringLiteral("target")][QStringLiteral("joints")].toInt(), 75);
+    const Clip variant = test::loadOrFail(QDir(crowd).filePath(QStringLiteral("variant_1.bvh"))).clip;
+    EXPECT_EQ(variant.skeleton.jointCount(), 75);
+}
+
 TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
 {
     QTemporaryDir dir;
