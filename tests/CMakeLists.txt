@@ -52,7 +52,8 @@ evo_add_test(test_deform SOURCES
   deform/test_starterspace.cpp
   deform/test_genotypes.cpp
   deform/test_binding.cpp
-  deform/test_loop.cpp)
+  deform/test_loop.cpp
+  deform/test_mirrorgene.cpp)
 evo_add_test(test_resources SOURCES resources/test_sample.cpp)
 evo_add_test(test_bvh_interop SOURCES io/test_bvh_interop.cpp LABELS interop)
 evo_add_test(test_gltf SOURCES io/test_gltfwriter.cpp)

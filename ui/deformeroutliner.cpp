@@ -46,7 +46,8 @@ QString kindName(const Deformer& d)
     case 0: return DeformerOutliner::tr("Lattice");
     case 1: return DeformerOutliner::tr("Scale/offset");
     case 2: return DeformerOutliner::tr("Displacement");
-    default: return DeformerOutliner::tr("Tempo");
+    case 3: return DeformerOutliner::tr("Tempo");
+    default: return DeformerOutliner::tr("Mirror");
     }
 }
 

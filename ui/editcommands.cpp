@@ -145,6 +145,13 @@ void MainWindow::addDisplacement()
                              .arg(joints.join(QStringLiteral(", "))));
 }
 
+void MainWindow::addMirrorGene()
+{
+    const QString name = freeDeformerName(mDocument->space(), QStringLiteral("mirror"));
+    if (addGenotype(tr("Add Mirror Gene"), name, evo::addMirrorGene(mDocument->space(), mDocument->input(), name)) > 0)
+        mStatus->setText(tr("Added the gene %1: from 0.5 a child's left and right are swapped").arg(name));
+}
+
 int MainWindow::addGenotype(const QString& title, const QString& name, Result<SearchSpace> space)
 {
     if (!space) {

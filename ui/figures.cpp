@@ -34,6 +34,8 @@ QString roundedFigure(double value)
 
 QString figureWithUnit(double value, const QString& unit)
 {
+    if (unit == kSwitchUnit)
+        return value >= 0.5 ? QStringLiteral("on") : QStringLiteral("off");
     if (unit.isEmpty())
         return roundedFigure(value);
     const bool tight = unit.startsWith(QLatin1Char('%')) || unit.startsWith(QChar(0x00B0));

@@ -1,4 +1,5 @@
 #include "ui/genepanel.h"
+#include "ui/figures.h"
 
 #include "ui/document.h"
 
@@ -24,6 +25,8 @@ enum Column { Name, Target, Minimum, Maximum, Default, Value, Now, ColumnCount }
 // no-break space: the cell never wraps the unit onto a line of its own).
 QString withUnit(double value, const QString& unit)
 {
+    if (unit == kSwitchUnit)
+        return figureWithUnit(value, unit);
     const QString number = QString::number(value, 'f', std::abs(value) >= 100 ? 0 : std::abs(value) >= 10 ? 1 : 2);
     if (unit.isEmpty())
         return number;

@@ -271,6 +271,8 @@ void MainWindow::createMenus()
     deformers->addAction(tr("Add &Blueprint Genotype on Selected Joints"), this, &MainWindow::addDisplacement)
         ->setToolTip(tr("A smooth displacement of every rotation of the selected channels' joints, its Fourier "
                         "coefficients bound to genes in degrees, made at once"));
+    deformers->addAction(tr("Add &Mirror Gene"), this, &MainWindow::addMirrorGene)
+        ->setToolTip(tr("A gene that swaps left and right (0 as it is, 1 mirrored): children walk on either foot"));
     deformers->addSeparator();
     QAction* bindValue = deformers->addAction(tr("&Bind Selected Point's Value to a Gene…"), this, [this] { bindSelectedPoint(false); });
     bindValue->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));

@@ -95,6 +95,7 @@ private:
     void addLattice();
     void addScaleOffset();
     void addDisplacement();
+    void addMirrorGene();
     // Puts a space with a genotype built in one step (its deformer and genes) into the document
     // as one undo step; the genes added, or 0 after showing why not.
     int addGenotype(const QString& title, const QString& name, Result<SearchSpace> space);

@@ -195,11 +195,12 @@ constexpr const char* kUsage =
     "                               overrides; --save-map writes the map used, to edit), each limb\n"
     "                               pointing as IN's, travel scaled by the legs' length; prints the\n"
     "                               leg ratio and how far each limb points from IN's\n"
-    "  init CLIP --out P.motionevo [--symmetric]\n"
+    "  init CLIP --out P.motionevo [--symmetric] [--mirror-gene]\n"
     "                               a project with a starter search space for CLIP: a lattice\n"
     "                               per joint of the arms, legs, spine and head found by shape,\n"
     "                               step timing and tempo; --symmetric: one gene per left/right\n"
-    "                               pair, mirrored\n"
+    "                               pair, mirrored; --mirror-gene: a boolean gene \"mirror\"\n"
+    "                               (0 as it is, 1 left and right swapped)\n"
     "  genes P.motionevo            the project's genes as JSON (ranges in each gene's unit)\n"
     "  phenotype P.motionevo [--genome v1,v2,...] --out FILE\n"
     "                               the motion for a genome (all defaults when omitted)\n"
@@ -257,6 +258,8 @@ int main(int argc, char* argv[])
                                     QStringLiteral("v1,v2,..."));
     const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
     const QCommandLineOption symmetric(QStringLiteral("symmetric"), QStringLiteral("init: one gene drives both sides, mirrored."));
+    const QCommandLineOption mirrorGene(QStringLiteral("mirror-gene"),
+                                        QStringLiteral("init: a boolean gene \"mirror\" that swaps left and right."));
     const QCommandLineOption reference(QStringLiteral("reference"),
                                        QStringLiteral("filters: judge FILE against this input (same skeleton and frame count)."),
                                        QStringLiteral("INPUT"));
@@ -308,7 +311,7 @@ int main(int argc, char* argv[])
         parser.addOption(o);
     parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, footLock, seed, count, fromLibrary, format, shard, timing,
-                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap, targetOption});
+                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap, targetOption, mirrorGene});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
     parser.process(app);
 
@@ -470,6 +473,7 @@ int main(int argc, char* argv[])
             return 1;
         evo::StarterOptions options;
         options.symmetric = parser.isSet(symmetric);
+        options.mirror = parser.isSet(mirrorGene);
         auto space = evo::starterSearchSpace(*clip, options);
         if (!space) {
             printError(QStringLiteral("%1: %2").arg(args[1], space.error().message));

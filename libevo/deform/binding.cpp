@@ -18,12 +18,14 @@ Error refused(const QString& message)
     return Error{QString(), 0, message};
 }
 
-enum class AttributeKind { Value, Time, Scale, Tempo };
+enum class AttributeKind { Value, Time, Scale, Tempo, Switch };
 
 AttributeKind kindOf(const Deformer& d, const QString& attribute)
 {
     if (std::holds_alternative<TempoDeformer>(d))
         return AttributeKind::Tempo;
+    if (std::holds_alternative<MirrorDeformer>(d))
+        return AttributeKind::Switch;
     if (attribute == QLatin1String("scale") || (std::holds_alternative<ScaleOffsetDeformer>(d) && attribute.endsWith(QLatin1String(".s"))))
         return AttributeKind::Scale;
     if (std::holds_alternative<LatticeDeformer>(d) && (attribute == QLatin1String("shift") || attribute.startsWith(QLatin1Char('t'))))
@@ -114,6 +116,8 @@ Result<Gene> suggestGene(const SearchSpace& space, const Clip& clip, int deforme
     switch (kindOf(d, attribute)) {
     case AttributeKind::Tempo:
         return makeGene(name, deformer, attribute, 80.0, 125.0, rounded(100.0 * value), QStringLiteral("%"), 0.01);
+    case AttributeKind::Switch: // off below 0.5, on from it: as likely either way
+        return makeGene(name, deformer, attribute, 0.0, 1.0, value, QStringLiteral("on/off"), 1.0);
     case AttributeKind::Scale:
         return makeGene(name, deformer, attribute, 50.0, 150.0, rounded(100.0 * value), QStringLiteral("%"), 0.01);
     case AttributeKind::Time: {
@@ -146,7 +150,7 @@ namespace {
 // attributes are per channel; empty for a lattice's.
 QString channelPrefix(const Deformer& d, const QString& attribute)
 {
-    if (std::holds_alternative<LatticeDeformer>(d) || std::holds_alternative<TempoDeformer>(d))
+    if (std::holds_alternative<LatticeDeformer>(d) || std::holds_alternative<TempoDeformer>(d) || std::holds_alternative<MirrorDeformer>(d))
         return QString();
     for (const ChannelRef& ref : deformerChannels(d))
         if (attribute.startsWith(ref.label() + QLatin1Char('.')))
@@ -183,6 +187,8 @@ Result<MirrorTarget> mirrorTarget(const SearchSpace& space, const Clip& clip, co
     const Deformer& d = space.deformers[size_t(gene.deformer)];
     if (std::holds_alternative<TempoDeformer>(d))
         return refused(QStringLiteral("%1 times the whole body: it has no other side").arg(deformerName(d)));
+    if (std::holds_alternative<MirrorDeformer>(d))
+        return refused(QStringLiteral("%1 swaps the sides itself: it has no other side").arg(deformerName(d)));
     const BodyRoles roles = findBodyRoles(clip);
     const Skeleton& s = clip.skeleton;
     // The mirrored channel of each channel the deformer covers, in its order.

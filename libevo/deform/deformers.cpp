@@ -76,6 +76,13 @@ TempoDeformer TempoDeformer::create(QString name)
     return d;
 }
 
+MirrorDeformer MirrorDeformer::create(QString name)
+{
+    MirrorDeformer d;
+    d.name = std::move(name);
+    return d;
+}
+
 QString deformerName(const Deformer& d)
 {
     return std::visit([](const auto& x) { return x.name; }, d);
@@ -87,7 +94,8 @@ QString deformerKind(const Deformer& d)
     case 0: return QStringLiteral("lattice");
     case 1: return QStringLiteral("scaleOffset");
     case 2: return QStringLiteral("displacement");
-    default: return QStringLiteral("tempo");
+    case 3: return QStringLiteral("tempo");
+    default: return QStringLiteral("mirror");
     }
 }
 
@@ -123,6 +131,7 @@ std::vector<ChannelRef> deformerChannels(const Deformer& d)
         }
         std::vector<ChannelRef> operator()(const DisplacementDeformer& x) const { return x.channels; }
         std::vector<ChannelRef> operator()(const TempoDeformer&) const { return {}; }
+        std::vector<ChannelRef> operator()(const MirrorDeformer&) const { return {}; }
     };
     return std::visit(Visitor{}, d);
 }

@@ -131,10 +131,27 @@ struct TempoDeformer {
     bool operator==(const TempoDeformer&) const = default;
 };
 
-using Deformer = std::variant<LatticeDeformer, ScaleOffsetDeformer, DisplacementDeformer, TempoDeformer>;
+// Left and right swapped (libevo/motion/mirror.h): the whole motion mirrored across the body's
+// up-forward plane, each joint taking its counterpart's motion, when "mirror" is at least 0.5
+// (a boolean gene: 0 as it is, 1 mirrored). Applied after every other deformer, whatever its
+// place in the list; several mirror deformers that are on cancel in pairs. It deforms no
+// channel of its own but moves every joint (a joint mask freezes it whenever any joint is
+// frozen). Needs a body with sides (a biped or a quadruped). Attributes: "mirror".
+struct MirrorDeformer {
+    QString name;
+    std::vector<double> attributes{0.0};
+
+    static MirrorDeformer create(QString name);
+    QStringList attributeNames() const { return {QStringLiteral("mirror")}; }
+    int attributeCount() const { return 1; }
+    bool on(double value) const { return value >= 0.5; }
+    bool operator==(const MirrorDeformer&) const = default;
+};
+
+using Deformer = std::variant<LatticeDeformer, ScaleOffsetDeformer, DisplacementDeformer, TempoDeformer, MirrorDeformer>;
 
 QString deformerName(const Deformer& d);
-QString deformerKind(const Deformer& d); // "lattice", "scaleOffset", "displacement", "tempo"
+QString deformerKind(const Deformer& d); // "lattice", "scaleOffset", "displacement", "tempo", "mirror"
 QStringList attributeNames(const Deformer& d);
 const std::vector<double>& attributeValues(const Deformer& d);
 std::vector<double>& attributeValues(Deformer& d);

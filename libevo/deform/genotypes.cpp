@@ -1,6 +1,7 @@
 #include "libevo/deform/genotypes.h"
 
 #include "libevo/deform/channelref.h"
+#include "libevo/motion/mirror.h"
 
 #include <algorithm>
 #include <numeric>
@@ -105,6 +106,22 @@ Result<SearchSpace> addScaleOffsetGenotype(const SearchSpace& space, const Clip&
     }
     if (Status s = validateSearchSpace(out, clip); !s)
         return s.error();
+    return out;
+}
+
+Result<SearchSpace> addMirrorGene(const SearchSpace& space, const Clip& clip, const QString& name)
+{
+    if (Status s = checkName(space, name); !s)
+        return s.error();
+    for (const Deformer& d : space.deformers)
+        if (std::holds_alternative<MirrorDeformer>(d))
+            return refused(QStringLiteral("%1 mirrors the motion already; a second mirror would undo it").arg(deformerName(d)));
+    if (auto map = mirrorJointMap(clip); !map)
+        return refused(QStringLiteral("no mirror gene: %1").arg(map.error().message));
+    SearchSpace out = space;
+    const int d = int(out.deformers.size());
+    out.deformers.emplace_back(MirrorDeformer::create(name));
+    out.genes.push_back(Gene{name, d, QStringLiteral("mirror"), 0.0, 1.0, 0.0, QStringLiteral("on/off"), 1.0, {}});
     return out;
 }
 

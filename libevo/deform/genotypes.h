@@ -30,4 +30,10 @@ Result<SearchSpace> addBlueprintGenotype(const SearchSpace& space, const Clip& c
 Result<SearchSpace> addScaleOffsetGenotype(const SearchSpace& space, const Clip& clip, const std::vector<ChannelRef>& channels,
                                            const QString& name);
 
+// Issue 15's mirror gene: a MirrorDeformer `name` and a boolean gene of the same name (0 … 1,
+// default 0: below 0.5 the motion as it is, from 0.5 left and right swapped). Appended at the
+// end of the space. Errors: a body without sides (mirrorJointMap's reason), a space with a
+// mirror deformer already (two would cancel), an empty or taken name.
+Result<SearchSpace> addMirrorGene(const SearchSpace& space, const Clip& clip, const QString& name = QStringLiteral("mirror"));
+
 } // namespace evo

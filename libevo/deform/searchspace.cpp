@@ -1,5 +1,7 @@
 #include "libevo/deform/searchspace.h"
 
+#include "libevo/motion/mirror.h"
+
 #include "libevo/deform/apply.h"
 #include "libevo/motion/rotation.h"
 
@@ -102,6 +104,11 @@ Status validateStructure(const SearchSpace& space, int index, const Clip& input)
     if (const auto* tempo = std::get_if<TempoDeformer>(&deformer)) {
         if (!(tempo->attributes[0] > 0.0))
             return spaceError(QStringLiteral("%1: the tempo %2 must be above 0").arg(what).arg(tempo->attributes[0]));
+        return Ok{};
+    }
+    if (std::holds_alternative<MirrorDeformer>(deformer)) {
+        if (auto map = mirrorJointMap(input); !map)
+            return spaceError(QStringLiteral("%1: %2").arg(what, map.error().message));
         return Ok{};
     }
     const std::vector<ChannelRef> channels = deformerChannels(deformer);
@@ -248,8 +255,10 @@ Result<Phenotyper> Phenotyper::prepare(SearchSpace space, Clip input)
                 return ScaleOffsetDeformer::create({}, x.channels).attributes;
             else if constexpr (std::is_same_v<T, DisplacementDeformer>)
                 return DisplacementDeformer::create({}, x.channels, x.harmonics).attributes;
-            else
+            else if constexpr (std::is_same_v<T, TempoDeformer>)
                 return TempoDeformer::create({}).attributes;
+            else
+                return MirrorDeformer::create({}).attributes;
         }, deformer);
         const QStringList names = attributeNames(deformer);
         for (const QString& name : names) {
@@ -276,6 +285,8 @@ Result<Phenotyper> Phenotyper::prepare(SearchSpace space, Clip input)
         p.mDeformable.insert(p.mDeformable.end(), bound.pinChannels.begin(), bound.pinChannels.end());
         p.mBound.push_back(std::move(bound));
     }
+    if (std::any_of(space.deformers.begin(), space.deformers.end(), [](const Deformer& d) { return std::holds_alternative<MirrorDeformer>(d); }))
+        p.mMirror = std::make_shared<const Mirrorer>(Mirrorer::prepare(input).value()); // validated above
     std::sort(p.mDeformable.begin(), p.mDeformable.end());
     p.mDeformable.erase(std::unique(p.mDeformable.begin(), p.mDeformable.end()), p.mDeformable.end());
     // Unwrap rotation channels once; apply() works on continuous values and puts the input's
@@ -336,6 +347,7 @@ void Phenotyper::applyInto(std::span<const double> genome, Motion& out) const
     }
     std::vector<bool> touched(size_t(channels), false);
     std::vector<double> attributes;
+    bool mirrored = false; // an odd number of mirror deformers on
     for (size_t d = 0; d < mSpace.deformers.size(); ++d) {
         const Deformer& deformer = mSpace.deformers[d];
         const Bound& bound = mBound[d];
@@ -347,6 +359,10 @@ void Phenotyper::applyInto(std::span<const double> genome, Motion& out) const
         if (std::holds_alternative<TempoDeformer>(deformer)) {
             if (attributes[0] != 1.0)
                 out.setFrameTime(out.frameTime() / attributes[0]);
+            continue;
+        }
+        if (const auto* mirror = std::get_if<MirrorDeformer>(&deformer)) {
+            mirrored = mirrored != mirror->on(attributes[0]);
             continue;
         }
         if (attributes == bound.identity && !std::holds_alternative<DisplacementDeformer>(deformer))
@@ -372,6 +388,8 @@ void Phenotyper::applyInto(std::span<const double> genome, Motion& out) const
                                                   : mInput.motion.values()[i];
         }
     }
+    if (mirrored)
+        mMirror->apply(out);
 }
 
 Result<Motion> applySearchSpace(const SearchSpace& space, std::span<const double> genome, const Clip& input)

@@ -4,10 +4,13 @@
 #include "libevo/deform/deformers.h"
 #include "libevo/motion/motion.h"
 
+#include <memory>
 #include <span>
 #include <vector>
 
 namespace evo {
+
+class Mirrorer;
 
 // One attribute a gene drives, and how: attribute = its value in the search space +
 // (gene value − gene default) × factor (factor finite and ≠ 0).
@@ -21,7 +24,8 @@ struct GeneLink {
 // One gene: binds one attribute of one deformer (by index in the search space and by the
 // attribute's name) to a value in [minimum, maximum], and optionally further attributes
 // (`links`: the mirrored joint of a symmetric gene, the other joints of a limb's step timing).
-// The gene's value is in `unit` — "°" (degrees), "frames", "%" or empty for the attribute's own
+// The gene's value is in `unit` — "°" (degrees), "frames", "%", "on/off" (a switch: on from 0.5,
+// the mirror gene) or empty for the attribute's own
 // units (box heights, time in frames, scale factors) — and reaches each attribute through its
 // factor: attribute = its value in the space + (value − defaultValue) × factor, so the
 // all-defaults genome reproduces what the meta-designer built (the input itself when the
@@ -121,6 +125,7 @@ private:
     std::vector<Bound> mBound;
     Motion mUnwrapped;             // the input with rotation channels made continuous
     std::vector<int> mDeformable;  // every channel some deformer may write, ascending
+    std::shared_ptr<const Mirrorer> mMirror; // when the space has a mirror deformer
 };
 
 // Convenience: prepare and apply once.

@@ -1,5 +1,7 @@
 #include "libevo/deform/starterspace.h"
 
+#include "libevo/deform/genotypes.h"
+
 #include "libevo/deform/bodyaxes.h"
 
 #include "libevo/curves/channelcurve.h"
@@ -390,7 +392,10 @@ Result<SearchSpace> starterSearchSpace(const Clip& clip, const StarterOptions& o
         return Error{QString(), 0, QStringLiteral("no rotation channel of the clip moves; there is nothing to vary")};
     if (options.timing)
         builder.addTiming();
-    return builder.take();
+    SearchSpace space = builder.take();
+    if (options.mirror)
+        return addMirrorGene(space, clip);
+    return space;
 }
 
 } // namespace evo

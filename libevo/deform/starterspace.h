@@ -11,6 +11,9 @@ struct StarterOptions {
     bool symmetric = false;
     // Step timing (genes "timing.t1" … "timing.t3") and the tempo of the whole clip ("tempo").
     bool timing = true;
+    // A boolean gene "mirror" (a MirrorDeformer: below 0.5 as it is, from 0.5 left and right
+    // swapped), so half the children walk on the other foot. Refused for a body without sides.
+    bool mirror = false;
 };
 
 // A search space to start from, for any clip (motionevo-cli init), built on the body found by
@@ -46,7 +49,8 @@ struct StarterOptions {
 // −5…+40°, bends ±25°; legs swing 85–125 %, pitch and bend within ±8°, spread −2…+4°; the spine
 // ±25° lean, ±20° bend, ±12° tilt in all; neck ±20°. Role names are "leftUpperArm",
 // "rightShin", "spine1", "neck", … (symmetric: "upperArm", "shin"). Deterministic. Fails only
-// for a clip with a single frame or without any rotation channel on a varied joint.
+// for a clip with a single frame or without any rotation channel on a varied joint, and with
+// `mirror` for a body without sides (mirrorJointMap's reason).
 Result<SearchSpace> starterSearchSpace(const Clip& clip, const StarterOptions& options = {});
 
 // A lattice box for one channel of the clip (by frame channel index): the range of its values

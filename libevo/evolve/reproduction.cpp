@@ -56,8 +56,8 @@ std::vector<bool> frozenGenes(const SearchSpace& space, const QStringList& froze
         const int attribute = int(names[size_t(b.deformer)].indexOf(b.attribute));
         if (attribute < 0)
             return false;
-        if (std::holds_alternative<TempoDeformer>(deformer))
-            return true; // moves every joint in time
+        if (std::holds_alternative<TempoDeformer>(deformer) || std::holds_alternative<MirrorDeformer>(deformer))
+            return true; // moves every joint (in time, or to the other side)
         const std::vector<ChannelRef> channels = deformerChannels(deformer);
         int own = -1; // the one channel a per-channel attribute deforms
         if (std::holds_alternative<ScaleOffsetDeformer>(deformer))

@@ -95,6 +95,11 @@ QJsonObject deformerJson(const TempoDeformer& d)
     return {{"kind", "tempo"}, {"name", d.name}, {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
 }
 
+QJsonObject deformerJson(const MirrorDeformer& d)
+{
+    return {{"kind", "mirror"}, {"name", d.name}, {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
+}
+
 // "unit", "factor" and "links" are optional keys (absent: no unit, factor 1, no links), so
 // files without them keep their meaning and files with them need no new version.
 QJsonObject geneJson(const Gene& g)
@@ -255,8 +260,13 @@ std::optional<Deformer> readDeformer(ProjectReader& in, const QJsonValue& v, con
         in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
         return d;
     }
+    if (kind == QLatin1StringView("mirror")) {
+        MirrorDeformer d = MirrorDeformer::create(name);
+        in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
+        return d;
+    }
     in.fail(member(path, "kind"),
-            QStringLiteral("unknown deformer kind \"%1\"; expected lattice, scaleOffset, displacement or tempo").arg(kind));
+            QStringLiteral("unknown deformer kind \"%1\"; expected lattice, scaleOffset, displacement, tempo or mirror").arg(kind));
     return std::nullopt;
 }
 

@@ -84,10 +84,15 @@ Status ForwardKinematicsJob::run() const
 
 Poses computePoses(const Clip& clip, bool withEndSites)
 {
+    return computePoses(clip.skeleton, clip.motion, withEndSites);
+}
+
+Poses computePoses(const Skeleton& skeleton, const Motion& motion, bool withEndSites)
+{
     Poses poses;
     ForwardKinematicsJob job;
-    job.skeleton = &clip.skeleton;
-    job.motion = &clip.motion;
+    job.skeleton = &skeleton;
+    job.motion = &motion;
     job.withEndSites = withEndSites;
     job.output = &poses;
     (void)job.run(); // a valid clip cannot fail; an invalid one leaves poses empty

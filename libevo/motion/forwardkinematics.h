@@ -54,5 +54,7 @@ struct ForwardKinematicsJob {
 
 // Convenience: FK of the whole clip (clip must be valid).
 Poses computePoses(const Clip& clip, bool withEndSites = false);
+// The same for a motion of a skeleton (empty poses when they do not fit).
+Poses computePoses(const Skeleton& skeleton, const Motion& motion, bool withEndSites = false);
 
 } // namespace evo

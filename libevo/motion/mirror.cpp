@@ -201,28 +201,55 @@ Result<std::vector<int>> mirrorJointMap(const Clip& clip)
     return map;
 }
 
-Result<Clip> mirrorClip(const Clip& clip)
+struct Mirrorer::State {
+    Skeleton skeleton;
+    std::vector<int> map;
+    Eigen::Matrix3d reflection;
+    std::vector<Eigen::Matrix3d> align;
+    std::vector<RotationChannels> writers;
+};
+
+Result<Mirrorer> Mirrorer::prepare(const Clip& clip)
 {
     auto mapped = mirrorJointMap(clip);
     if (!mapped)
         return mapped.error();
-    const std::vector<int>& map = mapped.value();
-    const Skeleton& s = clip.skeleton;
-    const int n = s.jointCount(), frames = clip.motion.frameCount();
-    const Eigen::Matrix3d m = mirrorReflection(clip);
-    const std::vector<Eigen::Matrix3d> align = alignments(s, map, m);
-    const Poses poses = computePoses(clip);
-    Clip out = clip;
+    auto st = std::make_shared<State>();
+    st->skeleton = clip.skeleton;
+    st->map = std::move(mapped.value());
+    st->reflection = mirrorReflection(clip);
+    st->align = alignments(st->skeleton, st->map, st->reflection);
+    for (int k = 0; k < st->skeleton.jointCount(); ++k)
+        st->writers.push_back(RotationChannels::of(st->skeleton, k));
+    Mirrorer out;
+    out.mState = std::move(st);
+    return out;
+}
+
+const std::vector<int>& Mirrorer::map() const
+{
+    return mState->map;
+}
+
+void Mirrorer::apply(Motion& motion) const
+{
+    const State& st = *mState;
+    const Skeleton& s = st.skeleton;
+    const std::vector<int>& map = st.map;
+    const Eigen::Matrix3d& m = st.reflection;
+    const int n = s.jointCount(), frames = motion.frameCount();
+    const Poses poses = computePoses(s, motion);
+    if (poses.frameCount != frames)
+        return;
     std::vector<Eigen::Matrix3d> world(static_cast<size_t>(n));
     std::vector<Eigen::Vector3d> at(static_cast<size_t>(n));
-    std::vector<Eigen::Vector3d> previous(size_t(n), Eigen::Vector3d::Zero());
-    std::vector<RotationChannels> writers;
+    std::vector<Eigen::Vector3d> previous(static_cast<size_t>(n));
     for (int k = 0; k < n; ++k)
-        writers.push_back(RotationChannels::of(s, k));
+        previous[size_t(k)] = st.writers[size_t(k)].read(motion, 0);
     for (int f = 0; f < frames; ++f) {
         for (int k = 0; k < n; ++k) {
             const int src = map[size_t(k)];
-            world[size_t(k)] = m * poses.rotation(f, src) * m * align[size_t(k)];
+            world[size_t(k)] = m * poses.rotation(f, src) * m * st.align[size_t(k)];
             at[size_t(k)] = m * poses.position(f, src);
         }
         for (int k = 0; k < n; ++k) {
@@ -235,10 +262,8 @@ Result<Clip> mirrorClip(const Clip& clip)
             const Eigen::Vector3d translation =
                 p < 0 ? at[size_t(k)]
                       : Eigen::Vector3d(world[size_t(p)].transpose() * m * (poses.position(f, src) - poses.position(f, srcParent)));
-            if (!writers[size_t(k)].empty()) {
-                const Eigen::Vector3d start = f == 0 ? writers[size_t(k)].read(clip.motion, 0) : previous[size_t(k)];
-                previous[size_t(k)] = writers[size_t(k)].write(out.motion, f, local, start);
-            }
+            if (!st.writers[size_t(k)].empty())
+                previous[size_t(k)] = st.writers[size_t(k)].write(motion, f, local, previous[size_t(k)]);
             const int first = s.firstChannel(k);
             // A bone's own translation stays when its counterpart cannot carry this one's (it has
             // no position channel on that axis): each side keeps its length, and mirroring twice
@@ -249,10 +274,19 @@ Result<Clip> mirrorClip(const Clip& clip)
                     continue;
                 const bool shared = p < 0 || std::find(counterpart.channels.begin(), counterpart.channels.end(), joint.channels[c]) != counterpart.channels.end();
                 if (shared)
-                    out.motion.setValue(f, first + int(c), translation[channelAxis(joint.channels[c])]);
+                    motion.setValue(f, first + int(c), translation[channelAxis(joint.channels[c])]);
             }
         }
     }
+}
+
+Result<Clip> mirrorClip(const Clip& clip)
+{
+    auto mirrorer = Mirrorer::prepare(clip);
+    if (!mirrorer)
+        return mirrorer.error();
+    Clip out = clip;
+    mirrorer->apply(out.motion);
     return out;
 }
 

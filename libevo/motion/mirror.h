@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 namespace evo {
@@ -36,5 +37,20 @@ Eigen::Matrix3d mirrorReflection(const Clip& clip);
 // symmetric. A joint with one or two rotation channels keeps the nearest rotation it can
 // express. Same skeleton, frame count and frame time. Errors: those of mirrorJointMap.
 Result<Clip> mirrorClip(const Clip& clip);
+
+// mirrorClip() prepared once for a skeleton and applied to many motions of it (the mirror gene's
+// phenotypes): prepare() finds the map and the turns from the clip (mirrorJointMap's errors);
+// apply() mirrors a motion of that skeleton in place. Immutable after prepare(), safe to share
+// between threads; a default-constructed Mirrorer must not be applied.
+class Mirrorer {
+public:
+    static Result<Mirrorer> prepare(const Clip& clip);
+    void apply(Motion& motion) const;
+    const std::vector<int>& map() const;
+
+private:
+    struct State;
+    std::shared_ptr<const State> mState;
+};
 
 } // namespace evo

@@ -411,12 +411,8 @@ Clip Retargeter::apply(const Motion& motion, const QString& name) const
     const auto& aligned = st.aligned;
     const int pelvis = st.pelvis, sourcePelvis = st.sourcePelvis, carrier = st.carrier;
     const int frames = motion.frameCount();
-    Poses sp;
-    ForwardKinematicsJob job;
-    job.skeleton = &ss;
-    job.motion = &motion;
-    job.output = &sp;
-    if (!job.run())
+    const Poses sp = computePoses(ss, motion);
+    if (sp.frameCount != frames)
         return {};
     Clip out;
     out.name = name;

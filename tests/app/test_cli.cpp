@@ -691,6 +691,34 @@ TEST(Cli, RetargetWritesTheMotionOnTheTargetSkeletonAndFollowsAnEditedMap)
     EXPECT_EQ(variant.skeleton.jointCount(), 75);
 }
 
+// init --mirror-gene: the starter space ends with the boolean gene "mirror"; a phenotype with it
+// on is the clip mirrored.
+TEST(Cli, InitWithAMirrorGene)
+{
+    QTemporaryDir dir;
+    const QString in = test::sharedMotion(QStringLiteral("mass_walk.bvh"));
+    const QString project = dir.filePath(QStringLiteral("walk.motionevo"));
+    ASSERT_EQ(cli({QStringLiteral("init"), in, QStringLiteral("--out"), project, QStringLiteral("--mirror-gene")}).exitCode, 0);
+    const CliRun genes = cli({QStringLiteral("genes"), project});
+    ASSERT_EQ(genes.exitCode, 0) << genes.err.constData();
+    const QJsonArray list = QJsonDocument::fromJson(genes.out).array();
+    ASSERT_FALSE(list.isEmpty()) << genes.out.constData();
+    const QJsonObject last = list.last().toObject();
+    EXPECT_EQ(last[QStringLiteral("name")].toString(), QStringLiteral("mirror"));
+    EXPECT_EQ(last[QStringLiteral("unit")].toString(), QStringLiteral("on/off"));
+    QStringList genome;
+    for (const QJsonValue& g : list)
+        genome << QString::number(g[QStringLiteral("default")].toDouble());
+    genome.last() = QStringLiteral("1");
+    const QString out = dir.filePath(QStringLiteral("mirrored.bvh")), reference = dir.filePath(QStringLiteral("reference.bvh"));
+    ASSERT_EQ(cli({QStringLiteral("phenotype"), project, QStringLiteral("--genome"), genome.join(QLatin1Char(',')), QStringLiteral("--out"), out})
+                  .exitCode,
+              0);
+    ASSERT_EQ(cli({QStringLiteral("mirror"), in, QStringLiteral("--out"), reference}).exitCode, 0);
+    const Clip a = test::loadOrFail(out).clip, b = test::loadOrFail(reference).clip;
+    EXPECT_LE(test::maxPositionDifference(a, b), 1e-4 * findBodyRoles(b).height); // both through 6-decimal BVH text
+}
+
 TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
 {
     QTemporaryDir dir;

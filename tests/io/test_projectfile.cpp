@@ -504,8 +504,8 @@ std::vector<BadCase> badCases()
         {"no endFrame", without(in(lattice, {QStringLiteral("endFrame")})),
          p + "searchSpace.deformers[0].endFrame: missing; expected a number"},
         {"unknown kind", with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 1, QStringLiteral("kind")}, "twist"),
-         p + "searchSpace.deformers[1].kind: unknown deformer kind \"twist\"; expected lattice, scaleOffset, displacement or "
-             "tempo"},
+         p + "searchSpace.deformers[1].kind: unknown deformer kind \"twist\"; expected lattice, scaleOffset, displacement, "
+             "tempo or mirror"},
         {"bad channel label",
          with(in(lattice, {QStringLiteral("channels"), 1, QStringLiteral("channel")}), "LeftForeArm.Xrot"),
          p + "searchSpace.deformers[0].channels[1].channel: \"LeftForeArm.Xrot\" is not a channel label; "
