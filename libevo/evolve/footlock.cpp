@@ -12,6 +12,7 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace evo {
@@ -55,6 +56,26 @@ void writeRotation(Motion& motion, int frame, const std::array<int, 3>& channels
         motion.setValue(frame, channels[size_t(i)], angles[i]);
 }
 
+// How close to the ground (body heights) a foot that has touched it is still down: lowFootSlide's
+// band.
+constexpr double kLowFoot = 0.02;
+
+// Whether `joint` is `ancestor` or below it.
+bool within(const Skeleton& s, int joint, int ancestor)
+{
+    for (; joint >= 0; joint = s.joint(joint).parent)
+        if (joint == ancestor)
+            return true;
+    return false;
+}
+
+// Where one span holds a foot: the input's foot carried by a turn about up and a shift.
+struct Placement {
+    Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d inputMean = Eigen::Vector3d::Zero(), childMean = Eigen::Vector3d::Zero();
+    Eigen::Vector3d ankle(const Eigen::Vector3d& input) const { return childMean + turn * (input - inputMean); }
+};
+
 } // namespace
 
 FootLock FootLock::prepare(const Clip& input)
@@ -67,9 +88,10 @@ FootLock FootLock::prepare(const Clip& input)
         lock.mNote = QStringLiteral("no legs found (%1): feet are not locked").arg(roles.note);
         return lock;
     }
+    const Skeleton& s = input.skeleton;
     const Poses poses = computePoses(input, true);
-    const FootPoints points = footPoints(input.skeleton, bodyParts(input.skeleton, roles));
-    const BalanceSettings settings = defaultBalanceSettings(input.skeleton, input.motion.frameTime(), input.motion.frameCount());
+    const FootPoints points = footPoints(s, bodyParts(s, roles));
+    const BalanceSettings settings = defaultBalanceSettings(s, input.motion.frameTime(), input.motion.frameCount());
     const GroundContacts contacts = detectContacts(points, poses, input.motion.frameTime(), settings.contactSettings());
     std::vector<BodyRoles::Leg> legs = roles.groundLegs();
     const char* const bipedNames[2] = {"leftFoot", "rightFoot"};
@@ -84,36 +106,56 @@ FootLock FootLock::prepare(const Clip& input)
         out.name = QString::fromLatin1(roles.kind == BodyKind::Quadruped && k < 4 ? quadrupedNames[k] : bipedNames[k % 2]);
         std::array<int, 3> channels{};
         RotationOrder order{};
-        if (leg.thigh < 0 || leg.shin < 0 || leg.foot < 0 || !rotationChannels(input.skeleton, leg.thigh, channels, order)
-            || !rotationChannels(input.skeleton, leg.shin, channels, order) || !rotationChannels(input.skeleton, leg.foot, channels, order)) {
+        if (leg.thigh < 0 || leg.shin < 0 || leg.foot < 0 || !rotationChannels(s, leg.thigh, channels, order)
+            || !rotationChannels(s, leg.shin, channels, order) || !rotationChannels(s, leg.foot, channels, order)
+            || std::find(points.ids.begin(), points.ids.end(), leg.foot) == points.ids.end()) {
             skipped << out.name;
             continue;
         }
-        const auto ankle = std::find(points.ids.begin(), points.ids.end(), leg.foot);
-        if (ankle == points.ids.end()) {
-            skipped << out.name;
-            continue;
+        if (leg.toe >= 0 && s.joint(leg.toe).parent == leg.foot && rotationChannels(s, leg.toe, channels, order))
+            out.toe = leg.toe;
+        // The foot's own contact points: the ankle, the toe and everything below them.
+        std::vector<int> mine;
+        for (size_t p = 0; p < points.ids.size(); ++p) {
+            const int id = points.ids[p];
+            if (within(s, id < points.jointCount ? id : id - points.jointCount, leg.foot))
+                mine.push_back(int(p));
         }
-        const int point = int(ankle - points.ids.begin());
+        // Frames in contact, grown to the frames around them in which the foot is still down
+        // (a sole point within kLowFoot body heights of the ground however fast it moves:
+        // landing and toe-off), so that the lock lets go in the air, not while the foot skims
+        // the ground.
+        const ContactSettings cs = settings.contactSettings();
+        std::vector<char> down(size_t(poses.frameCount), 0), low(size_t(poses.frameCount), 0);
+        for (int f = 0; f < poses.frameCount; ++f) {
+            const std::vector<int>& touching = contacts.frames[size_t(f)];
+            for (int p : mine) {
+                down[size_t(f)] |= std::find(touching.begin(), touching.end(), p) != touching.end();
+                low[size_t(f)] |= contacts.sole(f, size_t(p))[cs.upAxis] - contacts.groundLevel <= kLowFoot * roles.height;
+            }
+        }
+        for (int f = 1; f < poses.frameCount; ++f) // forwards, then backwards
+            down[size_t(f)] |= down[size_t(f - 1)] && low[size_t(f)];
+        for (int f = poses.frameCount - 2; f >= 0; --f)
+            down[size_t(f)] |= down[size_t(f + 1)] && low[size_t(f)];
         int start = -1;
         for (int f = 0; f <= poses.frameCount; ++f) {
-            const bool touching = f < poses.frameCount
-                                  && std::find(contacts.frames[size_t(f)].begin(), contacts.frames[size_t(f)].end(), point)
-                                         != contacts.frames[size_t(f)].end();
-            if (touching && start < 0)
+            const bool held = f < poses.frameCount && down[size_t(f)];
+            if (held && start < 0)
                 start = f;
-            if (!touching && start >= 0) {
+            if (!held && start >= 0) {
                 out.spans.emplace_back(start, f - 1);
                 start = -1;
             }
         }
-        std::vector<Eigen::Vector3d> ankles(size_t(poses.frameCount));
+        std::vector<InputFoot> feet(size_t(poses.frameCount));
         for (int f = 0; f < poses.frameCount; ++f) {
             out.reach = std::max(out.reach, (poses.position(f, leg.foot) - poses.position(f, leg.thigh)).norm());
-            ankles[size_t(f)] = poses.position(f, leg.foot);
+            feet[size_t(f)] = {poses.position(f, leg.foot), poses.rotation(f, leg.foot),
+                               out.toe >= 0 ? poses.rotation(f, out.toe) : Eigen::Matrix3d::Identity()};
         }
         lock.mLegs.push_back(std::move(out));
-        lock.mInputAnkles.push_back(std::move(ankles));
+        lock.mInputFeet.push_back(std::move(feet));
     }
     if (!skipped.isEmpty())
         lock.mNote = QStringLiteral("not locked: %1 (a hip, knee or ankle without three rotation channels, or no ankle contact point)")
@@ -128,61 +170,80 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
     const Skeleton& s = *mSkeleton;
     const int frames = motion.frameCount();
     const int blend = std::max(1, int(std::lround(blendSeconds / motion.frameTime())));
-    Clip clip{QString(), s, motion, 0.0, std::nullopt};
+    Clip clip{QString(), s, motion, 0.0, std::nullopt, {}};
     Poses poses = computePoses(clip);
-    for (const LegContacts& leg : mLegs) {
-        // Per frame: the lock's weight and where the ankle is held (horizontally).
+    // Two horizontal axes, for headings about up.
+    const Eigen::Vector3d side = std::abs(mUp.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d h1 = flat(side, mUp).normalized(), h2 = mUp.cross(h1);
+    for (size_t l = 0; l < mLegs.size(); ++l) {
+        const LegContacts& leg = mLegs[l];
+        const std::vector<InputFoot>& input = mInputFeet[l];
+        // Per frame: the lock's weight and the placement of the span that holds it most.
         std::vector<double> weight(size_t(frames), 0.0);
-        std::vector<Eigen::Vector3d> anchor(size_t(frames), Eigen::Vector3d::Zero());
+        std::vector<Placement> placement(static_cast<size_t>(frames));
         for (const auto& [first, last] : leg.spans) {
-            if (first >= frames || last >= int(mInputAnkles[size_t(&leg - mLegs.data())].size()))
-                continue; // a motion longer or shorter than the input: only the spans it shares
+            if (first >= frames)
+                continue; // a motion shorter than the input: only the spans it shares
             const int end = std::min(last, frames - 1);
-            // Where the child stands on average over the span, moving as the input's own ankle
-            // moves about its average there (a child equal to the input is left as it is).
-            Eigen::Vector3d mean = Eigen::Vector3d::Zero(), inputMean = Eigen::Vector3d::Zero();
+            // The child's own foot over the span, against the input's: mean ankle positions and
+            // the mean heading of the child's foot relative to the input's (a child equal to
+            // the input gets the identity and is left as it is).
+            Placement p;
+            double sine = 0.0, cosine = 0.0;
             for (int f = first; f <= end; ++f) {
-                mean += flat(poses.position(f, leg.foot), mUp);
-                inputMean += flat(mInputAnkles[size_t(&leg - mLegs.data())][size_t(f)], mUp);
+                p.childMean += poses.position(f, leg.foot);
+                p.inputMean += input[size_t(f)].ankle;
+                const Eigen::Vector3d turned = poses.rotation(f, leg.foot) * input[size_t(f)].foot.transpose() * h1;
+                sine += turned.dot(h2);
+                cosine += turned.dot(h1);
             }
-            mean /= double(end - first + 1);
-            inputMean /= double(end - first + 1);
-            for (int f = std::max(0, first - blend); f <= std::min(frames - 1, end + blend); ++f) {
+            p.childMean /= double(end - first + 1);
+            p.inputMean /= double(end - first + 1);
+            p.turn = Eigen::AngleAxisd(std::atan2(sine, cosine), mUp).toRotationMatrix();
+            for (int f = std::max(0, first - blend); f <= std::min({frames - 1, end + blend, int(input.size()) - 1}); ++f) {
                 const double w = f < first ? smoothstep(double(f - (first - blend)) / blend)
                                  : f > end ? smoothstep(double(end + blend - f) / blend)
                                            : 1.0;
-                const std::vector<Eigen::Vector3d>& input = mInputAnkles[size_t(&leg - mLegs.data())];
-                const int at = std::min(f, int(input.size()) - 1);
                 if (w > weight[size_t(f)]) {
                     weight[size_t(f)] = w;
-                    anchor[size_t(f)] = mean + flat(input[size_t(at)], mUp) - inputMean;
+                    placement[size_t(f)] = p;
                 }
             }
         }
-        std::array<int, 3> hipChannels{}, kneeChannels{}, footChannels{};
-        RotationOrder hipOrder{}, kneeOrder{}, footOrder{};
+        std::array<int, 3> hipChannels{}, kneeChannels{}, footChannels{}, toeChannels{};
+        RotationOrder hipOrder{}, kneeOrder{}, footOrder{}, toeOrder{};
         rotationChannels(s, leg.thigh, hipChannels, hipOrder);
         rotationChannels(s, leg.shin, kneeChannels, kneeOrder);
         rotationChannels(s, leg.foot, footChannels, footOrder);
+        if (leg.toe >= 0)
+            rotationChannels(s, leg.toe, toeChannels, toeOrder);
         const int hipParent = s.joint(leg.thigh).parent;
         for (int f = 0; f < frames; ++f) {
             const double w = weight[size_t(f)];
             if (w <= 0.0)
                 continue;
+            const Placement& p = placement[size_t(f)];
+            const InputFoot& held = input[size_t(f)];
             const Eigen::Vector3d hip = poses.position(f, leg.thigh), knee = poses.position(f, leg.shin), ankle = poses.position(f, leg.foot);
-            // The target: the anchor over the ground, the ankle's own height.
-            const Eigen::Vector3d own = flat(ankle, mUp);
-            Eigen::Vector3d target = ankle + w * (anchor[size_t(f)] - own);
+            const Eigen::Quaterniond footWas(poses.rotation(f, leg.foot));
+            const Eigen::Quaterniond footHeld(Eigen::Matrix3d(p.turn * held.foot));
+            Eigen::Vector3d target = ankle + w * (p.ankle(held.ankle) - ankle);
             const double upper = (knee - hip).norm(), lower = (ankle - knee).norm();
-            if (upper < 1e-9 || lower < 1e-9 || (target - ankle).norm() < 1e-7 * (upper + lower))
+            if (upper < 1e-9 || lower < 1e-9)
+                continue;
+            const bool turned = footWas.angularDistance(footHeld) > 1e-9
+                                || (leg.toe >= 0 && Eigen::Quaterniond(poses.rotation(f, leg.toe))
+                                                            .angularDistance(Eigen::Quaterniond(Eigen::Matrix3d(p.turn * held.toe)))
+                                                        > 1e-9);
+            if ((target - ankle).norm() < 1e-7 * (upper + lower) && !turned)
                 continue; // already there (the input's own feet)
             // Never past the input's own reach, nor folded shut.
             const double longest = std::min(leg.reach, upper + lower) * (1.0 - 1e-9);
             const double shortest = std::abs(upper - lower) + 1e-6 * (upper + lower);
             Eigen::Vector3d toTarget = target - hip;
-            const double d = std::clamp(toTarget.norm(), shortest, std::max(shortest, longest));
             if (toTarget.norm() < 1e-12)
                 continue;
+            const double d = std::clamp(toTarget.norm(), shortest, std::max(shortest, longest));
             toTarget = toTarget.normalized() * d;
             target = hip + toTarget;
             // 1. The knee bends to the angle that makes the hip-ankle distance d, in the leg's
@@ -201,17 +262,28 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
             const Eigen::Matrix3d parent = hipParent >= 0 ? poses.rotation(f, hipParent) : Eigen::Matrix3d::Identity();
             const Eigen::Matrix3d hipWorld = swing * poses.rotation(f, leg.thigh);
             const Eigen::Matrix3d kneeWorld = swing * bend * poses.rotation(f, leg.shin);
-            // The foot keeps its world orientation, eased by the same weight.
-            const Eigen::Quaterniond footWas(poses.rotation(f, leg.foot));
-            const Eigen::Quaterniond footCarried(Eigen::Matrix3d(swing * bend * poses.rotation(f, leg.foot)));
-            const Eigen::Matrix3d footWorld = footCarried.slerp(w, footWas).toRotationMatrix();
+            // 3. The foot and toe turn to the held orientations, eased by the same weight.
+            const Eigen::Matrix3d footWorld = footWas.slerp(w, footHeld).toRotationMatrix();
             writeRotation(motion, f, hipChannels, hipOrder, parent.transpose() * hipWorld);
             writeRotation(motion, f, kneeChannels, kneeOrder, hipWorld.transpose() * kneeWorld);
             writeRotation(motion, f, footChannels, footOrder, kneeWorld.transpose() * footWorld);
+            if (leg.toe >= 0) {
+                const Eigen::Quaterniond toeWas(poses.rotation(f, leg.toe));
+                const Eigen::Matrix3d toeWorld = toeWas.slerp(w, Eigen::Quaterniond(Eigen::Matrix3d(p.turn * held.toe))).toRotationMatrix();
+                writeRotation(motion, f, toeChannels, toeOrder, footWorld.transpose() * toeWorld);
+            }
         }
         clip.motion = motion;
         poses = computePoses(clip); // the next leg sees this one's result (they share no joint)
     }
+}
+
+std::vector<FootContacts> FootLock::contacts() const
+{
+    std::vector<FootContacts> out;
+    for (const LegContacts& leg : mLegs)
+        out.push_back({leg.name, leg.spans});
+    return out;
 }
 
 double lowFootSlide(const Clip& clip)

@@ -17,11 +17,14 @@
 
 namespace evo {
 
-// One leg's contacts on the input: whole-frame spans [first, last] in which its ankle touches
-// the ground (detectContacts on the foot's ankle point, the filters' default thresholds).
+// One leg's contacts on the input: whole-frame spans [first, last] (0-based input frames,
+// ascending, disjoint) in which any point of its foot — the ankle, the toe, their End Sites —
+// touches the ground (detectContacts, the filters' default thresholds), so a span runs from
+// heel-strike through heel-off to toe-off.
 struct LegContacts {
     int thigh = -1, shin = -1, foot = -1; // joints (body roles)
-    QString name;                        // "leftFoot", "rightFoot", "leftHindFoot", …
+    int toe = -1; // the toe / ball joint when it is the foot's child with three rotation channels, else -1
+    QString name; // "leftFoot", "rightFoot", "leftHindFoot", …
     std::vector<std::pair<int, int>> spans;
     double reach = 0.0; // the input's own largest hip-to-ankle distance (file units)
 };
@@ -35,23 +38,33 @@ public:
     static FootLock prepare(const Clip& input);
 
     // Holds each foot of `motion` (the input's layout and frame count) over the input's contact
-    // spans: in each span the ankle stays where the child's own ankle stands on average over it,
-    // moving over the ground only as the input's ankle moves about its own average there (its
-    // height stays its own, so heel and toe roll as they did; the input itself is unchanged),
-    // eased in and out over `blendSeconds` either side by smoothstep. The hip and knee rotations
-    // are solved by two-bone IK in the leg's own bending plane, never stretching the leg past
-    // the input's own reach; the foot keeps its world orientation while locked. Frames outside
-    // the spans and their blends, and every other joint, are untouched.
+    // spans: in each span the whole foot (ankle position, foot and toe orientation) moves as the
+    // input's foot does there, carried by one rigid placement per span — a turn about up and a
+    // shift — fitted to where the child's own foot stands on average over the span (its mean
+    // ankle position and mean heading relative to the input's foot). So the ankle and toe slide,
+    // lift and roll (heel-off) exactly as the input's do over the span, wherever the child put
+    // the foot; the input itself is left unchanged. Eased in and out over `blendSeconds` either
+    // side by smoothstep. The hip and knee rotations are solved by two-bone IK in the leg's own
+    // bending plane, never stretching the leg past the input's own reach (a foot out of reach
+    // falls short and slides); the ankle and toe joints get the held orientations. Frames
+    // outside the spans and their blends, and every other joint, are untouched.
     void apply(Motion& motion, double blendSeconds = 0.1) const;
 
     const std::vector<LegContacts>& legs() const { return mLegs; }
+    // The legs' spans by foot role, on the input's frames (what apply() holds).
+    std::vector<FootContacts> contacts() const;
     bool empty() const { return mLegs.empty(); }
     QString note() const { return mNote; }
 
 private:
     std::shared_ptr<const Skeleton> mSkeleton; // the input's, for forward kinematics
     std::vector<LegContacts> mLegs;
-    std::vector<std::vector<Eigen::Vector3d>> mInputAnkles; // per leg, per input frame: the ankle's world position
+    // Per leg, per input frame: the input's foot in the world.
+    struct InputFoot {
+        Eigen::Vector3d ankle;
+        Eigen::Matrix3d foot, toe; // world rotations (toe: identity without a held toe)
+    };
+    std::vector<std::vector<InputFoot>> mInputFeet;
     Eigen::Vector3d mUp = Eigen::Vector3d::UnitY(); // world up
     QString mNote;
 };

@@ -11,7 +11,7 @@ namespace evo {
 
 std::vector<Eigen::Vector3d> rootRelativePositions(const Skeleton& skeleton, const Motion& motion)
 {
-    const Poses poses = computePoses(Clip{QString(), skeleton, motion, 0.0, std::nullopt});
+    const Poses poses = computePoses(Clip{QString(), skeleton, motion, 0.0, std::nullopt, {}});
     std::vector<Eigen::Vector3d> out(poses.positions.size());
     for (int f = 0; f < poses.frameCount; ++f) {
         for (int j = 0; j < poses.jointCount; ++j)

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace evo {
@@ -54,6 +55,15 @@ private:
 };
 
 // A skeleton with its motion: what a motion file holds.
+// One foot's ground contacts on a clip's own frames: whole-frame spans [first, last], 0-based,
+// ascending and disjoint. `foot` names the foot by its body role ("leftFoot", "rightFoot",
+// "leftHindFoot", …), never by a joint name.
+struct FootContacts {
+    QString foot;
+    std::vector<std::pair<int, int>> spans;
+    bool operator==(const FootContacts&) const = default;
+};
+
 struct Clip {
     QString name; // the take / animation name, or the file's base name
     Skeleton skeleton;
@@ -65,6 +75,10 @@ struct Clip {
     // (FBX GlobalSettings; glTF turns them to its own +Y up, +Z front). Unset: as read, and
     // writers keep the numbers as they are.
     std::optional<ClipAxes> axes;
+    // Where the feet are planted (FootLock's spans, on this clip's frames) when known; writers
+    // that can carry them do (glTF: the animation's extras; FBX: a user property per foot on
+    // the armature node), the others leave them out. Readers leave it empty.
+    std::vector<FootContacts> contacts;
 
     // Skeleton::validate() plus: at least one channel, channel counts agree, at least one
     // frame, frame time > 0 and finite, every value finite.

@@ -1,13 +1,13 @@
 // Planted feet on every shared clip: the input is left as it is; in a child bred from the
-// starter space each ankle, over the input's contact spans, moves over the ground exactly as the
-// input's ankle does there (held where the input holds it), with its own height; the lock never
-// stretches a leg past the input's own reach. Printed: the independent low-foot slide (ankles and
-// toes within 2 % of body height of their lowest point) of the input and of children with and
-// without the lock — the issue's target, not met yet (the toes and the heel-off are not held).
+// starter space each foot, over the input's contact spans, moves as the input's foot does there
+// (ankle steps of the input's length), the lock never stretches a leg past the input's own
+// reach, and — the issue's target — the independent low-foot slide (ankles and toes within 2 %
+// of body height of their lowest point) of locked children is the input's within 25 %.
 
 #include "libevo/evolve/footlock.h"
-#include "libevo/deform/starterspace.h"
 #include "libevo/core/random.h"
+#include "libevo/deform/starterspace.h"
+#include "libevo/evolve/reproduction.h"
 #include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
@@ -16,15 +16,63 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 using namespace evo;
 
 namespace {
 
+// Measured 2026-12-18 (8 children of each kind; slides in body heights per second, ratios to the
+// input's): `variants` are children as breeding makes them (the default genome mutated with the
+// default GA settings), `strong` ones have every gene drawn uniformly in its range. The target
+// (issue 15): locked children slide no more than the input within 25 % wherever the lock
+// applies. Figures are ratios to the input's, or body heights per second for an input that
+// hardly slides (kNearlyStill). Where the lock does not apply only the figures are pinned:
+// - the CMU walks' floors drift (the ankles' stance height rises 7 % of body height over
+//   02_01's take), so only the first frames are within 2 % of the lowest point: the measure is
+//   0 for the input, and for children it counts only what happens near the take's start
+//   (0.05–0.07 body heights/s on strong children, locked or not);
+// - the Kenney character's 17 frames touch the ground on two single frames: nothing to hold;
+// - the Fox surveying stands still (input 1e-4) and only its right feet are found on the
+//   ground (the left ones stand 8 units higher in the file): the lock halves what children add.
+struct SlideRow {
+    const char* label;
+    bool applies;
+    double input; // lowFootSlide / body height, per second
+    double freeVariants, lockedVariants, freeStrong, lockedStrong;
+};
+const SlideRow kSlides[] = {
+    {"cmu_02_01_walk", false, 0.0, 0.0, 0.0, 0.071, 0.051},
+    {"cmu_01_01_long", true, 0.05680, 1.050, 0.973, 1.102, 0.665},
+    {"mass_walk", true, 0.65793, 0.972, 0.993, 0.881, 1.063},
+    {"mass_run", true, 0.33998, 1.106, 1.041, 1.489, 1.081},
+    {"makehuman_walk1", true, 2.46693, 0.944, 0.937, 0.827, 0.835},
+    {"makehuman_zombieWalk1", true, 1.58948, 0.957, 0.985, 0.774, 0.867},
+    {"cmu_07_01_walk_blender", false, 0.0, 0.0, 0.0, 0.0, 0.056},
+    {"kenney_character", false, 0.72448, 1.121, 1.121, 1.404, 1.376},
+    {"fox_survey", false, 0.00014, 0.048, 0.022, 0.182, 0.110},
+    {"fox_walk", true, 2.67442, 0.924, 1.038, 0.781, 0.993},
+    {"fox_run", true, 1.58555, 0.928, 0.928, 0.758, 0.745},
+};
+// Pinned figures are reproduced within these: ratios within 2 % of the input's slide, absolute
+// figures within 0.005 body heights per second (0.9 cm/s on a person).
+constexpr double kRatioTolerance = 0.02, kAbsoluteTolerance = 0.005;
+// An input sliding less than this (body heights per second) is as good as still: its figures
+// are absolute, not ratios.
+constexpr double kNearlyStill = 1e-3;
+
+const SlideRow* slideRow(const char* label)
+{
+    for (const SlideRow& row : kSlides)
+        if (std::strcmp(row.label, label) == 0)
+            return &row;
+    return nullptr;
+}
+
 class FootLockTest : public ::testing::TestWithParam<test::ClipInput> {};
 
 // Genomes around the default: every gene drawn uniformly in its range (a strong child).
-std::vector<Genome> randomGenomes(const SearchSpace& space, int count, std::uint64_t seed)
+std::vector<Genome> strongGenomes(const SearchSpace& space, int count, std::uint64_t seed)
 {
     Rng rng(seed);
     std::vector<Genome> out;
@@ -37,20 +85,33 @@ std::vector<Genome> randomGenomes(const SearchSpace& space, int count, std::uint
     return out;
 }
 
+// Children as breeding makes them: the default genome mutated with the default GA settings.
+std::vector<Genome> variantGenomes(const SearchSpace& space, int count, std::uint64_t seed)
+{
+    Rng rng(seed);
+    std::vector<Genome> out;
+    for (int k = 0; k < count; ++k)
+        out.push_back(mutate(space, space.defaultGenome(), GaSettings{}, rng));
+    return out;
+}
+
 } // namespace
 
-TEST_P(FootLockTest, AnklesAreHeldOverTheInputsContactsAndLegsKeepTheirReach)
+TEST_P(FootLockTest, FeetAreHeldOverTheInputsContactsAndSlideAsTheInputs)
 {
     const Clip clip = test::loadInput(GetParam());
     const FootLock lock = FootLock::prepare(clip);
     const BodyRoles roles = findBodyRoles(clip);
-    if (lock.empty())
-        GTEST_SKIP() << qPrintable(lock.note());
+    const SlideRow* row = slideRow(GetParam().label);
     int spans = 0;
     for (const LegContacts& leg : lock.legs())
         spans += int(leg.spans.size());
-    if (spans == 0)
-        GTEST_SKIP() << "no ankle contact on the input";
+    std::printf("[ figures  ] %s: %zu legs, %d spans\n", GetParam().label, lock.legs().size(), spans);
+    if (lock.empty() || spans == 0) {
+        if (row)
+            EXPECT_TRUE(std::isnan(row->input)) << "the table expects the lock to apply";
+        GTEST_SKIP() << (lock.empty() ? qPrintable(lock.note()) : "no foot contact on the input");
+    }
 
     // The input's own feet are where they are: locking it changes nothing.
     Motion same = clip.motion;
@@ -68,45 +129,68 @@ TEST_P(FootLockTest, AnklesAreHeldOverTheInputsContactsAndLegsKeepTheirReach)
     const Poses input = computePoses(clip);
     const Eigen::Vector3d up = roles.up.vector();
     auto flat = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(up) * up); };
-    double freeSum = 0.0, lockedSum = 0.0;
-    int held = 0, frames = 0;
-    const std::vector<Genome> genomes = randomGenomes(space.value(), 8, 7);
-    for (const Genome& g : genomes) {
-        Clip child = clip;
-        child.motion = phenotyper->applyValid(g);
-        freeSum += lowFootSlide(child);
-        const Poses before = computePoses(child);
-        lock.apply(child.motion);
-        lockedSum += lowFootSlide(child);
-        const Poses after = computePoses(child);
-        for (const LegContacts& leg : lock.legs()) {
-            for (const auto& [first, last] : leg.spans) {
-                for (int f = first; f < last; ++f) {
-                    // Held: the ankle's step over the ground is the input's step (unless the
-                    // leg would have to stretch past the input's reach to follow it).
-                    const Eigen::Vector3d step = flat(after.position(f + 1, leg.foot) - after.position(f, leg.foot));
-                    const Eigen::Vector3d wanted = flat(input.position(f + 1, leg.foot) - input.position(f, leg.foot));
-                    ++frames;
-                    held += (step - wanted).norm() < 1e-6 * roles.height;
+    // Mean low-foot slide over children, free and locked; held contact steps; reach.
+    auto measure = [&](const std::vector<Genome>& genomes, double& free, double& locked, int& held, int& steps) {
+        free = locked = 0.0;
+        for (const Genome& g : genomes) {
+            Clip child = clip;
+            child.motion = phenotyper->applyValid(g);
+            free += lowFootSlide(child) / double(genomes.size());
+            const Poses before = computePoses(child);
+            lock.apply(child.motion);
+            locked += lowFootSlide(child) / double(genomes.size());
+            const Poses after = computePoses(child);
+            for (const LegContacts& leg : lock.legs()) {
+                for (const auto& [first, last] : leg.spans) {
+                    for (int f = first; f < last; ++f) {
+                        // Held: the ankle's and the toe's steps over the ground are as long as
+                        // the input's (the span's placement may turn them), unless the leg
+                        // would have to stretch past the input's reach to follow.
+                        for (int j : {leg.foot, leg.toe}) {
+                            if (j < 0)
+                                continue;
+                            const double step = flat(after.position(f + 1, j) - after.position(f, j)).norm();
+                            const double wanted = flat(input.position(f + 1, j) - input.position(f, j)).norm();
+                            ++steps;
+                            held += std::abs(step - wanted) < 1e-6 * roles.height;
+                        }
+                    }
+                }
+                for (int f = 0; f < after.frameCount; ++f) {
+                    const double was = (before.position(f, leg.foot) - before.position(f, leg.thigh)).norm();
+                    const double now = (after.position(f, leg.foot) - after.position(f, leg.thigh)).norm();
+                    if (std::abs(now - was) > 1e-9 * roles.height) // a frame the lock changed
+                        EXPECT_LE(now, leg.reach * (1.0 + 1e-6)) << leg.name.toStdString() << " frame " << f;
                 }
             }
-            for (int f = 0; f < after.frameCount; ++f) {
-                const double was = (before.position(f, leg.foot) - before.position(f, leg.thigh)).norm();
-                const double now = (after.position(f, leg.foot) - after.position(f, leg.thigh)).norm();
-                if (std::abs(now - was) > 1e-9 * roles.height) // a frame the lock changed
-                    EXPECT_LE(now, leg.reach * (1.0 + 1e-6)) << leg.name.toStdString() << " frame " << f;
-            }
         }
+    };
+    double freeV = 0, lockedV = 0, freeS = 0, lockedS = 0;
+    int heldV = 0, stepsV = 0, heldS = 0, stepsS = 0;
+    measure(variantGenomes(space.value(), 8, 11), freeV, lockedV, heldV, stepsV);
+    measure(strongGenomes(space.value(), 8, 7), freeS, lockedS, heldS, stepsS);
+    const double H = roles.height;
+    // Ratios to the input's slide, or body heights per second where the input hardly slides.
+    const bool relative = inputSlide / H >= kNearlyStill;
+    auto figure = [&](double slide) { return relative ? slide / inputSlide : slide / H; };
+    const double figures[4] = {figure(freeV), figure(lockedV), figure(freeS), figure(lockedS)};
+    std::printf("[ figures  ] %s: input %.5f body heights/s; %s free %.3f locked %.3f (held %d/%d steps); strong free %.3f "
+                "locked %.3f (held %d/%d)\n",
+                GetParam().label, inputSlide / H, relative ? "ratios: variants" : "body heights/s: variants", figures[0], figures[1],
+                heldV, stepsV, figures[2], figures[3], heldS, stepsS);
+    ASSERT_NE(row, nullptr) << "add the clip to kSlides";
+    EXPECT_NEAR(inputSlide / H, row->input, 1e-5);
+    const double pinned[4] = {row->freeVariants, row->lockedVariants, row->freeStrong, row->lockedStrong};
+    for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(figures[i], pinned[i], relative ? kRatioTolerance : kAbsoluteTolerance) << "figure " << i;
+    if (row->applies) {
+        EXPECT_TRUE(relative);
+        EXPECT_LE(figures[1], 1.25) << "locked variants slide more than the input within 25 %";
+        EXPECT_LE(figures[3], 1.25) << "locked strong children slide more than the input within 25 %";
     }
-    std::printf("[ figures  ] %s: %d of %d contact steps held; low-foot slide (body heights/s) input %.4f, children %.4f free, "
-                "%.4f locked\n",
-                GetParam().label, held, frames, inputSlide / roles.height, freeSum / genomes.size() / roles.height,
-                lockedSum / genomes.size() / roles.height);
-    if (frames == 0)
-        GTEST_SKIP() << "no ankle contact span longer than a frame";
-    // Measured 67–100 % (the Fox's and MASS's strong children stretch most); the rest are legs
-    // that would have to stretch past the input's reach to follow.
-    EXPECT_GE(held, int(0.6 * frames));
+    // Mostly held; the rest are legs that would have to stretch past the input's reach.
+    EXPECT_GE(heldV, int(0.6 * stepsV));
+    EXPECT_GE(heldS, int(0.6 * stepsS));
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedClips, FootLockTest, ::testing::ValuesIn(test::sharedClipInputs()), test::labelName<test::ClipInput>);
