@@ -222,8 +222,10 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
     auto* tries = new QFormLayout;
     tries->addRow(tr("Breed again up to"), mTries);
     mFootLock = new QCheckBox(tr("Plant the feet before judging"), this);
-    mFootLock->setToolTip(tr("Hold each child's ankles where the input's feet stand on the ground (the legs bent to "
-                             "reach), before the filters judge it; what you see and export is that motion"));
+    mFootLock->setToolTip(tr("On by default: over the input's ground contacts each child's feet (ankles and toes) move as "
+                             "the input's do, where the child put them (the legs bent to reach, never stretched past the "
+                             "input's reach), before the filters judge it; what you see and export is that motion. Projects "
+                             "saved before this setting keep it off"));
     tries->addRow(QString(), mFootLock);
     auto* hint = new QLabel(tr("Tip: keep the filters on from the start; switch dispersion on later, once the characters "
                                "move roughly as you want."), this);

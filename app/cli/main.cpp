@@ -192,7 +192,9 @@ constexpr const char* kUsage =
     "                               skeleton and frame count, frames compared by index)\n"
     "  evolve P.motionevo --generations N --population P --select K --filters a,b --seed S --out DIR\n"
     "                               breed N generations with a scripted selection\n"
-    "  (evolve and amplify: --foot-lock on holds the ankles over the input's ground contacts)\n"
+    "  (evolve and amplify: the feet are held over the input's ground contacts unless\n"
+    "   --foot-lock off; amplify follows the project's setting, on for new projects; the\n"
+    "   manifest gives each variant's \"contacts\" spans, glTF and FBX carry them too)\n"
     "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
     "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] [--profile P [--root-motion R]\n"
     "          [--height M]] --out DIR\n"
@@ -251,7 +253,8 @@ int main(int argc, char* argv[])
     const QCommandLineOption generations(QStringLiteral("generations"), QStringLiteral("Generations to breed."), QStringLiteral("N"), QStringLiteral("3"));
     const QCommandLineOption population(QStringLiteral("population"), QStringLiteral("Population size."), QStringLiteral("P"), QStringLiteral("25"));
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Parents picked per generation."), QStringLiteral("K"), QStringLiteral("3"));
-    const QCommandLineOption footLock(QStringLiteral("foot-lock"), QStringLiteral("on: hold the ankles over the input's contacts (off by default)."),
+    const QCommandLineOption footLock(QStringLiteral("foot-lock"), QStringLiteral("Hold the feet (ankles and toes) over the input's contacts before the filters judge: on (default for "
+                                                     "evolve; amplify: the project's setting, on for new projects) or off."),
                                       QStringLiteral("on|off"));
     const QCommandLineOption filterList(QStringLiteral("filters"), QStringLiteral("Filters on: balance,collision,skate,dispersion."), QStringLiteral("list"));
     const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."), QStringLiteral("S"), QStringLiteral("1"));
@@ -504,7 +507,7 @@ int main(int argc, char* argv[])
         evo::ScriptedEvolution run;
         run.outDir = parser.value(out);
         run.filters = parser.value(filterList).split(QLatin1Char(','), Qt::SkipEmptyParts);
-        run.footLock = footLockValue.value_or(false);
+        run.footLock = footLockValue.value_or(true);
         bool seeded = false;
         run.seed = parser.value(seed).toULongLong(&seeded);
         if (!seeded) {

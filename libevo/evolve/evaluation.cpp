@@ -267,6 +267,12 @@ QString IndividualEvaluator::pairName(const std::pair<int, int>& pair) const
     return mCollision[kFullRate].boneName(pair.first) + QStringLiteral(" \u00d7 ") + mCollision[kFullRate].boneName(pair.second);
 }
 
+const FootLock& IndividualEvaluator::footLock() const
+{
+    static const FootLock kNone;
+    return mFootLock ? *mFootLock : kNone;
+}
+
 Motion IndividualEvaluator::phenotype(const Genome& genome, const FilterSettings& settings) const
 {
     Motion motion = mPhenotyper.applyValid(genome);

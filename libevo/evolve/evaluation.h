@@ -24,11 +24,12 @@ struct FilterSettings {
     FootSkateSettings skate;
     DispersionSettings dispersion;
     int maxTries = 8;
-    // Before the filters judge a child, its ankles are held over the input's ground contacts
-    // (FootLock: two-bone IK on the legs); the child's motion is the locked one. Off by default:
-    // holding the ankles alone does not yet bring children's low-foot slide down to the input's
-    // (toes and the heel-off phase are not held; README, Planted feet).
-    bool footLock = false;
+    // Before the filters judge a child, its feet (ankle and toe) are held over the input's
+    // ground contacts (FootLock: two-bone IK on the legs); the child's motion is the locked one,
+    // which the designer sees and exports. On for new sessions, `evolve` and `amplify`; a
+    // project saved before the setting existed loads with it off, as it was bred
+    // (sessionfile.cpp).
+    bool footLock = true;
 
     // Defaults for a clip (each filter's own: contact thresholds relative to its body height,
     // tolerances in cm, cm³ and cm/s of what a child adds over the input), with balance and
@@ -138,6 +139,8 @@ public:
     FilterJudgement judge(const Motion& motion, const Poses& poses, const FilterSettings& settings) const;
 
     const Phenotyper& phenotyper() const { return mPhenotyper; }
+    // The input's legs and contact spans that settings.footLock holds (empty before prepare()).
+    const FootLock& footLock() const;
     int upAxis() const { return mUpAxis; }
     const FilterApplicability& applicability() const { return mApplicable; }
     // Bone pair names for messages: "A→B × C→D".

@@ -25,7 +25,7 @@ struct ScriptedEvolution {
     int population = 25;
     int select = 3;
     QStringList filters;
-    bool footLock = false; // FilterSettings::footLock: the ankles held over the input's contacts
+    bool footLock = true; // FilterSettings::footLock: the feet held over the input's contacts
     std::uint64_t seed = 1;
     QString outDir;
 };

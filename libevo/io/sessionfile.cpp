@@ -149,8 +149,10 @@ public:
         f.dispersion.maxReplacements = integer(d, dp, "maxReplacements", 0, 100000);
         f.dispersion.joints = indices(d, dp, "joints", jointCount);
         f.maxTries = integer(o, path, "maxTries", 1, 1000);
-        if (o.contains(QLatin1String("footLock"))) // absent in projects from before it: off
-            f.footLock = boolean(o, path, "footLock");
+        // Absent in projects saved before the setting existed: those were bred without the
+        // lock, so they keep it off (their generations replay as saved); new sessions have it
+        // on (FilterSettings::footLock's default) and always write the key.
+        f.footLock = o.contains(QLatin1String("footLock")) ? boolean(o, path, "footLock") : false;
         return f;
     }
     FilterScores scores(const QJsonObject& o, const QString& path)

@@ -660,9 +660,17 @@ TEST(Cli, FootLockIsAnAmplifyOptionRecordedInTheManifest)
                    QStringLiteral("on"), QStringLiteral("--out"), on})
                   .exitCode,
               0);
-    ASSERT_EQ(cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--out"), off}).exitCode, 0);
+    ASSERT_EQ(cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--foot-lock"),
+                   QStringLiteral("off"), QStringLiteral("--out"), off})
+                  .exitCode,
+              0);
+    // A new project plants the feet unless told not to.
+    const QString plain = dir.filePath(QStringLiteral("plain"));
+    ASSERT_EQ(cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--out"), plain}).exitCode, 0);
     EXPECT_TRUE(json(fileBytes(on + QStringLiteral("/manifest.json")))[QStringLiteral("footLock")].toBool());
     EXPECT_FALSE(json(fileBytes(off + QStringLiteral("/manifest.json")))[QStringLiteral("footLock")].toBool());
+    EXPECT_TRUE(json(fileBytes(plain + QStringLiteral("/manifest.json")))[QStringLiteral("footLock")].toBool());
+    EXPECT_EQ(fileBytes(on + QStringLiteral("/variant_1.bvh")), fileBytes(plain + QStringLiteral("/variant_1.bvh")));
     // The same genomes (the lock changes no draw), the legs held: the files differ.
     EXPECT_NE(fileBytes(on + QStringLiteral("/variant_1.bvh")), fileBytes(off + QStringLiteral("/variant_1.bvh")));
     const CliRun bad = cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("4"), QStringLiteral("--foot-lock"),

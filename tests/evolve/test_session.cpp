@@ -63,6 +63,31 @@ TEST(Session, FirstGenerationIsMutatedClonesOfTheDefault)
     EXPECT_GE(differing, 23); // 14 genes at 30%: a clone is unchanged with probability 0.7^14 ≈ 0.7%
 }
 
+// A new session plants the feet (FilterSettings::footLock on): what it breeds is the locked
+// motion, which differs from the bare phenotype on the sample walk's legs.
+TEST(Session, NewSessionsPlantTheFeet)
+{
+    const Project project = sampleProject();
+    auto created = EvolutionSession::create(project.space, project.input, 3);
+    ASSERT_TRUE(created.ok()) << qPrintable(created.error().toString());
+    EvolutionSession& s = created.value();
+    EXPECT_TRUE(s.filters.footLock);
+    EXPECT_TRUE(FilterSettings().footLock);
+    ASSERT_EQ(s.breed({}).value(), 0);
+    Genome genome = s.currentGeneration().individuals[0].genome;
+    for (const Individual& i : s.currentGeneration().individuals)
+        if (i.genome != project.space.defaultGenome()) { // the default's feet are the input's own
+            genome = i.genome;
+            break;
+        }
+    const Motion locked = s.evaluator().phenotype(genome, s.filters);
+    EXPECT_EQ(s.evaluator().evaluate(genome, s.filters).motion.values(), locked.values());
+    FilterSettings off = s.filters;
+    off.footLock = false;
+    EXPECT_EQ(s.evaluator().phenotype(genome, off).values(), s.evaluator().phenotyper().applyValid(genome).values());
+    EXPECT_NE(locked.values(), s.evaluator().phenotype(genome, off).values());
+}
+
 TEST(Session, ChildrenComeFromTheSelectedParents)
 {
     const Project project = sampleProject();

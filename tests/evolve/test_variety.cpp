@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace evo;
 
@@ -63,16 +64,20 @@ namespace {
 struct WalkCase {
     test::ClipInput input;
     bool allFilters;
+    bool footLock; // FilterSettings::footLock
     double median, most, spread16;
     int distinct;
 };
-void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.input.label << (c.allFilters ? " (all filters)" : " (dispersion)"); }
+void PrintTo(const WalkCase& c, std::ostream* os)
+{
+    *os << c.input.label << (c.allFilters ? " (all filters" : " (dispersion") << (c.footLock ? ", feet locked)" : ")");
+}
 
 class StarterVariety : public ::testing::TestWithParam<WalkCase> {};
 
 // `motionevo-cli evolve --generations 3 --population 25 --select 5 --seed 1` as runScriptedEvolution
 // drives the session: the same picker, so these are the figures the CLI reports for gen_02.
-VarietyFigures threeGenerations(const Clip& clip, bool allFilters)
+VarietyFigures threeGenerations(const Clip& clip, bool allFilters, bool footLock)
 {
     const SearchSpace space = starterSearchSpace(clip).value();
     EvolutionSession session = EvolutionSession::create(space, clip, 1).value();
@@ -80,6 +85,7 @@ VarietyFigures threeGenerations(const Clip& clip, bool allFilters)
     session.filters = session.filters.none();
     session.filters.balance.enabled = session.filters.collision.enabled = session.filters.skate.enabled = allFilters;
     session.filters.dispersion.enabled = true;
+    session.filters.footLock = footLock;
     Rng picker(1 ^ 0x5e1ec7ed5e1ec7edULL);
     for (int g = 0; g < 3; ++g) {
         std::vector<int> selected;
@@ -118,11 +124,18 @@ VarietyFigures threeGenerations(const Clip& clip, bool allFilters)
 //                    blender 4.4/8.2/2.7/19, sample 3.0/4.5/2.1/9;
 //   dispersion only: cmu 4.6/6.7/2.9/24, mass 5.4/8.0/3.4/25, makehuman 6.4/11.6/4.3/25,
 //                    blender 5.6/9.5/3.7/25, sample 3.6/4.9/2.9/19.
+// With the feet locked (FilterSettings::footLock, the default since 2026-12-18), measured:
+//   all filters:     cmu 4.7/6.5/2.8/22, mass 3.9/5.1/2.3/12, makehuman 5.7/11.8/3.9/25,
+//                    blender 5.3/9.0/3.2/25, sample 2.9/5.5/2.2/12;
+//   dispersion only: cmu 4.6/7.3/2.9/23, mass 4.2/6.9/2.7/21, makehuman 6.4/11.6/4.3/25,
+//                    blender 5.6/9.5/3.7/25, sample 3.4/4.9/2.8/16.
+// The lock costs variety only where the feet are down most of the clip (mass_walk: each foot
+// held over 70 % of its frames, so its legs vary less).
 TEST_P(StarterVariety, ThreeGenerationsGiveDistinctStyles)
 {
     const WalkCase& c = GetParam();
     const Clip clip = test::loadInput(c.input);
-    const VarietyFigures v = threeGenerations(clip, c.allFilters);
+    const VarietyFigures v = threeGenerations(clip, c.allFilters, c.footLock);
     RecordProperty("median", std::to_string(v.median));
     RecordProperty("most", std::to_string(v.most));
     RecordProperty("spread16", std::to_string(v.groupSpread));
@@ -139,14 +152,20 @@ const test::ClipInput kCmu{"cmu_02_01_walk", "cmu_02_01_walk.bvh", ""}, kMass{"m
 } // namespace
 
 INSTANTIATE_TEST_SUITE_P(Walks, StarterVariety,
-                         ::testing::Values(WalkCase{kCmu, false, 0.045, 0.065, 0.028, 22}, WalkCase{kMass, false, 0.04, 0.08, 0.03, 16},
-                                           WalkCase{kMakeHuman, false, 0.04, 0.08, 0.03, 16},
-                                           WalkCase{kBlender, false, 0.04, 0.08, 0.03, 16},
-                                           WalkCase{kSample, false, 0.035, 0.045, 0.028, 16},
-                                           WalkCase{kCmu, true, 0.038, 0.07, 0.029, 20}, WalkCase{kMass, true, 0.035, 0.075, 0.022, 16},
-                                           WalkCase{kMakeHuman, true, 0.04, 0.08, 0.03, 16},
-                                           WalkCase{kBlender, true, 0.043, 0.08, 0.026, 18},
-                                           WalkCase{kSample, true, 0.029, 0.044, 0.02, 8}),
+                         ::testing::Values(WalkCase{kCmu, false, false, 0.045, 0.065, 0.028, 22}, WalkCase{kMass, false, false, 0.04, 0.08, 0.03, 16},
+                                           WalkCase{kMakeHuman, false, false, 0.04, 0.08, 0.03, 16},
+                                           WalkCase{kBlender, false, false, 0.04, 0.08, 0.03, 16},
+                                           WalkCase{kSample, false, false, 0.035, 0.045, 0.028, 16},
+                                           WalkCase{kCmu, true, false, 0.038, 0.07, 0.029, 20}, WalkCase{kMass, true, false, 0.035, 0.075, 0.022, 16},
+                                           WalkCase{kMakeHuman, true, false, 0.04, 0.08, 0.03, 16},
+                                           WalkCase{kBlender, true, false, 0.043, 0.08, 0.026, 18},
+                                           WalkCase{kSample, true, false, 0.029, 0.044, 0.02, 8},
+                                           WalkCase{kCmu, false, true, 0.044, 0.069, 0.027, 21}, WalkCase{kMass, false, true, 0.04, 0.065, 0.026, 19},
+                                           WalkCase{kMakeHuman, false, true, 0.04, 0.08, 0.03, 16}, WalkCase{kBlender, false, true, 0.04, 0.08, 0.03, 16},
+                                           WalkCase{kSample, false, true, 0.032, 0.046, 0.026, 14}, WalkCase{kCmu, true, true, 0.044, 0.062, 0.026, 20},
+                                           WalkCase{kMass, true, true, 0.037, 0.048, 0.021, 11}, WalkCase{kMakeHuman, true, true, 0.04, 0.08, 0.03, 16},
+                                           WalkCase{kBlender, true, true, 0.043, 0.08, 0.03, 18}, WalkCase{kSample, true, true, 0.028, 0.05, 0.02, 10}),
                          [](const ::testing::TestParamInfo<WalkCase>& info) {
-                             return std::string(info.param.input.label) + (info.param.allFilters ? "_allFilters" : "_dispersion");
+                             return std::string(info.param.input.label) + (info.param.allFilters ? "_allFilters" : "_dispersion")
+                                    + (info.param.footLock ? "_feetLocked" : "");
                          });

@@ -395,6 +395,8 @@ TEST(ProjectFile, V1SessionLoads)
     EXPECT_TRUE(session.filters.collision.enabled);
     EXPECT_FALSE(session.filters.skate.enabled);
     EXPECT_EQ(session.filters.balance.contactHeight, 8.75);
+    // Saved before the foot lock existed: bred without it, so it stays off (new sessions: on).
+    EXPECT_FALSE(session.filters.footLock);
 
     ASSERT_EQ(session.generations().size(), 2u);
     EXPECT_EQ(session.current(), 1);
@@ -403,6 +405,7 @@ TEST(ProjectFile, V1SessionLoads)
     ASSERT_EQ(g.individuals.size(), 6u);
     EXPECT_EQ(g.filters.balance.tolerance, 3.0);
     EXPECT_EQ(g.filters.collision.tolerance, 50.0);
+    EXPECT_FALSE(g.filters.footLock);
     const Individual& first = g.individuals[0];
     EXPECT_EQ(first.genome[0], 0.870138881617672); // genomes load bit for bit
     EXPECT_EQ(first.parents, (std::vector<int>{1, 0}));

@@ -449,17 +449,17 @@ TEST(Panels, DockFieldsSpeakToDesigners)
     EXPECT_EQ(collision->text(), QStringLiteral("135 cm³"));
     EXPECT_EQ(balance->text(), QStringLiteral("3 cm"));
     EXPECT_DOUBLE_EQ(filters.settings().collision.tolerance, 135.354); // shown rounded, kept exact
-    // Planted feet: off as the defaults say, one edit when ticked, the rest kept.
+    // Planted feet: on as the defaults say, one edit when unticked, the rest kept.
     QCheckBox* plant = nullptr;
     for (QCheckBox* box : filters.findChildren<QCheckBox*>())
         if (box->text() == QStringLiteral("Plant the feet before judging"))
             plant = box;
     ASSERT_NE(plant, nullptr);
-    EXPECT_FALSE(plant->isChecked());
+    EXPECT_TRUE(plant->isChecked());
     int edits = 0;
     QObject::connect(&filters, &FilterPanel::edited, [&edits](int) { ++edits; });
-    plant->setChecked(true);
-    EXPECT_TRUE(filters.settings().footLock);
+    plant->setChecked(false);
+    EXPECT_FALSE(filters.settings().footLock);
     EXPECT_EQ(edits, 1);
     EXPECT_DOUBLE_EQ(filters.settings().collision.tolerance, 135.354);
 
