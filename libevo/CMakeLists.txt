@@ -37,6 +37,7 @@ set(EVO_SOURCES
   io/colladaformat.cpp
   io/colladawriter.cpp
   io/jsonreport.cpp
+  io/contactsjson.cpp
   io/projectfile.cpp
   io/jsonreader.cpp
   io/filterreport.cpp

@@ -14,6 +14,7 @@ target_compile_definitions(evo_testsupport PUBLIC
   EVO_SHARED_MOTIONS="${EVO_SHARED_MOTIONS}"
   EVO_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/samples"
   EVO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  EVO_TEST_SUPPORT="${CMAKE_CURRENT_SOURCE_DIR}/support"
   EVO_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions"
   EVO_CLI_PATH="$<TARGET_FILE:motionevo-cli>")
 target_link_libraries(evo_testsupport PUBLIC evo GTest::gtest)
@@ -62,6 +63,7 @@ evo_add_test(test_collada SOURCES io/test_colladawriter.cpp)
 evo_add_test(test_collada_interop SOURCES io/test_collada_interop.cpp LABELS interop)
 evo_add_test(test_exportprofile SOURCES io/test_exportprofile.cpp)
 evo_add_test(test_profile_interop SOURCES io/test_profile_interop.cpp LABELS interop)
+evo_add_test(test_contacts_interop SOURCES io/test_contacts_interop.cpp LABELS interop)
 # The Debian package (cpack from this build tree), label package.
 evo_add_test(test_package SOURCES packaging/test_package.cpp LIBS Qt6::Core Qt6::Gui LABELS package)
 target_compile_definitions(test_package PRIVATE EVO_BUILD_DIR="${CMAKE_BINARY_DIR}")

@@ -37,6 +37,11 @@ std::vector<ExportItem> PopulationView::exportItems(ExportRequest::Source source
         item.index = i;
         item.name = tr("g%1-%2").arg(item.generation).arg(i);
         item.clip = mController->clipWith(session->motionOf(i));
+        // Shown with the feet locked (motionOf() locks with the session's settings): the files
+        // say where (the input's contact spans, the same frames). Library motions do not record
+        // how they were made, so they carry none.
+        if (session->filters.footLock)
+            item.clip.contacts = session->evaluator().footLock().contacts();
         items.push_back(std::move(item));
     };
     switch (source) {

@@ -174,6 +174,47 @@ Motion applyTiming(const Motion& motion, const Skeleton& skeleton, int upAxis, d
     return rotated;
 }
 
+std::vector<FootContacts> retimedContacts(const std::vector<FootContacts>& contacts, int frames, int timedFrames, int offset)
+{
+    std::vector<FootContacts> out;
+    if (frames < 1 || timedFrames < 1)
+        return out;
+    offset = std::clamp(offset, 0, timedFrames - 1);
+    for (const FootContacts& foot : contacts) {
+        std::vector<std::pair<int, int>> spans;
+        for (auto [a, b] : foot.spans) {
+            b = std::min(b, frames - 1); // FootLock holds only the frames a motion has
+            if (a > b)
+                continue;
+            // Timed frame k samples k·F / M: the first and last k inside [a, b] (exact in integers).
+            const std::int64_t F = frames, M = timedFrames;
+            const int first = int((std::int64_t(a) * M + F - 1) / F);
+            const int last = std::min(timedFrames - 1, int((std::int64_t(b) * M) / F));
+            if (first > last)
+                continue;
+            const int from = first - offset, to = last - offset;
+            if (from >= 0)
+                spans.emplace_back(from, to);
+            else if (to < 0)
+                spans.emplace_back(from + timedFrames, to + timedFrames);
+            else {
+                spans.emplace_back(from + timedFrames, timedFrames - 1);
+                spans.emplace_back(0, to);
+            }
+        }
+        std::sort(spans.begin(), spans.end());
+        std::vector<std::pair<int, int>> joined;
+        for (const auto& span : spans) {
+            if (!joined.empty() && span.first <= joined.back().second + 1)
+                joined.back().second = std::max(joined.back().second, span.second);
+            else
+                joined.push_back(span);
+        }
+        out.push_back({foot.foot, std::move(joined)});
+    }
+    return out;
+}
+
 Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOptions& options, const VariantSink& sink,
                               const BreedControl& control)
 {
@@ -229,6 +270,7 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
                                        evaluator.upAxis()));
     }
     const TimingVariety timing = options.timing;
+    const std::vector<FootContacts> held = filters.footLock ? evaluator.footLock().contacts() : std::vector<FootContacts>{};
     const int inputFrames = input.motion.frameCount();
 
     std::vector<int> blocks;
@@ -292,6 +334,7 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
             v.frames = std::max(1, int(std::lround(inputFrames / v.speed)));
             v.offset = std::min(v.frames - 1, int(std::floor(t.uniform() * timing.maxOffset * v.frames)));
             const Motion timed = applyTiming(c.motion, input.skeleton, evaluator.upAxis(), v.speed, v.offset);
+            v.contacts = retimedContacts(held, c.motion.frameCount(), timed.frameCount(), v.offset);
             if (sink) {
                 if (Status s = sink(v, timed); !s) {
                     QMutexLocker lock(&errorLock);

@@ -79,6 +79,9 @@ struct AmplifiedVariant {
     int offset = 0;           // start frame, in the resampled frames
     double speed = 1.0;       // the drawn speed ratio
     int frames = 0;           // frame count of the timed motion
+    // The feet's locked spans (the input's contacts that FootLock held) on the timed motion's
+    // frames (retimedContacts()); empty when the lock is off or locks nothing.
+    std::vector<FootContacts> contacts;
 };
 
 struct AmplifyReport {
@@ -136,5 +139,12 @@ Status enableFilters(FilterSettings& settings, const QStringList& names);
 // not loop gets a jump at the wrap. speed 1 and offset 0 (or a speed that is not a positive
 // number) return the motion unchanged.
 Motion applyTiming(const Motion& motion, const Skeleton& skeleton, int upAxis, double speed, int offset);
+
+// Contact spans of a motion of `frames` frames (spans past its end cut there) carried through applyTiming() to `timedFrames`
+// frames (M = max(1, round(F / speed))) and `offset`: a span [a, b] covers the timed frames k
+// whose sample s = k·F / M lies in [a, b] (none when no sample does); then the offset rotates
+// them (timed frame f shows frame (f + offset) mod M), a span across the wrap splitting in two,
+// and spans that meet (a contact across the loop's wrap) join. Ascending and disjoint.
+std::vector<FootContacts> retimedContacts(const std::vector<FootContacts>& contacts, int frames, int timedFrames, int offset);
 
 } // namespace evo

@@ -2,6 +2,7 @@
 
 #include "libevo/evolve/filtertable.h"
 
+#include "libevo/io/contactsjson.h"
 #include "libevo/io/jsonreader.h"
 #include "libevo/io/motionformat.h"
 #include "libevo/io/sessionfile.h"
@@ -90,12 +91,15 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
         QJsonObject scores{{"pass", v.scores.pass()}, {"tries", v.tries}, {"bestEffort", v.bestEffort}};
         for (const FilterDescriptor& d : filterTable())
             scores[QLatin1String(d.key)] = d.score(v.scores);
-        variants.append(QJsonObject{{"file", variantFileName(v.index, report.count, format)},
-                                    {"genome", numbersJson(v.genome)},
-                                    {"parents", sources(report.parents, v.parents)},
-                                    {"seed", QString::number(v.seed)},
-                                    {"scores", scores},
-                                    {"timing", QJsonObject{{"offset", v.offset}, {"speed", v.speed}, {"frames", v.frames}}}});
+        QJsonObject variant{{"file", variantFileName(v.index, report.count, format)},
+                            {"genome", numbersJson(v.genome)},
+                            {"parents", sources(report.parents, v.parents)},
+                            {"seed", QString::number(v.seed)},
+                            {"scores", scores},
+                            {"timing", QJsonObject{{"offset", v.offset}, {"speed", v.speed}, {"frames", v.frames}}}};
+        if (!v.contacts.empty())
+            variant[QStringLiteral("contacts")] = contactsJson(v.contacts);
+        variants.append(variant);
     }
     QJsonArray parents;
     for (const Parent& p : report.parents)
@@ -153,7 +157,7 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     const int count = options.count;
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
-        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes};
+        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes, v.contacts};
         if (plan) {
             auto profiled = applyProfile(clip, *plan);
             if (!profiled)

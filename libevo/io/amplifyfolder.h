@@ -11,7 +11,8 @@ namespace evo {
 
 // `motionevo-cli amplify` and the GUI's crowd export: evolve/amplify.h's variants written to
 // a folder, one motion file per variant as it is bred (in parallel, not gathered in memory),
-// then the shard's manifest. The files of a variant are byte-identical in every run that
+// then the shard's manifest. Each file carries its variant's foot contacts where the format can
+// (Clip::contacts: glTF extras, FBX user properties). The files of a variant are byte-identical in every run that
 // writes it (sharded or not, any thread count); existing files of the same names are replaced.
 struct AmplifyOutput {
     QString outDir;
@@ -37,7 +38,9 @@ QString manifestFileName(int shardIndex, int shardCount);
 //    "parents": [sources],
 //    "variants": [{"file", "genome": [...], "parents": [sources], "seed",
 //                  "scores": {"balance", "collision", "skate", "pass", "tries", "bestEffort"},
-//                  "timing": {"offset": frames, "speed": ratio, "frames": count}}]}
+//                  "timing": {"offset": frames, "speed": ratio, "frames": count},
+//                  ["contacts": contactsJson(): {"leftFoot": [[first, last], …], …} when the
+//                   feet were locked: AmplifiedVariant::contacts, frames of the written file]}]}
 // 64-bit seeds are decimal strings (JSON numbers are doubles). Scores are the bred motion's,
 // before timing. Merge rule: the shards' manifests have the same fields but "shard", and
 // their "variants" concatenated in shard order are the unsharded run's "variants".

@@ -1,5 +1,6 @@
 #include "libevo/io/fbxwriter.h"
 
+#include "libevo/io/contactsjson.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/rotation.h"
 
@@ -398,18 +399,44 @@ private:
         ++mModels;
     }
 
+    // The constant Null above the skeleton that carries the foot contacts as user properties.
+    void armature(FbxNode& objects, FbxNode& connections, qint64 id, QSet<QString>& names)
+    {
+        QString name = QStringLiteral("Armature");
+        while (names.contains(name))
+            name += QLatin1Char('_');
+        names.insert(name);
+        const qint64 attribute = newId();
+        objects.add("NodeAttribute").i64(attribute).str(objectName(name, "NodeAttribute")).str("Null").add("TypeFlags").str("Null");
+        FbxNode& m = objects.add("Model").i64(id).str(objectName(name, "Model")).str("Null");
+        m.add("Version").i32(232);
+        FbxNode& p = m.add("Properties70");
+        for (const FootContacts& c : mClip.contacts)
+            prop(p, (QByteArrayLiteral("contacts_") + c.foot.toUtf8()).constData(), "KString", "", "U").str(contactSpansText(c.spans));
+        m.add("Shading").boolean(true);
+        m.add("Culling").str("CullingOff");
+        connections.add("C").str("OO").i64(attribute).i64(id);
+        connections.add("C").str("OO").i64(id).i64(0);
+        ++mModels;
+    }
+
     void skeleton(FbxNode& objects, FbxNode& connections)
     {
         const Skeleton& s = mClip.skeleton;
         QSet<QString> names;
         for (const Joint& j : s.joints())
             names.insert(j.name);
+        qint64 top = 0; // the scene root
+        if (!mClip.contacts.empty()) {
+            top = newId();
+            armature(objects, connections, top, names);
+        }
         mModelIds.resize(size_t(s.jointCount()));
         for (int j = 0; j < s.jointCount(); ++j) {
             const Joint& joint = s.joint(j);
             const qint64 id = newId();
             mModelIds[size_t(j)] = id;
-            const qint64 parent = joint.parent < 0 ? 0 : mModelIds[size_t(joint.parent)];
+            const qint64 parent = joint.parent < 0 ? top : mModelIds[size_t(joint.parent)];
             // The rest pose stands at the origin (the root's T curve places it): Blender builds
             // its bones in single precision, and a rest pose thousands of units from the origin
             // turns its near-zero-length bones (joints at their parent's place) by up to a

@@ -20,7 +20,10 @@ long long fbxKeyTime(int frame, double frameTime);
 // like the FBX SDK's and Blender's own files; read back by Blender 3.4 and Assimp 5.2.5 in the
 // tests):
 // - one "LimbNode" Model (with a LimbNode NodeAttribute) per joint, in the skeleton's order,
-//   the root directly under the scene root; one extra un-animated LimbNode "<joint>_end" per
+//   the root directly under the scene root — or, when the clip has foot contacts
+//   (Clip::contacts), under one constant "Null" Model "Armature" (Blender makes it the armature
+//   object; our importer folds it away) whose user properties "contacts_<foot>" (KString,
+//   contactSpansText(): "[[first,last],…]" in frames) carry them, one per foot; one extra un-animated LimbNode "<joint>_end" per
 //   End Site, so Blender gives the last bones a length and our importer gets the End Site back;
 // - rest (bind) pose: Lcl Translation = the joint's OFFSET (the root's: 0, at the origin),
 //   Lcl Rotation = 0, Lcl Scaling = 1;

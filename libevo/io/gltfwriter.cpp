@@ -26,6 +26,7 @@
 
 #include "libevo/motion/reframe.h"
 
+#include "libevo/io/contactsjson.h"
 #include "libevo/io/floatrange.h"
 
 #include "libevo/motion/forwardkinematics.h"
@@ -236,6 +237,10 @@ Result<GltfParts> buildGltf(const Clip& clip, const QString& fileName)
         addChannel(buffer.add(rotations, "VEC4", frames), j, "rotation");
     }
 
+    QJsonObject animation{{QStringLiteral("name"), name}, {QStringLiteral("samplers"), samplers}, {QStringLiteral("channels"), channels}};
+    if (!clip.contacts.empty()) // frame k is the key at k × frameTime seconds
+        animation[QStringLiteral("extras")] = QJsonObject{{QStringLiteral("contacts"), contactsJson(clip.contacts)},
+                                                          {QStringLiteral("frameTime"), motion.frameTime()}};
     QJsonObject json{
         {QStringLiteral("asset"), QJsonObject{{QStringLiteral("version"), QStringLiteral("2.0")},
                                               {QStringLiteral("generator"), QStringLiteral("MotionEvo")}}},
@@ -245,9 +250,7 @@ Result<GltfParts> buildGltf(const Clip& clip, const QString& fileName)
         {QStringLiteral("nodes"), nodes},
         {QStringLiteral("skins"), skins},
         {QStringLiteral("meshes"), meshes},
-        {QStringLiteral("animations"), QJsonArray{QJsonObject{{QStringLiteral("name"), name},
-                                                              {QStringLiteral("samplers"), samplers},
-                                                              {QStringLiteral("channels"), channels}}}},
+        {QStringLiteral("animations"), QJsonArray{animation}},
         {QStringLiteral("bufferViews"), buffer.views()},
         {QStringLiteral("accessors"), buffer.accessors()},
     };

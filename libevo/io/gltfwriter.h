@@ -26,7 +26,9 @@ namespace evo {
 // - one animation named after the clip: LINEAR samplers with one key per frame at
 //   k × frameTime seconds, a rotation sampler for every joint (unit quaternions, sign-
 //   continuous so consecutive keys have a non-negative dot product) and a translation
-//   sampler for every joint that has position channels.
+//   sampler for every joint that has position channels; when the clip has foot contacts
+//   (Clip::contacts), the animation's "extras" are {"contacts": contactsJson(), "frameTime":
+//   seconds}: spans of frames, frame k being the key at k × frameTime.
 // Errors: an invalid clip (Clip::validate()), values too large for 32-bit floats, or a
 // device that does not take every byte; they name `fileName`. On error the device may hold
 // part of the file.

@@ -359,6 +359,65 @@ TEST(Amplify, TimingResamplesAndRotatesTheLoop)
     EXPECT_NEAR(half.value(3, 0), -180.0, 1e-12); // from -170 on to the wrap's 170 ≡ -190
 }
 
+// Contact spans follow the frames applyTiming() moves: resampled to the frames whose sample
+// falls in the span, rotated by the offset, split at the wrap, joined across it.
+TEST(Amplify, ContactsAreRetimedWithTheirVariant)
+{
+    using Spans = std::vector<std::pair<int, int>>;
+    const std::vector<FootContacts> feet{{QStringLiteral("leftFoot"), {{2, 5}, {8, 9}}}, {QStringLiteral("rightFoot"), {{0, 1}, {8, 9}}}};
+    auto spans = [](const std::vector<FootContacts>& c, size_t foot) { return c.at(foot).spans; };
+    EXPECT_EQ(retimedContacts(feet, 10, 10, 0), feet); // as bred
+    const auto rotated = retimedContacts(feet, 10, 10, 3);
+    EXPECT_EQ(rotated[0].foot, QStringLiteral("leftFoot"));
+    EXPECT_EQ(spans(rotated, 0), (Spans{{0, 2}, {5, 6}, {9, 9}})); // [2, 5] straddles the wrap
+    EXPECT_EQ(spans(rotated, 1), (Spans{{5, 8}}));                 // [8, 9] and [0, 1] meet
+    // Twice as fast: timed frame k samples frame 2k; [8, 9] keeps only frame 8's sample.
+    EXPECT_EQ(spans(retimedContacts(feet, 10, 5, 0), 0), (Spans{{1, 2}, {4, 4}}));
+    // Half as fast: 20 frames sampling k / 2; [2, 5] holds samples 4 … 10.
+    EXPECT_EQ(spans(retimedContacts(feet, 10, 20, 0), 0), (Spans{{4, 10}, {16, 18}}));
+    // A span past a shorter motion's end is cut there, one wholly past it dropped.
+    EXPECT_EQ(spans(retimedContacts(feet, 7, 7, 0), 0), (Spans{{2, 5}}));
+}
+
+// With the feet locked (a new session's default) the manifest gives each variant the lock's
+// spans on its own timed frames.
+TEST(Amplify, ManifestCarriesEachVariantsContacts)
+{
+    QTemporaryDir dir;
+    const EvolutionSession session = sampleSession();
+    ASSERT_TRUE(session.filters.footLock);
+    const std::vector<FootContacts> input = session.evaluator().footLock().contacts();
+    ASSERT_EQ(input.size(), 2u);
+    EXPECT_EQ(input[0].foot, QStringLiteral("leftFoot"));
+    EXPECT_EQ(input[1].foot, QStringLiteral("rightFoot"));
+    AmplifyOptions o = options(25, 6);
+    o.timing = {0.5, 0.8, 1.25};
+    const AmplifyReport report = run(session, o, dir.path());
+    const QJsonArray variants = manifest(dir.filePath(QStringLiteral("manifest.json")))[QStringLiteral("variants")].toArray();
+    ASSERT_EQ(variants.size(), 25);
+    for (int k = 0; k < 25; ++k) {
+        const AmplifiedVariant& v = report.variants[size_t(k)];
+        EXPECT_EQ(v.contacts, retimedContacts(input, 32, v.frames, v.offset)) << k;
+        const QJsonObject contacts = variants[k].toObject()[QStringLiteral("contacts")].toObject();
+        ASSERT_EQ(contacts.keys(), (QStringList{QStringLiteral("leftFoot"), QStringLiteral("rightFoot")})) << k;
+        for (const FootContacts& foot : v.contacts) {
+            const QJsonArray spans = contacts[foot.foot].toArray();
+            ASSERT_EQ(spans.size(), qsizetype(foot.spans.size())) << k;
+            for (size_t i = 0; i < foot.spans.size(); ++i) {
+                EXPECT_EQ(spans[qsizetype(i)].toArray(), (QJsonArray{foot.spans[i].first, foot.spans[i].second})) << k;
+                EXPECT_LT(foot.spans[i].second, v.frames);
+            }
+        }
+    }
+    // Off: no contacts anywhere.
+    AmplifyOptions off = options(3, 6);
+    off.footLock = false;
+    const AmplifyReport free = run(session, off, dir.filePath(QStringLiteral("free")));
+    EXPECT_TRUE(free.variants[0].contacts.empty());
+    EXPECT_FALSE(manifest(dir.filePath(QStringLiteral("free/manifest.json")))[QStringLiteral("variants")][0].toObject().contains(
+        QStringLiteral("contacts")));
+}
+
 TEST(Amplify, TimedVariantsAreTheUntimedOnesRetimed)
 {
     QTemporaryDir dir;

@@ -26,7 +26,11 @@ bool haveBlender()
     return !QStandardPaths::findExecutable(QStringLiteral("blender")).isEmpty() && QFileInfo::exists(dumpScript());
 }
 
-Result<BlenderScene> blenderRead(const QString& path, double fps)
+namespace {
+
+// Runs `script` in a headless Blender on `path` with `extra` arguments after the output
+// path, and returns the JSON object it wrote; `log` gets Blender's output.
+Result<QJsonObject> runBlender(const QString& script, const QString& path, const QStringList& extra, QString& log)
 {
     QTemporaryDir dir;
     const QString json = dir.filePath(QStringLiteral("dump.json"));
@@ -38,19 +42,30 @@ Result<BlenderScene> blenderRead(const QString& path, double fps)
     env.insert(QStringLiteral("HOME"), dir.path());
     blender.setProcessEnvironment(env);
     blender.setProcessChannelMode(QProcess::MergedChannels);
-    blender.start(QStringLiteral("blender"),
-                  {QStringLiteral("-b"), QStringLiteral("--factory-startup"), QStringLiteral("--python"), dumpScript(),
-                   QStringLiteral("--"), QFileInfo(path).absoluteFilePath(), json, QStringLiteral("--fps"),
-                   QString::number(fps, 'g', 17)});
+    blender.start(QStringLiteral("blender"), QStringList{QStringLiteral("-b"), QStringLiteral("--factory-startup"),
+                                                        QStringLiteral("--python"), script, QStringLiteral("--"),
+                                                        QFileInfo(path).absoluteFilePath(), json}
+                                                 + extra);
     if (!blender.waitForFinished(180000)) {
         blender.kill();
         return Error{path, 0, QStringLiteral("Blender did not finish within 3 minutes")};
     }
-    const QString log = QString::fromUtf8(blender.readAll());
+    log = QString::fromUtf8(blender.readAll());
     QFile file(json);
     if (blender.exitCode() != 0 || !file.open(QIODevice::ReadOnly))
         return Error{path, 0, QStringLiteral("Blender could not import it:\n%1").arg(log.right(3000))};
-    const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+    return QJsonDocument::fromJson(file.readAll()).object();
+}
+
+} // namespace
+
+Result<BlenderScene> blenderRead(const QString& path, double fps)
+{
+    QString log;
+    auto dumped = runBlender(dumpScript(), path, {QStringLiteral("--fps"), QString::number(fps, 'g', 17)}, log);
+    if (!dumped)
+        return dumped.error();
+    const QJsonObject& root = dumped.value();
     BlenderScene scene;
     scene.fps = root.value(QStringLiteral("fps")).toDouble();
     for (const QJsonValue& a : root.value(QStringLiteral("armatures")).toArray()) {
@@ -72,6 +87,21 @@ Result<BlenderScene> blenderRead(const QString& path, double fps)
     if (scene.armatures.empty())
         return Error{path, 0, QStringLiteral("Blender found no armature in it:\n%1").arg(log.right(3000))};
     return scene;
+}
+
+Result<BlenderProperties> blenderProperties(const QString& path)
+{
+    QString log;
+    auto dumped = runBlender(QStringLiteral(EVO_TEST_SUPPORT "/blender_properties.py"), path, {}, log);
+    if (!dumped)
+        return dumped.error();
+    BlenderProperties out;
+    for (const char* kind : {"objects", "actions"}) {
+        const QJsonObject blocks = dumped.value().value(QLatin1String(kind)).toObject();
+        for (auto it = blocks.begin(); it != blocks.end(); ++it)
+            (kind[0] == 'o' ? out.objects : out.actions)[it.key()] = it.value().toObject();
+    }
+    return out;
 }
 
 Result<std::vector<BoneTarget>> matchBones(const BlenderArmature& armature, const Skeleton& skeleton)

@@ -9,9 +9,11 @@
 #include "libevo/motion/skeleton.h"
 
 #include <Eigen/Core>
+#include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
+#include <map>
 #include <vector>
 
 namespace evo::test {
@@ -26,6 +28,13 @@ struct BlenderScene {
     double fps = 0.0;
     std::vector<BlenderArmature> armatures;
 };
+
+// The custom properties Blender makes of what a file carries (FBX user properties, glTF
+// extras), by object and by action name (tests/support/blender_properties.py).
+struct BlenderProperties {
+    std::map<QString, QJsonObject> objects, actions;
+};
+Result<BlenderProperties> blenderProperties(const QString& path);
 
 // Whether Blender and the dump script are there (the tests skip with a message otherwise).
 bool haveBlender();
