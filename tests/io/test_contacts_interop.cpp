@@ -19,7 +19,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
-#include <QtEndian>
 
 #include <gtest/gtest.h>
 
@@ -73,15 +72,6 @@ QByteArray fileBytes(const QString& path)
 QJsonObject jsonObject(const QByteArray& bytes)
 {
     return QJsonDocument::fromJson(bytes).object();
-}
-
-// The JSON chunk of a GLB (12-byte header, then its length and type, then the text).
-QJsonObject glbJson(const QByteArray& glb)
-{
-    if (glb.size() < 20)
-        return {};
-    const quint32 length = qFromLittleEndian<quint32>(glb.constData() + 12);
-    return jsonObject(glb.mid(20, qsizetype(length)));
 }
 
 class ContactsInterop : public ::testing::TestWithParam<test::ClipInput> {};
@@ -139,11 +129,11 @@ TEST_P(ContactsInterop, ManifestGltfAndFbxCarryTheLockedSpans)
             EXPECT_EQ(manifest.size(), qsizetype(input.size()));
             const QString path = output.outDir + QLatin1Char('/') + variantFileName(k, 3, QLatin1String(format));
             if (std::strcmp(format, "glb") == 0) {
-                const QJsonObject animation = glbJson(fileBytes(path))[QStringLiteral("animations")][0].toObject();
+                const QJsonObject animation = test::glbJson(fileBytes(path))[QStringLiteral("animations")][0].toObject();
                 EXPECT_EQ(animation[QStringLiteral("extras")][QStringLiteral("contacts")].toObject(), manifest) << k;
                 // Frame k is the file's key k: as many keys as frames, the last at
                 // (frames − 1) × frameTime (the variant's own frame time, its tempo; float keys).
-                const QJsonObject json = glbJson(fileBytes(path));
+                const QJsonObject json = test::glbJson(fileBytes(path));
                 const int times = animation[QStringLiteral("samplers")][0][QStringLiteral("input")].toInt();
                 const QJsonObject keys = json[QStringLiteral("accessors")][times].toObject();
                 EXPECT_EQ(keys[QStringLiteral("count")].toInt(), v.frames);

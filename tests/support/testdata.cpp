@@ -5,6 +5,8 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QtEndian>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,6 +70,14 @@ const std::vector<ClipInput>& sharedClipInputs()
         {"fox_run", "khronos_fox.glb", "2"},
     };
     return clips;
+}
+
+QJsonObject glbJson(const QByteArray& glb)
+{
+    if (glb.size() < 20)
+        return {};
+    const quint32 length = qFromLittleEndian<quint32>(glb.constData() + 12);
+    return QJsonDocument::fromJson(glb.mid(20, qsizetype(length))).object();
 }
 
 Clip loadInput(const ClipInput& input)

@@ -2,6 +2,7 @@
 
 #include "libevo/io/motionformat.h"
 
+#include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
@@ -29,6 +30,10 @@ QStringList sharedMotions(const QStringList& extensions);
 
 // The bytes of a file; empty when it cannot be read.
 QByteArray fileContents(const QString& path);
+
+// The JSON chunk of a GLB file's bytes (its 12-byte header, the chunk's length and type, then
+// the text); empty when there is none.
+QJsonObject glbJson(const QByteArray& glb);
 
 // Reads a motion file and fails the current test (returning an empty clip) when it cannot.
 LoadedClip loadOrFail(const QString& path, const QString& take = {});

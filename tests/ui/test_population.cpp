@@ -13,6 +13,7 @@
 #include "tests/support/testdata.h"
 
 #include "libevo/evolve/reproduction.h"
+#include "libevo/io/contactsjson.h"
 #include "libevo/io/filterreport.h"
 
 #include <QApplication>
@@ -21,6 +22,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QGroupBox>
+#include <QJsonArray>
 #include <QListWidget>
 #include <QScrollBar>
 #include <QSpinBox>
@@ -28,6 +30,8 @@
 #include <QTest>
 #include <QTreeWidget>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace evo;
 
@@ -610,6 +614,18 @@ TEST(Population, ExportTheSelectionAndAContactSheet)
     QApplication::processEvents();
     EXPECT_EQ(f.view->lastExport().written, 0);
     EXPECT_EQ(f.view->lastExport().skipped, 2);
+    // As GLB, with the feet locked (the default): each file says where, the input's spans.
+    ASSERT_TRUE(f.view->session()->filters.footLock);
+    request.extension = QStringLiteral("glb");
+    ASSERT_TRUE(f.view->startExport(request, PopulationView::Existing::Keep).ok());
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !f.view->isBusy(); }, 20000));
+    QApplication::processEvents();
+    const QJsonObject contacts = contactsJson(f.view->session()->evaluator().footLock().contacts());
+    EXPECT_EQ(contacts.keys(), (QStringList{QStringLiteral("leftFoot"), QStringLiteral("rightFoot")}));
+    for (int i : {3, 8}) {
+        const QJsonObject json = test::glbJson(test::fileContents(dir.filePath(QStringLiteral("walks/g0-%1.glb").arg(i))));
+        EXPECT_EQ(json[QStringLiteral("animations")][0][QStringLiteral("extras")][QStringLiteral("contacts")].toObject(), contacts) << i;
+    }
     // An empty library is refused with a reason.
     request.source = ExportRequest::Source::Library;
     EXPECT_FALSE(f.view->startExport(request, PopulationView::Existing::Keep).ok());
@@ -719,9 +735,11 @@ TEST(Population, TheTimelineMarksWhereTheEnlargedOneFails)
     f.view->enlarge(worst);
     ASSERT_TRUE(QTest::qWaitFor([&] { return f.view->timeline()->marks().size() == worstSpans.size(); }, 10000))
         << f.view->timeline()->marks().size() << " marks, " << worstSpans.size() << " spans";
+    // In the view's frames: a tempo gene plays the child's frames faster or slower.
+    const double speed = input.motion.frameTime() / session->motionOf(worst).frameTime();
     for (size_t k = 0; k < worstSpans.size(); ++k) {
-        EXPECT_EQ(f.view->timeline()->marks()[k].first, worstSpans[k].first);
-        EXPECT_EQ(f.view->timeline()->marks()[k].last, worstSpans[k].last);
+        EXPECT_EQ(f.view->timeline()->marks()[k].first, int(std::floor(worstSpans[k].first / speed)));
+        EXPECT_EQ(f.view->timeline()->marks()[k].last, int(std::ceil(worstSpans[k].last / speed)));
     }
     f.view->enlarge(-1);
 }
