@@ -40,8 +40,7 @@ std::vector<ExportItem> PopulationView::exportItems(ExportRequest::Source source
         // Shown with the feet locked (motionOf() locks with the session's settings): the files
         // say where (the input's contact spans, the same frames). Library motions do not record
         // how they were made, so they carry none.
-        if (session->filters.footLock)
-            item.clip.contacts = session->evaluator().footLock().contacts();
+        item.clip.contacts = session->contactsOf(i);
         items.push_back(std::move(item));
     };
     switch (source) {

@@ -327,6 +327,21 @@ Result<Motion> Phenotyper::apply(std::span<const double> genome) const
     return applyValid(genome);
 }
 
+bool Phenotyper::mirrored(std::span<const double> genome) const
+{
+    bool on = false;
+    for (size_t d = 0; d < mSpace.deformers.size(); ++d) {
+        const auto* mirror = std::get_if<MirrorDeformer>(&mSpace.deformers[d]);
+        if (!mirror)
+            continue;
+        double value = mirror->attributes[0];
+        if (const int g = mBound[d].geneOf[0]; g >= 0 && size_t(g) < genome.size())
+            value = mSpace.genes[size_t(g)].attributeValue(value, mBound[d].factorOf[0], genome[size_t(g)]);
+        on = on != mirror->on(value);
+    }
+    return on;
+}
+
 Motion Phenotyper::applyValid(std::span<const double> genome) const
 {
     Motion out;

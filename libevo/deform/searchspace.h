@@ -106,6 +106,9 @@ public:
     // input's shape): for loops that make many phenotypes.
     void applyInto(std::span<const double> genome, Motion& out) const;
 
+    // Whether the genome's phenotype is mirrored (an odd number of mirror deformers on).
+    bool mirrored(std::span<const double> genome) const;
+    bool canMirror() const { return mMirror != nullptr; }
     const SearchSpace& space() const { return mSpace; }
     const Clip& input() const { return mInput; }
 

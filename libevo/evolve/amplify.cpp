@@ -270,7 +270,9 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
                                        evaluator.upAxis()));
     }
     const TimingVariety timing = options.timing;
+    // The spans each variant's feet are held over (the mirrored input's for a mirrored variant).
     const std::vector<FootContacts> held = filters.footLock ? evaluator.footLock().contacts() : std::vector<FootContacts>{};
+    const std::vector<FootContacts> heldMirrored = filters.footLock ? evaluator.mirroredFootLock().contacts() : held;
     const int inputFrames = input.motion.frameCount();
 
     std::vector<int> blocks;
@@ -334,7 +336,8 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
             v.frames = std::max(1, int(std::lround(inputFrames / v.speed)));
             v.offset = std::min(v.frames - 1, int(std::floor(t.uniform() * timing.maxOffset * v.frames)));
             const Motion timed = applyTiming(c.motion, input.skeleton, evaluator.upAxis(), v.speed, v.offset);
-            v.contacts = retimedContacts(held, c.motion.frameCount(), timed.frameCount(), v.offset);
+            v.contacts = retimedContacts(evaluator.phenotyper().mirrored(v.genome) ? heldMirrored : held, c.motion.frameCount(),
+                                         timed.frameCount(), v.offset);
             if (sink) {
                 if (Status s = sink(v, timed); !s) {
                     QMutexLocker lock(&errorLock);

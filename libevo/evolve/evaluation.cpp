@@ -5,6 +5,7 @@
 #include "libevo/filters/judging.h"
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/bodyroles.h"
+#include "libevo/motion/mirror.h"
 
 #include <algorithm>
 #include <cmath>
@@ -119,6 +120,8 @@ Result<IndividualEvaluator> IndividualEvaluator::prepare(const Phenotyper& pheno
     e.mMass = massModel(input.skeleton, roles);
     e.mFeet = footPoints(input.skeleton, bodyParts(input.skeleton, roles));
     e.mFootLock = std::make_shared<const FootLock>(FootLock::prepare(input));
+    if (phenotyper.canMirror())
+        e.mMirroredFootLock = std::make_shared<const FootLock>(FootLock::prepare(mirrorClip(input).value()));
     e.mUpAxis = body.upAxis;
     e.mCmPerUnit = centimetresPerUnit(body);
     e.mReferences = std::make_shared<References>();
@@ -273,11 +276,21 @@ const FootLock& IndividualEvaluator::footLock() const
     return mFootLock ? *mFootLock : kNone;
 }
 
+const FootLock& IndividualEvaluator::mirroredFootLock() const
+{
+    return mMirroredFootLock ? *mMirroredFootLock : footLock();
+}
+
+const FootLock& IndividualEvaluator::footLockFor(std::span<const double> genome) const
+{
+    return mPhenotyper.mirrored(genome) ? mirroredFootLock() : footLock();
+}
+
 Motion IndividualEvaluator::phenotype(const Genome& genome, const FilterSettings& settings) const
 {
     Motion motion = mPhenotyper.applyValid(genome);
-    if (settings.footLock && mFootLock)
-        mFootLock->apply(motion);
+    if (settings.footLock)
+        footLockFor(genome).apply(motion);
     return motion;
 }
 
@@ -285,8 +298,8 @@ Evaluated IndividualEvaluator::evaluate(const Genome& genome, const FilterSettin
 {
     Evaluated out;
     mPhenotyper.applyInto(genome, out.motion);
-    if (settings.footLock && mFootLock)
-        mFootLock->apply(out.motion);
+    if (settings.footLock)
+        footLockFor(genome).apply(out.motion);
     const Skeleton& skeleton = mPhenotyper.input().skeleton;
     if (mStride <= 1) {
         ForwardKinematicsJob fk{&skeleton, &out.motion, 0, -1, true, &out.poses};

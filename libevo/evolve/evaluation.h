@@ -141,6 +141,11 @@ public:
     const Phenotyper& phenotyper() const { return mPhenotyper; }
     // The input's legs and contact spans that settings.footLock holds (empty before prepare()).
     const FootLock& footLock() const;
+    // The lock a genome's phenotype gets: the input's, or for a mirrored phenotype (the mirror
+    // gene on) the mirrored input's, whose left foot stands where the input's right foot did.
+    const FootLock& footLockFor(std::span<const double> genome) const;
+    // The mirrored input's lock (footLock() when the space cannot mirror).
+    const FootLock& mirroredFootLock() const;
     int upAxis() const { return mUpAxis; }
     const FilterApplicability& applicability() const { return mApplicable; }
     // Bone pair names for messages: "A→B × C→D".
@@ -160,6 +165,7 @@ private:
     MassModel mMass;
     FootPoints mFeet; // the contact candidates, found once
     std::shared_ptr<const FootLock> mFootLock; // the input's legs and contact spans
+    std::shared_ptr<const FootLock> mMirroredFootLock; // the mirrored input's, when the space can mirror
     SelfCollisionModel mCollision[2]; // at kFullRate and kFilterRate
     int mStride = 1;                  // input frames per filter frame
     FilterApplicability mApplicable;

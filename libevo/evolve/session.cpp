@@ -129,6 +129,13 @@ Motion EvolutionSession::motionOf(int individual) const
     return mEvaluator.phenotype(currentGeneration().individuals[size_t(individual)].genome, filters);
 }
 
+std::vector<FootContacts> EvolutionSession::contactsOf(int individual) const
+{
+    if (!filters.footLock)
+        return {};
+    return mEvaluator.footLockFor(currentGeneration().individuals[size_t(individual)].genome).contacts();
+}
+
 EvolutionState EvolutionSession::state() const
 {
     EvolutionState s;

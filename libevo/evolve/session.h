@@ -66,6 +66,8 @@ public:
 
     // The motion of an individual of the current generation.
     Motion motionOf(int individual) const;
+    // Where its feet are held (footLock), empty when the filters do not lock them.
+    std::vector<FootContacts> contactsOf(int individual) const;
 
 private:
     EvolutionSession() = default;

@@ -5,6 +5,7 @@
 // of body height of their lowest point) of locked children is the input's within 25 %.
 
 #include "libevo/evolve/footlock.h"
+#include "libevo/evolve/evaluation.h"
 #include "libevo/core/random.h"
 #include "libevo/deform/starterspace.h"
 #include "libevo/evolve/reproduction.h"
@@ -194,3 +195,48 @@ TEST_P(FootLockTest, FeetAreHeldOverTheInputsContactsAndSlideAsTheInputs)
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedClips, FootLockTest, ::testing::ValuesIn(test::sharedClipInputs()), test::labelName<test::ClipInput>);
+
+// A mirrored child (the mirror gene on) has its feet held over the mirrored input's contacts:
+// its left foot plants where the input's right foot did. Held by the input's own spans instead,
+// the wrong foot would be pinned at the wrong times and slide. On the MASS walk, where the lock
+// applies and the slide measure judges it.
+TEST(FootLockMirrored, AMirroredChildIsHeldOverTheMirroredInputsContacts)
+{
+    const Clip clip = test::loadOrFail(test::sharedMotion(QStringLiteral("mass_walk.bvh"))).clip;
+    StarterOptions options;
+    options.mirror = true;
+    const SearchSpace space = starterSearchSpace(clip, options).value();
+    const Phenotyper phenotyper = Phenotyper::prepare(space, clip).value();
+    const IndividualEvaluator evaluator = IndividualEvaluator::prepare(phenotyper).value();
+    Genome genome = space.defaultGenome();
+    genome.back() = 1.0; // the mirror gene
+    ASSERT_TRUE(phenotyper.mirrored(genome));
+    const FootLock& lock = evaluator.footLockFor(genome);
+    EXPECT_EQ(&lock, &evaluator.mirroredFootLock());
+    // The mirrored lock's left foot has the input's right foot's spans.
+    const std::vector<FootContacts> input = evaluator.footLock().contacts(), mirrored = lock.contacts();
+    ASSERT_EQ(input.size(), 2u);
+    ASSERT_EQ(mirrored.size(), 2u);
+    EXPECT_EQ(mirrored[0].foot, QStringLiteral("leftFoot"));
+    EXPECT_EQ(input[1].foot, QStringLiteral("rightFoot"));
+    EXPECT_EQ(mirrored[0].spans, input[1].spans);
+    EXPECT_EQ(mirrored[1].spans, input[0].spans);
+    // At its defaults the child is the mirror image of the input, which is what the mirrored lock
+    // was prepared on: that lock leaves it as it is, the input's would drag each foot through the
+    // other's stance.
+    FilterSettings settings = FilterSettings::defaults(clip);
+    settings.footLock = true;
+    Clip free = clip, held = clip, wrong = clip;
+    free.motion = phenotyper.applyValid(genome);
+    held.motion = evaluator.phenotype(genome, settings);
+    wrong.motion = free.motion;
+    evaluator.footLock().apply(wrong.motion);
+    const double height = findBodyRoles(clip).height;
+    const double heldMoved = test::maxPositionDifference(held, free) / height, wrongMoved = test::maxPositionDifference(wrong, free) / height;
+    std::printf("[ figures  ] mirrored MASS walk: the lock moves a joint by at most %.2f %% of body height with the mirrored "
+                "spans, %.2f %% with the input's\n",
+                100.0 * heldMoved, 100.0 * wrongMoved);
+    EXPECT_LT(heldMoved, 1e-6);
+    EXPECT_GT(wrongMoved, 0.05);
+    EXPECT_LE(lowFootSlide(held), 1.25 * lowFootSlide(clip));
+}
