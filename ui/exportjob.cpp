@@ -1,5 +1,6 @@
 #include "ui/exportjob.h"
 
+#include "libevo/evolve/footlock.h"
 #include "libevo/io/motionformat.h"
 
 #include <QDir>
@@ -45,7 +46,12 @@ namespace {
 // The item as it goes to the file: on the target skeleton, then through the profile.
 Result<Clip> written(const ExportPlan& plan, const Clip& clip)
 {
-    const Clip onTarget = plan.retargeter ? plan.retargeter->apply(clip.motion, clip.name) : clip;
+    Clip onTarget = clip;
+    if (plan.retargeter) {
+        onTarget = retargetWithFeet(*plan.retargeter, clip);
+        if (!clip.contacts.empty())
+            onTarget.contacts = clip.contacts; // the bred motion's locked spans, on the same frames
+    }
     return plan.profile ? applyProfile(onTarget, *plan.profile) : Result<Clip>(onTarget);
 }
 

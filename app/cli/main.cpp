@@ -16,6 +16,7 @@
 #include "libevo/io/sessionfile.h"
 #include "libevo/motion/mirror.h"
 #include "libevo/motion/retarget.h"
+#include "libevo/evolve/footlock.h"
 #include "libevo/io/retargetmap.h"
 #include "libevo/io/atomicsave.h"
 #include "ui/render/sheet.h"
@@ -444,27 +445,29 @@ int main(int argc, char* argv[])
                 printError(s.error().toString());
                 return 1;
             }
-        auto result = evo::retarget(*clip, *target, map.value());
-        if (!result) {
-            printError(QStringLiteral("%1 onto %2: %3").arg(args[1], parser.value(to), result.error().message));
+        auto retargeter = evo::Retargeter::prepare(*clip, *target, map.value());
+        if (!retargeter) {
+            printError(QStringLiteral("%1 onto %2: %3").arg(args[1], parser.value(to), retargeter.error().message));
             return 1;
         }
-        if (const int written = writeClip(parser.value(out), result->clip); written != 0)
+        const evo::Clip onTarget = evo::retargetWithFeet(retargeter.value(), *clip);
+        if (const int written = writeClip(parser.value(out), onTarget); written != 0)
             return written;
         if (parser.isSet(saveMap))
             if (evo::Status s = saveBytes(parser.value(saveMap), evo::retargetMapJson(clip->skeleton, target->skeleton, map.value())); !s) {
                 printError(s.error().toString());
                 return 1;
             }
-        const std::vector<evo::LimbAngle> limbs = evo::limbAngles(*clip, result->clip, map.value());
+        const std::vector<evo::LimbAngle> limbs = evo::limbAngles(*clip, onTarget, map.value());
         if (parser.isSet(json)) {
-            printLine(evo::retargetReportJson(clip->skeleton, target->skeleton, map.value(), result->legRatio, limbs, result->note));
+            printLine(evo::retargetReportJson(clip->skeleton, target->skeleton, map.value(), retargeter->legRatio(), limbs,
+                                              retargeter->note()));
         } else {
-            std::printf("leg ratio %.4f\n", result->legRatio);
+            std::printf("leg ratio %.4f\n", retargeter->legRatio());
             for (const evo::LimbAngle& l : limbs)
                 std::printf("%-16s %.2f deg from the source on average (at most %.2f)\n", qPrintable(l.limb), l.meanDegrees, l.maxDegrees);
-            if (!result->note.isEmpty())
-                std::printf("note: %s\n", qPrintable(result->note));
+            if (!retargeter->note().isEmpty())
+                std::printf("note: %s\n", qPrintable(retargeter->note()));
         }
         return 0;
     }

@@ -163,6 +163,48 @@ FootLock FootLock::prepare(const Clip& input)
     return lock;
 }
 
+FootLock FootLock::following(const std::vector<FootContacts>& contacts, const std::vector<std::vector<Eigen::Vector3d>>& ankles) const
+{
+    FootLock out = *this;
+    for (size_t l = 0; l < out.mLegs.size(); ++l) {
+        const auto it = std::find_if(contacts.begin(), contacts.end(), [&](const FootContacts& c) { return c.foot == out.mLegs[l].name; });
+        out.mLegs[l].spans = it != contacts.end() ? it->spans : std::vector<std::pair<int, int>>{};
+        if (l < ankles.size() && ankles[l].size() == out.mInputFeet[l].size())
+            for (size_t f = 0; f < ankles[l].size(); ++f)
+                out.mInputFeet[l][f].ankle = ankles[l][f];
+    }
+    return out;
+}
+
+void holdRetargetedFeet(const Retargeter& retargeter, const Clip& source, Clip& retargeted)
+{
+    const FootLock sourceLock = FootLock::prepare(source);
+    const FootLock targetLock = FootLock::prepare(retargeted);
+    if (sourceLock.empty() || targetLock.empty())
+        return;
+    const Poses poses = computePoses(source);
+    const Eigen::Matrix3d turn = retargeter.legRatio() * retargeter.bodyTurn();
+    std::vector<std::vector<Eigen::Vector3d>> ankles;
+    for (const LegContacts& leg : targetLock.legs()) {
+        std::vector<Eigen::Vector3d> path;
+        const auto it = std::find_if(sourceLock.legs().begin(), sourceLock.legs().end(), [&](const LegContacts& l) { return l.name == leg.name; });
+        if (it != sourceLock.legs().end())
+            for (int f = 0; f < poses.frameCount; ++f)
+                path.push_back(turn * poses.position(f, it->foot));
+        ankles.push_back(std::move(path));
+    }
+    const std::vector<FootContacts> contacts = sourceLock.contacts();
+    targetLock.following(contacts, ankles).apply(retargeted.motion);
+    retargeted.contacts = contacts;
+}
+
+Clip retargetWithFeet(const Retargeter& retargeter, const Clip& source)
+{
+    Clip out = retargeter.apply(source.motion, source.name);
+    holdRetargetedFeet(retargeter, source, out);
+    return out;
+}
+
 void FootLock::apply(Motion& motion, double blendSeconds) const
 {
     if (mLegs.empty() || !mSkeleton)

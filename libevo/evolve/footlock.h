@@ -5,6 +5,7 @@
 // immutable after prepare() and safe to share between threads.
 
 #include "libevo/motion/motion.h"
+#include "libevo/motion/retarget.h"
 #include "libevo/motion/skeleton.h"
 
 #include <Eigen/Core>
@@ -50,6 +51,12 @@ public:
     // outside the spans and their blends, and every other joint, are untouched.
     void apply(Motion& motion, double blendSeconds = 0.1) const;
 
+    // This lock (prepared on a clip) holding its feet over `contacts` instead (spans by foot
+    // role; a leg not listed is not held), each ankle moving over a span as `ankles[leg][frame]`
+    // does (per leg of legs(), per frame of the clip; a leg without them keeps the clip's own):
+    // a retargeted motion's feet following the source's.
+    FootLock following(const std::vector<FootContacts>& contacts, const std::vector<std::vector<Eigen::Vector3d>>& ankles) const;
+
     const std::vector<LegContacts>& legs() const { return mLegs; }
     // The legs' spans by foot role, on the input's frames (what apply() holds).
     std::vector<FootContacts> contacts() const;
@@ -68,6 +75,16 @@ private:
     Eigen::Vector3d mUp = Eigen::Vector3d::UnitY(); // world up
     QString mNote;
 };
+
+// A retargeted clip's feet held where the source's were (issue 15's retarget): over the source
+// motion's own contacts (FootLock::prepare on `source`), each of the target's feet moves as the
+// source's foot of the same role does — its ankle path carried into the target's body axes and
+// scaled by the leg ratio, its orientation as retargeted — by the lock's two-bone IK on the
+// target's legs (never past their reach). `retargeted` is retargeter.apply() of `source`'s motion;
+// its contacts become the source's. Without legs on either side it is left as it is.
+void holdRetargetedFeet(const Retargeter& retargeter, const Clip& source, Clip& retargeted);
+// retargeter.apply() of the source's motion (named as `source`) with its feet held so.
+Clip retargetWithFeet(const Retargeter& retargeter, const Clip& source);
 
 // Independent of the lock: how far ankles and toes slide over the ground while they are low —
 // within 2 % of body height of their own lowest point over the clip — summed over the ground

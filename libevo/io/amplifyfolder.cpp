@@ -1,5 +1,7 @@
 #include "libevo/io/amplifyfolder.h"
 
+#include "libevo/evolve/footlock.h"
+
 #include "libevo/evolve/filtertable.h"
 
 #include "libevo/io/contactsjson.h"
@@ -169,9 +171,14 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     const int count = options.count;
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
-        Clip clip = retargeter ? retargeter->apply(motion, QFileInfo(name).completeBaseName())
-                               : Clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes, {}};
-        clip.contacts = v.contacts; // frame spans: the same on the target's skeleton
+        Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes, v.contacts};
+        if (retargeter) {
+            // On the target's skeleton, its feet held over the variant's own contacts (its
+            // locked spans when the feet were locked, on the same frames).
+            clip = retargetWithFeet(*retargeter, clip);
+            if (!v.contacts.empty())
+                clip.contacts = v.contacts;
+        }
         if (plan) {
             auto profiled = applyProfile(clip, *plan);
             if (!profiled)

@@ -263,6 +263,7 @@ struct Retargeter::State {
 };
 
 double Retargeter::legRatio() const { return mState ? mState->legRatio : 1.0; }
+Matrix3d Retargeter::bodyTurn() const { return mState ? mState->c : Matrix3d::Identity(); }
 QString Retargeter::note() const { return mState ? mState->note : QString(); }
 const RetargetMap& Retargeter::map() const
 {

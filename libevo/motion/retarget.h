@@ -71,6 +71,8 @@ public:
     // and axes, the motion's frame count and frame time.
     Clip apply(const Motion& motion, const QString& name) const;
     double legRatio() const;
+    // The rotation that takes the source's body axes (left, up, forward) to the target's.
+    Eigen::Matrix3d bodyTurn() const;
     QString note() const;
     const RetargetMap& map() const;
 

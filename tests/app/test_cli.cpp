@@ -616,7 +616,8 @@ TEST(Cli, MirrorSwapsTheSidesAndTwiceGivesTheInput)
     EXPECT_EQ(cli({QStringLiteral("mirror"), in}).exitCode, 2); // no --out: usage
 }
 
-// retarget: the CMU walk onto MakeHuman's rig, each limb pointing as the walk's, the map saved
+// retarget: the CMU walk onto MakeHuman's rig, each limb pointing as the walk's (the legs within
+// a degree: bent to hold the feet at the walk's contacts), the map saved
 // as JSON; an edited map (the left thigh unmatched) is followed; a biped onto the Fox is refused
 // with the reason; amplify --target writes every variant on the target's skeleton.
 TEST(Cli, RetargetWritesTheMotionOnTheTargetSkeletonAndFollowsAnEditedMap)
@@ -632,8 +633,11 @@ TEST(Cli, RetargetWritesTheMotionOnTheTargetSkeletonAndFollowsAnEditedMap)
     EXPECT_NEAR(report[QStringLiteral("leg_ratio")].toDouble(), 0.5515, 0.001);
     const QJsonArray limbs = report[QStringLiteral("limbs")].toArray();
     EXPECT_EQ(limbs.size(), 8);
-    for (const QJsonValue& limb : limbs)
-        EXPECT_LT(limb[QStringLiteral("mean_degrees")].toDouble(), 1e-6) << qPrintable(limb[QStringLiteral("limb")].toString());
+    // Arms exactly as the walk's; the legs bent a little by the feet held at its contacts.
+    for (const QJsonValue& limb : limbs) {
+        const QString name = limb[QStringLiteral("limb")].toString();
+        EXPECT_LT(limb[QStringLiteral("mean_degrees")].toDouble(), name.contains(QStringLiteral("arm")) ? 1e-6 : 1.0) << qPrintable(name);
+    }
     const Clip written = test::loadOrFail(out).clip, target = test::loadOrFail(to).clip;
     EXPECT_EQ(written.skeleton.jointCount(), target.skeleton.jointCount());
     EXPECT_EQ(written.motion.frameCount(), 344);

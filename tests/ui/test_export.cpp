@@ -156,7 +156,7 @@ TEST(Export, AnEngineProfileWritesEveryFileInItsUnitsAndAxes)
 }
 
 // A target skeleton: every file is the motion on that skeleton (the CMU walk on MakeHuman's Z-up
-// rig: its joints, each limb pointing as the walk's, the profile sized on the retargeted input);
+// rig: its joints, each limb pointing as the walk's, its feet held at the walk's contacts);
 // a skeleton the motion cannot go onto is refused before anything is written, naming the file.
 TEST(Export, ATargetSkeletonWritesEveryFileOnIt)
 {
@@ -176,8 +176,10 @@ TEST(Export, ATargetSkeletonWritesEveryFileOnIt)
     const Clip written = test::loadOrFail(plan->paths[1]).clip;
     EXPECT_EQ(written.skeleton.jointCount(), makehuman.skeleton.jointCount());
     EXPECT_EQ(written.motion.frameCount(), walk.motion.frameCount());
+    // Arms as the walk's (to the file's 6 decimals); legs within a degree, bent to hold the feet
+    // at the walk's contacts.
     for (const LimbAngle& limb : limbAngles(walk, written, plan->retargeter->map()))
-        EXPECT_LT(limb.meanDegrees, 0.05) << qPrintable(limb.limb); // the file's 6 decimals only
+        EXPECT_LT(limb.meanDegrees, limb.limb.contains(QStringLiteral("arm")) ? 0.05 : 1.0) << qPrintable(limb.limb);
     request.targetSkeleton = test::sharedMotion(QStringLiteral("khronos_fox.glb"));
     auto refused = planExport({individual(walk, 0, 0)}, request, QStringLiteral("walk"), walk);
     ASSERT_FALSE(refused.ok());
