@@ -721,6 +721,7 @@ int main(int argc, char* argv[])
                                             {"best_effort", report->bestEffort},
                                             {"rejected", report->rejected},
                                             {"dispersed", report->dispersed},
+                                            {"not_looping", report->notLooping},
                                             {"seconds", seconds},
                                             {"manifest", QDir(output.outDir).filePath(evo::manifestFileName(options.shardIndex, options.shardCount))}})
                       .toJson(QJsonDocument::Compact));

@@ -335,6 +335,8 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
             v.speed = t.uniform(timing.minSpeed, timing.maxSpeed);
             v.frames = std::max(1, int(std::lround(inputFrames / v.speed)));
             v.offset = std::min(v.frames - 1, int(std::floor(t.uniform() * timing.maxOffset * v.frames)));
+            if (timing.maxOffset > 0.0)
+                v.loops = clipLoops(Clip{QString(), input.skeleton, c.motion, 0.0, std::nullopt, {}}, &v.wrap);
             const Motion timed = applyTiming(c.motion, input.skeleton, evaluator.upAxis(), v.speed, v.offset);
             v.contacts = retimedContacts(evaluator.phenotyper().mirrored(v.genome) ? heldMirrored : held, c.motion.frameCount(),
                                          timed.frameCount(), v.offset);
@@ -371,6 +373,7 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
     for (const AmplifiedVariant& v : report.variants) {
         report.rejected += v.tries - (v.scores.pass() ? 1 : 0);
         report.bestEffort += v.bestEffort;
+        report.notLooping += !v.loops;
     }
     report.dispersed = extra * int(blocks.size());
     return report;

@@ -79,6 +79,11 @@ struct AmplifiedVariant {
     int offset = 0;           // start frame, in the resampled frames
     double speed = 1.0;       // the drawn speed ratio
     int frames = 0;           // frame count of the timed motion
+    // With a timing offset (the input loops): the bred motion's wrap step as a fraction of body
+    // height, and whether it still loops (clipLoops: the deformers keep a loop's ends, the check
+    // confirms it on every variant); -1 and true when not checked.
+    double wrap = -1.0;
+    bool loops = true;
     // The feet's locked spans (the input's contacts that FootLock held) on the timed motion's
     // frames (retimedContacts()); empty when the lock is off or locks nothing.
     std::vector<FootContacts> contacts;
@@ -94,6 +99,7 @@ struct AmplifyReport {
     int rejected = 0;   // tries that failed a filter, over this shard's variants
     int bestEffort = 0; // variants kept although failing
     int dispersed = 0;  // candidates dropped by dispersion, over this shard's blocks
+    int notLooping = 0; // with a timing offset: variants whose wrap jumps (clipLoops false)
 };
 
 // Receives each variant with its timed motion (the input clip's channel layout and frame

@@ -2,6 +2,7 @@
 
 #include "libevo/filters/balance.h"
 #include "libevo/filters/contacts.h"
+#include "libevo/deform/loop.h"
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
@@ -84,6 +85,7 @@ FootLock FootLock::prepare(const Clip& input)
     lock.mSkeleton = std::make_shared<const Skeleton>(input.skeleton);
     const BodyRoles roles = findBodyRoles(input);
     lock.mUp = roles.up.vector();
+    lock.mLoops = clipLoops(input);
     if (roles.kind == BodyKind::Other) {
         lock.mNote = QStringLiteral("no legs found (%1): feet are not locked").arg(roles.note);
         return lock;
@@ -261,7 +263,9 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
             rotationChannels(s, leg.toe, toeChannels, toeOrder);
         const int hipParent = s.joint(leg.thigh).parent;
         for (int f = 0; f < frames; ++f) {
-            const double w = weight[size_t(f)];
+            // On a loop the lock lets go towards both ends, so the frame after the last is still
+            // the first (a held foot's placement differs from span to span).
+            const double w = weight[size_t(f)] * (mLoops ? smoothstep(double(std::min(f, frames - 1 - f)) / blend) : 1.0);
             if (w <= 0.0)
                 continue;
             const Placement& p = placement[size_t(f)];

@@ -45,7 +45,8 @@ public:
     // ankle position and mean heading relative to the input's foot). So the ankle and toe slide,
     // lift and roll (heel-off) exactly as the input's do over the span, wherever the child put
     // the foot; the input itself is left unchanged. Eased in and out over `blendSeconds` either
-    // side by smoothstep. The hip and knee rotations are solved by two-bone IK in the leg's own
+    // side by smoothstep; on an input that loops, also faded out towards the clip's first and
+    // last frames, so a looping child still loops. The hip and knee rotations are solved by two-bone IK in the leg's own
     // bending plane, never stretching the leg past the input's own reach (a foot out of reach
     // falls short and slides); the ankle and toe joints get the held orientations. Frames
     // outside the spans and their blends, and every other joint, are untouched.
@@ -73,6 +74,7 @@ private:
     };
     std::vector<std::vector<InputFoot>> mInputFeet;
     Eigen::Vector3d mUp = Eigen::Vector3d::UnitY(); // world up
+    bool mLoops = false; // the input loops (clipLoops): the lock fades out over blendSeconds at both ends
     QString mNote;
 };
 

@@ -84,6 +84,21 @@ QString manifestFileName(int shardIndex, int shardCount)
     return QStringLiteral("manifest.shard-%1-of-%2.json").arg(shardIndex).arg(shardCount);
 }
 
+namespace {
+
+// {"offset", "speed", "frames"}, with "wrap" and "loops" when the loop was checked.
+QJsonObject timingJson(const AmplifiedVariant& v)
+{
+    QJsonObject o{{"offset", v.offset}, {"speed", v.speed}, {"frames", v.frames}};
+    if (v.wrap >= 0.0) {
+        o[QStringLiteral("wrap")] = v.wrap;
+        o[QStringLiteral("loops")] = v.loops;
+    }
+    return o;
+}
+
+} // namespace
+
 QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
                            const ProfilePlan* plan, const Retargeter* retargeter)
 {
@@ -98,7 +113,7 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
                             {"parents", sources(report.parents, v.parents)},
                             {"seed", QString::number(v.seed)},
                             {"scores", scores},
-                            {"timing", QJsonObject{{"offset", v.offset}, {"speed", v.speed}, {"frames", v.frames}}}};
+                            {"timing", timingJson(v)}};
         if (!v.contacts.empty())
             variant[QStringLiteral("contacts")] = contactsJson(v.contacts);
         variants.append(variant);

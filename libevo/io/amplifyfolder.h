@@ -46,7 +46,8 @@ QString manifestFileName(int shardIndex, int shardCount);
 //    "parents": [sources],
 //    "variants": [{"file", "genome": [...], "parents": [sources], "seed",
 //                  "scores": {"balance", "collision", "skate", "pass", "tries", "bestEffort"},
-//                  "timing": {"offset": frames, "speed": ratio, "frames": count},
+//                  "timing": {"offset": frames, "speed": ratio, "frames": count[, "wrap": fraction of
+//                             body height, "loops": bool — when a timing offset asked for a loop]},
 //                  ["contacts": contactsJson(): {"leftFoot": [[first, last], …], …} when the
 //                   feet were locked: AmplifiedVariant::contacts, frames of the written file]}]}
 // 64-bit seeds are decimal strings (JSON numbers are doubles). Scores are the bred motion's,

@@ -3,6 +3,8 @@
 // best-effort marking, timing variety, and the errors.
 
 #include "libevo/evolve/amplify.h"
+#include "libevo/deform/loop.h"
+#include "libevo/deform/starterspace.h"
 #include "libevo/io/amplifyfolder.h"
 #include "libevo/io/sessionfile.h"
 #include "tests/support/testdata.h"
@@ -517,4 +519,38 @@ TEST(Amplify, ReportsProgressAndStopsWhenCancelled)
     ASSERT_FALSE(cancelled.ok());
     EXPECT_EQ(cancelled.error().message, QStringLiteral("cancelled"));
     EXPECT_EQ(sunk.load(), 1); // nothing more is sunk once cancelled
+}
+
+// Variants of a looped clip stay seamless: on each shared mocap walk made into a loop, with the
+// starter space and the feet locked, every one of 50 variants bred for a timing offset still
+// loops (its wrap within 1.5 × its typical step), checked and recorded per variant.
+TEST(Amplify, EveryVariantOfALoopedMocapWalkStillLoops)
+{
+    for (const char* name : {"cmu_02_01_walk.bvh", "cmu_01_01_long.bvh", "mass_walk.bvh", "cmu_07_01_walk_blender.fbx"}) {
+        SCOPED_TRACE(name);
+        const Clip raw = test::loadOrFail(test::sharedMotion(QString::fromLatin1(name))).clip;
+        auto loop = makeLoop(raw);
+        ASSERT_TRUE(loop.ok()) << qPrintable(loop.error().message);
+        Project project;
+        project.input = loop->clip;
+        project.space = starterSearchSpace(loop->clip).value();
+        auto session = openSession(project);
+        ASSERT_TRUE(session.ok()) << qPrintable(session.error().toString());
+        AmplifyOptions o;
+        o.count = 50;
+        o.seed = 5;
+        o.footLock = true; // the lock lets go towards a loop's ends, or it would break the wrap
+        o.timing.maxOffset = 1.0;
+        const auto report = amplify(session.value(), o, {});
+        ASSERT_TRUE(report.ok()) << qPrintable(report.error().message);
+        double worst = 0.0;
+        for (const AmplifiedVariant& v : report->variants) {
+            EXPECT_GE(v.wrap, 0.0);
+            EXPECT_TRUE(v.loops) << "variant " << v.index << " wraps by " << v.wrap;
+            worst = std::max(worst, v.wrap);
+        }
+        EXPECT_EQ(report->notLooping, 0);
+        std::printf("[ figures  ] %s: the worst of 50 variants wraps by %.4f of body height (the loop: %.4f)\n", name, worst,
+                    loop->wrapAfter);
+    }
 }

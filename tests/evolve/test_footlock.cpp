@@ -7,6 +7,7 @@
 #include "libevo/evolve/footlock.h"
 #include "libevo/evolve/evaluation.h"
 #include "libevo/core/random.h"
+#include "libevo/deform/loop.h"
 #include "libevo/deform/starterspace.h"
 #include "libevo/evolve/reproduction.h"
 #include "libevo/motion/bodyroles.h"
@@ -35,7 +36,8 @@ namespace {
 //   (0.05–0.07 body heights/s on strong children, locked or not);
 // - the Kenney character's 17 frames touch the ground on two single frames: nothing to hold;
 // - the Fox surveying stands still (input 1e-4) and only its right feet are found on the
-//   ground (the left ones stand 8 units higher in the file): the lock halves what children add.
+//   ground (the left ones stand 8 units higher in the file): the lock cuts what children add
+//   by a quarter (it lets go towards the ends of a clip that loops, as the Fox's takes do).
 struct SlideRow {
     const char* label;
     bool applies;
@@ -51,8 +53,8 @@ const SlideRow kSlides[] = {
     {"makehuman_zombieWalk1", true, 1.58948, 0.957, 0.985, 0.774, 0.867},
     {"cmu_07_01_walk_blender", false, 0.0, 0.0, 0.0, 0.0, 0.056},
     {"kenney_character", false, 0.72448, 1.121, 1.121, 1.404, 1.376},
-    {"fox_survey", false, 0.00014, 0.048, 0.022, 0.182, 0.110},
-    {"fox_walk", true, 2.67442, 0.924, 1.038, 0.781, 0.993},
+    {"fox_survey", false, 0.00014, 0.048, 0.034, 0.182, 0.145},
+    {"fox_walk", true, 2.67442, 0.924, 1.040, 0.781, 0.941},
     {"fox_run", true, 1.58555, 0.928, 0.928, 0.758, 0.745},
 };
 // Pinned figures are reproduced within these: ratios within 2 % of the input's slide, absolute
@@ -127,6 +129,8 @@ TEST_P(FootLockTest, FeetAreHeldOverTheInputsContactsAndSlideAsTheInputs)
     auto phenotyper = Phenotyper::prepare(space.value(), clip);
     ASSERT_TRUE(phenotyper.ok());
     const double inputSlide = lowFootSlide(clip);
+    const bool loops = clipLoops(clip);
+    const int blend = std::max(1, int(std::lround(0.1 / clip.motion.frameTime())));
     const Poses input = computePoses(clip);
     const Eigen::Vector3d up = roles.up.vector();
     auto flat = [&](const Eigen::Vector3d& v) { return Eigen::Vector3d(v - v.dot(up) * up); };
@@ -144,6 +148,8 @@ TEST_P(FootLockTest, FeetAreHeldOverTheInputsContactsAndSlideAsTheInputs)
             for (const LegContacts& leg : lock.legs()) {
                 for (const auto& [first, last] : leg.spans) {
                     for (int f = first; f < last; ++f) {
+                        if (loops && (f < blend || f + 1 > child.motion.frameCount() - 1 - blend))
+                            continue; // on a loop the lock lets go towards the ends
                         // Held: the ankle's and the toe's steps over the ground are as long as
                         // the input's (the span's placement may turn them), unless the leg
                         // would have to stretch past the input's reach to follow.
