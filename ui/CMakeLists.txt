@@ -29,6 +29,7 @@ target_link_libraries(evo_ui PUBLIC evo Qt6::Widgets Qt6::Concurrent)
 add_library(evo_sketch STATIC
   render/charactermesh.cpp render/charactermesh.h
   render/posesketch.cpp render/posesketch.h
+  render/wrapchart.cpp render/wrapchart.h
   render/sheet.cpp render/sheet.h
 )
 target_include_directories(evo_sketch PUBLIC "${PROJECT_SOURCE_DIR}")

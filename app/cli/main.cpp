@@ -20,6 +20,7 @@
 #include "libevo/io/retargetmap.h"
 #include "libevo/io/atomicsave.h"
 #include "ui/render/sheet.h"
+#include "ui/render/wrapchart.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -183,7 +184,8 @@ constexpr const char* kUsage =
     "                               (.bvh, .fbx, .glb, .gltf or .dae); --profile: in that engine's\n"
     "                               units, up and forward axes and root motion, sized by the\n"
     "                               file's units, else a person 1.75 m tall (--height M sets it)\n"
-    "  loop IN --out OUT [--json]   the best cycle of IN (at least 0.8 s, the body travels, each\n"
+    "  loop IN --out OUT [--json] [--plot WRAP.png]\n"
+    "                               the best cycle of IN (at least 0.8 s, the body travels, each\n"
     "                               foot has a stance) closed into a seamless loop; prints start,\n"
     "                               end, frames and the wrap step before and after (fractions of\n"
     "                               body height)\n"
@@ -233,7 +235,7 @@ int main(int argc, char* argv[])
     // `sheet` draws text, which needs a QGuiApplication; it needs no display (offscreen).
     bool drawing = false;
     for (int i = 1; i < argc; ++i)
-        drawing = drawing || std::strcmp(argv[i], "sheet") == 0;
+        drawing = drawing || std::strcmp(argv[i], "sheet") == 0 || std::strcmp(argv[i], "--plot") == 0;
     if (drawing && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
     if (drawing) {
@@ -302,6 +304,8 @@ int main(int argc, char* argv[])
                                         QStringLiteral("mode"));
     const QCommandLineOption height(QStringLiteral("height"), QStringLiteral("With --profile: the character's height in metres."),
                                     QStringLiteral("M"));
+    const QCommandLineOption plot(QStringLiteral("plot"), QStringLiteral("loop: draw the wrap before and after as a PNG."),
+                                  QStringLiteral("WRAP.png"));
     const QCommandLineOption to(QStringLiteral("to"), QStringLiteral("retarget: the motion file whose skeleton the motion goes onto."),
                                 QStringLiteral("TARGET"));
     const QCommandLineOption jointMap(QStringLiteral("map"), QStringLiteral("retarget: a joint map (JSON) that overrides the body roles."),
@@ -315,7 +319,7 @@ int main(int argc, char* argv[])
         parser.addOption(o);
     parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, footLock, seed, count, fromLibrary, format, shard, timing,
-                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap, targetOption, mirrorGene});
+                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap, targetOption, mirrorGene, plot});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
     parser.process(app);
 
@@ -398,6 +402,23 @@ int main(int argc, char* argv[])
         }
         if (const int written = writeClip(parser.value(out), loop->clip); written != 0)
             return written;
+        if (parser.isSet(plot)) {
+            // The raw cycle's steps and then the loop's, each with its wrap step last.
+            const evo::LoopMetric raw(*clip), closed(loop->clip);
+            const double height = raw.bodyHeight();
+            evo::WrapSeries before{QStringLiteral("Before: frames %1–%2 as captured, played twice").arg(loop->start).arg(loop->end - 1), {}};
+            for (int f = loop->start; f + 1 < loop->end; ++f)
+                before.steps.push_back(raw.distance(f, f + 1) / height);
+            before.steps.push_back(loop->wrapBefore);
+            evo::WrapSeries after{QStringLiteral("After: the loop, played twice"), {}};
+            for (double s : closed.steps())
+                after.steps.push_back(s / height);
+            after.steps.push_back(loop->wrapAfter);
+            if (!evo::drawWrapChart({before, after}, loop->typicalStep).save(parser.value(plot))) {
+                printError(QStringLiteral("%1: cannot write the picture").arg(parser.value(plot)));
+                return 1;
+            }
+        }
         const QJsonObject report{{QStringLiteral("start"), loop->start},
                                  {QStringLiteral("end"), loop->end},
                                  {QStringLiteral("frames"), loop->frames},

@@ -737,6 +737,20 @@ TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
     EXPECT_LE(report[QStringLiteral("wrap_after")].toDouble(), report[QStringLiteral("typical_step")].toDouble());
     EXPECT_GT(report[QStringLiteral("wrap_before")].toDouble(), report[QStringLiteral("wrap_after")].toDouble());
     EXPECT_EQ(test::loadOrFail(loop).clip.motion.frameCount(), end - start);
+    // --plot: the two panels, each with its wrap marked in the accent colour at the middle.
+    const QString plot = dir.filePath(QStringLiteral("wrap.png"));
+    ASSERT_EQ(cli({QStringLiteral("loop"), walk, QStringLiteral("--out"), loop, QStringLiteral("--plot"), plot}).exitCode, 0);
+    const QImage chart(plot);
+    ASSERT_EQ(chart.size(), QSize(960, 420));
+    for (int panel = 0; panel < 2; ++panel) {
+        int accent = 0;
+        for (int y = panel * 210; y < (panel + 1) * 210; ++y)
+            for (int x = 470; x < 520; ++x) {
+                const QColor c = chart.pixelColor(x, y);
+                accent += c.red() > 200 && c.green() > 110 && c.green() < 150 && c.blue() < 80;
+            }
+        EXPECT_GT(accent, 40) << "panel " << panel;
+    }
 
     // A timing offset on the raw walk is refused and names `loop`; on the loop it runs.
     const QString raw = dir.filePath(QStringLiteral("raw.motionevo")), looped = dir.filePath(QStringLiteral("looped.motionevo"));
