@@ -723,6 +723,81 @@ TEST(Cli, InitWithAMirrorGene)
     EXPECT_LE(test::maxPositionDifference(a, b), 1e-4 * findBodyRoles(b).height); // both through 6-decimal BVH text
 }
 
+// Engine profiles on the command line: the CMU walk (no units) as Unity glTF is a person 1.75 m
+// tall, Y up (with the note saying the size was assumed); --height sets it; Unreal FBX adds a
+// ground-level root bone carrying the travel; in-place takes the hips' travel off; amplify
+// --profile writes every variant so and records the plan in the manifest; bad values are usage
+// errors.
+TEST(Cli, EngineProfilesSizeAndOrientTheCharacter)
+{
+    QTemporaryDir dir;
+    const QString walk = test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"));
+    const QString unity = dir.filePath(QStringLiteral("unity.glb"));
+    const CliRun u = cli({QStringLiteral("convert"), walk, unity, QStringLiteral("--profile"), QStringLiteral("unity")});
+    ASSERT_EQ(u.exitCode, 0) << u.err.constData();
+    EXPECT_TRUE(u.err.contains("a person is taken to be 1.75 m tall")) << u.err.constData();
+    const Clip onUnity = test::loadOrFail(unity).clip;
+    BodyRoles roles = findBodyRoles(onUnity);
+    EXPECT_EQ(roles.up.name(), QStringLiteral("+Y"));
+    EXPECT_NEAR(roles.height, 1.75, 0.02);
+    const QString tall = dir.filePath(QStringLiteral("tall.glb"));
+    ASSERT_EQ(cli({QStringLiteral("convert"), walk, tall, QStringLiteral("--profile"), QStringLiteral("unity"), QStringLiteral("--height"),
+                   QStringLiteral("1.9")})
+                  .exitCode,
+              0);
+    EXPECT_NEAR(findBodyRoles(test::loadOrFail(tall).clip).height, 1.9, 0.02);
+
+    const QString unreal = dir.filePath(QStringLiteral("unreal.fbx"));
+    ASSERT_EQ(cli({QStringLiteral("convert"), walk, unreal, QStringLiteral("--profile"), QStringLiteral("unreal")}).exitCode, 0);
+    const Clip onUnreal = test::loadOrFail(unreal).clip;
+    const Clip input = test::loadOrFail(walk).clip;
+    EXPECT_EQ(onUnreal.skeleton.jointCount(), input.skeleton.jointCount() + 1); // the root bone
+    EXPECT_EQ(onUnreal.skeleton.joint(0).name, QStringLiteral("root"));
+    roles = findBodyRoles(onUnreal);
+    EXPECT_EQ(roles.up.name(), QStringLiteral("+Z"));
+    const Poses a = computePoses(onUnreal);
+    const int last = a.frameCount - 1;
+    const Eigen::Vector3d travel = a.position(last, 0) - a.position(0, 0);
+    EXPECT_GT(std::hypot(travel.x(), travel.y()), 0.3 * roles.height); // the root bone walks
+    double lowest = INFINITY, highest = -INFINITY; // the root bone keeps to the ground's level
+    for (int f = 0; f < a.frameCount; ++f) {
+        lowest = std::min(lowest, a.position(f, 0).z());
+        highest = std::max(highest, a.position(f, 0).z());
+    }
+    EXPECT_LT(highest - lowest, 1e-6);
+    EXPECT_LT(std::abs(highest), 0.05 * roles.height); // near z = 0, where the file's floor is
+
+    const QString inPlace = dir.filePath(QStringLiteral("in-place.bvh"));
+    ASSERT_EQ(cli({QStringLiteral("convert"), walk, inPlace, QStringLiteral("--profile"), QStringLiteral("maya"), QStringLiteral("--root-motion"),
+                   QStringLiteral("in-place")})
+                  .exitCode,
+              0);
+    const Poses b = computePoses(test::loadOrFail(inPlace).clip);
+    const Eigen::Vector3d stay = b.position(b.frameCount - 1, 0) - b.position(0, 0);
+    EXPECT_LT(std::hypot(stay.x(), stay.z()), 0.05 * 175.0); // centimetres, Y up: the hips stay put
+
+    const QString crowd = dir.filePath(QStringLiteral("crowd"));
+    const CliRun amplified = cli({QStringLiteral("amplify"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"), QStringLiteral("--count"),
+                                  QStringLiteral("3"), QStringLiteral("--profile"), QStringLiteral("blender"), QStringLiteral("--format"),
+                                  QStringLiteral("fbx"), QStringLiteral("--out"), crowd});
+    ASSERT_EQ(amplified.exitCode, 0) << amplified.err.constData();
+    QFile manifestFile(QDir(crowd).filePath(QStringLiteral("manifest.json")));
+    ASSERT_TRUE(manifestFile.open(QIODevice::ReadOnly));
+    const QJsonObject plan = QJsonDocument::fromJson(manifestFile.readAll()).object()[QStringLiteral("profile")].toObject();
+    EXPECT_EQ(plan[QStringLiteral("name")].toString(), QStringLiteral("blender"));
+    EXPECT_EQ(plan[QStringLiteral("units")].toString(), QStringLiteral("m"));
+    EXPECT_EQ(plan[QStringLiteral("up")].toString(), QStringLiteral("+Z"));
+    const Clip variant = test::loadOrFail(QDir(crowd).filePath(QStringLiteral("variant_1.fbx"))).clip;
+    EXPECT_NEAR(findBodyRoles(variant).height, plan[QStringLiteral("heightMetres")].toDouble(), 0.03);
+
+    EXPECT_EQ(cli({QStringLiteral("convert"), walk, unity, QStringLiteral("--profile"), QStringLiteral("godot")}).exitCode, 2);
+    EXPECT_EQ(cli({QStringLiteral("convert"), walk, unity, QStringLiteral("--height"), QStringLiteral("1.8")}).exitCode, 2); // without --profile
+    EXPECT_EQ(cli({QStringLiteral("convert"), walk, unity, QStringLiteral("--profile"), QStringLiteral("unity"), QStringLiteral("--root-motion"),
+                   QStringLiteral("float")})
+                  .exitCode,
+              2);
+}
+
 TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
 {
     QTemporaryDir dir;
