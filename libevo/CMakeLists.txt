@@ -71,6 +71,7 @@ set(EVO_SOURCES
   io/amplifyfolder.cpp
   io/bodyreport.cpp
   io/retargetmap.cpp
+  io/amplifymerge.cpp
 )
 list(TRANSFORM EVO_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 set(EVO_SOURCES "${EVO_SOURCES}" CACHE INTERNAL "libevo sources")

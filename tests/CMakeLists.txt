@@ -90,7 +90,7 @@ evo_add_test(test_collision SOURCES filters/test_selfcollision.cpp filters/test_
 evo_add_test(test_balance SOURCES filters/test_balance.cpp filters/test_convexhull.cpp motion/test_massmodel.cpp)
 evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_dispersion.cpp evolve/test_session.cpp
   evolve/test_frozenjoints.cpp evolve/test_variety.cpp evolve/test_footlock.cpp evolve/test_retargetfeet.cpp)
-evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp)
+evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp io/test_amplifymerge.cpp)
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(test_editor ui/test_editor.cpp)

@@ -18,6 +18,7 @@
 #include "libevo/motion/retarget.h"
 #include "libevo/evolve/footlock.h"
 #include "libevo/io/retargetmap.h"
+#include "libevo/io/amplifymerge.h"
 #include "libevo/io/atomicsave.h"
 #include "ui/render/sheet.h"
 #include "ui/render/wrapchart.h"
@@ -223,10 +224,16 @@ constexpr const char* kUsage =
     "          [--height M]] [--target TARGET [--map MAP.json]] --out DIR\n"
     "                               breed N variants around the library motions (or the\n"
     "                               current generation) into DIR with a manifest.json\n"
+    "  merge OUT [--json]           check every shard of a sharded amplify run in OUT (each file\n"
+    "                               present with the bytes its shard manifest records) and write\n"
+    "                               OUT/manifest.json, equal to a single run's; otherwise name each\n"
+    "                               missing or damaged file and the shard to re-run (exit 1)\n"
     "  sheet FILE_OR_DIR --out sheet.png [--columns N] [--cell WxH] [--limit N]\n"
     "                               contact sheet: every 4th frame of each motion along its path\n"
     "                               (a file, a project's library, or a folder of files)\n"
-    "  bench [P.motionevo] [--json] time one generation of 25 (bundled sample by default)\n";
+    "  bench [P.motionevo] [--json] [--foot-lock on|off]\n"
+    "                               time one generation of 25 (bundled sample by default), the\n"
+    "                               feet planted unless --foot-lock off\n";
 
 } // namespace
 
@@ -783,18 +790,42 @@ int main(int argc, char* argv[])
                       .toJson(QJsonDocument::Compact));
         return 0;
     }
+    if (command == QLatin1String("merge")) {
+        if (args.size() != 2)
+            return usage("expected OUT, the folder the shards wrote");
+        const auto merged = evo::mergeShards(args[1]);
+        if (!merged) {
+            printError(merged.error().toString());
+            return 1;
+        }
+        if (parser.isSet(json)) {
+            printLine(evo::mergeReportJson(merged.value()));
+        } else if (merged->ok()) {
+            std::printf("merged %d shards, %d variants, into %s\n", merged->shards, merged->variants,
+                        qUtf8Printable(QDir(args[1]).filePath(QStringLiteral("manifest.json"))));
+        } else {
+            for (const evo::MergeProblem& p : merged->problems)
+                std::printf("shard %d/%d (array task %d): %s: %s\n", p.shard, merged->shards, p.shard, qUtf8Printable(p.file),
+                            qUtf8Printable(p.problem));
+            QStringList tasks;
+            for (int i : merged->rerun)
+                tasks << QString::number(i);
+            std::printf("re-run array task(s) %s, then merge again\n", qUtf8Printable(tasks.join(QLatin1Char(','))));
+        }
+        return merged->ok() ? 0 : 1;
+    }
     if (command == QLatin1String("bench")) {
         if (args.size() > 2)
             return usage("expected at most one project");
         const auto project = loadProject(args.value(1, QStringLiteral(":/samples/walk.motionevo")));
         if (!project)
             return 1;
-        auto t = evo::benchmarkGeneration(project->space, project->input);
+        auto t = evo::benchmarkGeneration(project->space, project->input, 25, 15, footLockValue.value_or(true));
         if (!t) {
             printError(t.error().toString());
             return 1;
         }
-        const QJsonObject o{{"population", t->population}, {"genes", t->genes}, {"frames", t->frames},
+        const QJsonObject o{{"population", t->population}, {"genes", t->genes}, {"frames", t->frames}, {"foot_lock", footLockValue.value_or(true)},
                             {"phenotype_ms", t->phenotypeMs}, {"none_ms", t->noneMs}, {"balance_ms", t->balanceMs},
                             {"collision_ms", t->collisionMs}, {"skate_ms", t->skateMs},
                             {"dispersion_ms", t->dispersionMs}, {"all_ms", t->allMs}, {"evaluate_ms", t->evaluateMs}};

@@ -22,7 +22,7 @@ double medianMs(int runs, F&& work)
 }
 } // namespace
 
-Result<GenerationTimings> benchmarkGeneration(const SearchSpace& space, const Clip& input, int population, int runs)
+Result<GenerationTimings> benchmarkGeneration(const SearchSpace& space, const Clip& input, int population, int runs, bool footLock)
 {
     if (population < 1 || runs < 1)
         return Error{QString(), 0, QStringLiteral("the benchmark needs a population and a number of runs of at least 1")};
@@ -31,6 +31,7 @@ Result<GenerationTimings> benchmarkGeneration(const SearchSpace& space, const Cl
         return opened.error();
     EvolutionSession& session = opened.value();
     session.ga.populationSize = population;
+    session.filters.footLock = footLock;
     const FilterSettings defaults = session.filters;
     const FilterSettings none = defaults.none();
     session.filters = none;

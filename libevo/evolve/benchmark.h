@@ -17,7 +17,8 @@ struct GenerationTimings {
     // one thread, no replacement: the per-child cost, whatever the filters reject.
     double evaluateMs = 0;
 };
+// `footLock`: every row with the feet planted (FilterSettings::footLock, the default) or not.
 Result<GenerationTimings> benchmarkGeneration(const SearchSpace& space, const Clip& input, int population = 25,
-                                              int runs = 15);
+                                              int runs = 15, bool footLock = true);
 
 } // namespace evo

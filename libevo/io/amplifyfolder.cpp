@@ -9,6 +9,8 @@
 #include "libevo/io/motionformat.h"
 #include "libevo/io/sessionfile.h"
 
+#include <QBuffer>
+#include <QCryptographicHash>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -42,23 +44,33 @@ QStringList enabledNames(const FilterSettings& f)
     return names;
 }
 
-// Writes one variant under a temporary name in the same folder, then renames it over `path`:
-// atomic per file like writeMotionFile(), but without its flush to disk (QSaveFile syncs every
-// file; ten thousand syncs cost far more than the breeding, and a crowd folder is rebuilt from
-// its seed rather than recovered).
-Status writeVariant(const MotionFormat& format, const QString& path, const Clip& clip)
+// Writes one variant: its bytes are made in memory and hashed (SHA-256, hex, into `hash`); a
+// file of the same name that already holds exactly those bytes is left as it is (a re-run
+// rewrites only what is missing or damaged); otherwise they go to a temporary name in the same
+// folder, renamed over `path`: atomic per file like writeMotionFile(), but without its flush to
+// disk (QSaveFile syncs every file; ten thousand syncs cost far more than the breeding, and a
+// crowd folder is rebuilt from its seed rather than recovered).
+Status writeVariant(const MotionFormat& format, const QString& path, const Clip& clip, QByteArray& hash)
 {
+    QByteArray bytes;
+    {
+        QBuffer buffer(&bytes);
+        buffer.open(QIODevice::WriteOnly);
+        if (Status s = format.write(buffer, clip, path); !s)
+            return s;
+    }
+    hash = QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex();
+    if (QFile existing(path); existing.size() == bytes.size() && existing.open(QIODevice::ReadOnly) && existing.readAll() == bytes)
+        return Ok{};
     const QString temporary = QFileInfo(path).dir().filePath(QLatin1Char('.') + QFileInfo(path).fileName() + QStringLiteral(".part"));
     QFile file(temporary);
     if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
         return Error{path, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
-    Status written = format.write(file, clip, path);
+    const bool written = file.write(bytes) == bytes.size();
     file.close();
-    if (written && file.error() != QFileDevice::NoError)
-        written = Error{path, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
-    if (!written) {
+    if (!written || file.error() != QFileDevice::NoError) {
         file.remove();
-        return written;
+        return Error{path, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
     }
     std::error_code error;
     std::filesystem::rename(std::filesystem::path(temporary.toStdU16String()), std::filesystem::path(path.toStdU16String()), error);
@@ -100,7 +112,7 @@ QJsonObject timingJson(const AmplifiedVariant& v)
 } // namespace
 
 QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
-                           const ProfilePlan* plan, const Retargeter* retargeter)
+                           const ProfilePlan* plan, const Retargeter* retargeter, const std::vector<QByteArray>* hashes)
 {
     const QString format = output.format.toLower();
     QJsonArray variants;
@@ -116,6 +128,8 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
                             {"timing", timingJson(v)}};
         if (!v.contacts.empty())
             variant[QStringLiteral("contacts")] = contactsJson(v.contacts);
+        if (const size_t at = size_t(v.index - report.firstVariant); hashes && at < hashes->size() && !(*hashes)[at].isEmpty())
+            variant[QStringLiteral("sha256")] = QString::fromLatin1((*hashes)[at]);
         variants.append(variant);
     }
     QJsonArray parents;
@@ -184,6 +198,11 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
         plan = std::move(planned.value());
     }
     const int count = options.count;
+    // Each variant's file hash, by its place in this shard (the sink writes each from one thread).
+    const bool validShard = count >= 0 && options.shardIndex >= 1 && options.shardIndex <= options.shardCount; // else amplify() refuses
+    const VariantRange shard = validShard ? shardVariants(count, options.shardIndex, options.shardCount) : VariantRange{};
+    const int firstVariant = shard.first;
+    std::vector<QByteArray> hashes(size_t(std::max(0, shard.end - shard.first)));
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
         Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes, v.contacts};
@@ -200,7 +219,7 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
                 return Error{dir.filePath(name), 0, profiled.error().message};
             clip = std::move(profiled.value());
         }
-        return writeVariant(*writer, dir.filePath(name), clip);
+        return writeVariant(*writer, dir.filePath(name), clip, hashes[size_t(v.index - firstVariant)]);
     };
     auto report = amplify(session, options, sink, control);
     if (!report)
@@ -209,7 +228,7 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     QSaveFile file(manifest);
     if (!file.open(QIODevice::WriteOnly))
         return Error{manifest, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
-    file.write(amplifyManifest(report.value(), options, output, plan ? &*plan : nullptr, retargeter ? &*retargeter : nullptr));
+    file.write(amplifyManifest(report.value(), options, output, plan ? &*plan : nullptr, retargeter ? &*retargeter : nullptr, &hashes));
     if (!file.commit())
         return Error{manifest, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
     return report;

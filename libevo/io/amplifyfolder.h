@@ -14,7 +14,9 @@ namespace evo {
 // a folder, one motion file per variant as it is bred (in parallel, not gathered in memory),
 // then the shard's manifest. Each file carries its variant's foot contacts where the format can
 // (Clip::contacts: glTF extras, FBX user properties). The files of a variant are byte-identical in every run that
-// writes it (sharded or not, any thread count); existing files of the same names are replaced.
+// writes it (sharded or not, any thread count); existing files of the same names are replaced,
+// unless they hold exactly those bytes already (a re-run rewrites only what is missing or
+// damaged).
 struct AmplifyOutput {
     QString outDir;
     QString format = QStringLiteral("bvh"); // "bvh", "fbx", "glb" or "dae" (case-insensitive)
@@ -48,13 +50,16 @@ QString manifestFileName(int shardIndex, int shardCount);
 //                  "scores": {"balance", "collision", "skate", "pass", "tries", "bestEffort"},
 //                  "timing": {"offset": frames, "speed": ratio, "frames": count[, "wrap": fraction of
 //                             body height, "loops": bool — when a timing offset asked for a loop]},
+//                  "sha256": the file's SHA-256 in hex (what `merge` checks),
 //                  ["contacts": contactsJson(): {"leftFoot": [[first, last], …], …} when the
 //                   feet were locked: AmplifiedVariant::contacts, frames of the written file]}]}
 // 64-bit seeds are decimal strings (JSON numbers are doubles). Scores are the bred motion's,
 // before timing. Merge rule: the shards' manifests have the same fields but "shard", and
 // their "variants" concatenated in shard order are the unsharded run's "variants".
+// `hashes`: each written file's SHA-256 (hex), by its place in the shard, recorded as "sha256".
 QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
-                           const ProfilePlan* plan = nullptr, const Retargeter* retargeter = nullptr);
+                           const ProfilePlan* plan = nullptr, const Retargeter* retargeter = nullptr,
+                           const std::vector<QByteArray>* hashes = nullptr);
 
 // Amplifies and writes: the output folder is created; a format this build cannot write, or
 // not one of the three, or a target the input's motion cannot go onto, is refused before any work ("unknown format \"obj\"; expected bvh,

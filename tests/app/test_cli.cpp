@@ -798,6 +798,37 @@ TEST(Cli, EngineProfilesSizeAndOrientTheCharacter)
               2);
 }
 
+// merge: three shards merge into the single run's manifest (exit 0); a deleted file is named
+// with its shard and array task, exit 1, JSON with --json; a folder without shards is an error.
+TEST(Cli, MergeChecksTheShardsAndNamesWhatToRerun)
+{
+    QTemporaryDir dir;
+    const QString project = QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo");
+    const QString single = dir.filePath(QStringLiteral("single")), farm = dir.filePath(QStringLiteral("farm"));
+    const QStringList run{QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("60"), QStringLiteral("--seed"),
+                          QStringLiteral("4")};
+    ASSERT_EQ(cli(run + QStringList{QStringLiteral("--out"), single}).exitCode, 0);
+    for (int i = 1; i <= 3; ++i)
+        ASSERT_EQ(cli(run + QStringList{QStringLiteral("--shard"), QStringLiteral("%1/3").arg(i), QStringLiteral("--out"), farm}).exitCode, 0);
+    const CliRun merged = cli({QStringLiteral("merge"), farm});
+    ASSERT_EQ(merged.exitCode, 0) << merged.err.constData();
+    EXPECT_TRUE(merged.out.startsWith("merged 3 shards, 60 variants")) << merged.out.constData();
+    EXPECT_EQ(test::fileContents(QDir(farm).filePath(QStringLiteral("manifest.json"))),
+              test::fileContents(QDir(single).filePath(QStringLiteral("manifest.json"))));
+
+    ASSERT_TRUE(QFile::remove(QDir(farm).filePath(QStringLiteral("variant_30.bvh"))));
+    const CliRun refused = cli({QStringLiteral("merge"), farm});
+    EXPECT_EQ(refused.exitCode, 1);
+    EXPECT_TRUE(refused.out.contains("shard 2/3 (array task 2): variant_30.bvh: missing")) << refused.out.constData();
+    const CliRun asJson = cli({QStringLiteral("merge"), farm, QStringLiteral("--json")});
+    EXPECT_EQ(asJson.exitCode, 1);
+    const QJsonObject report = json(asJson.out);
+    EXPECT_FALSE(report[QStringLiteral("ok")].toBool());
+    EXPECT_EQ(report[QStringLiteral("rerun")].toArray(), QJsonArray{2});
+    EXPECT_EQ(cli({QStringLiteral("merge"), dir.filePath(QStringLiteral("nowhere"))}).exitCode, 1);
+    EXPECT_EQ(cli({QStringLiteral("merge")}).exitCode, 2);
+}
+
 TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
 {
     QTemporaryDir dir;
