@@ -74,6 +74,12 @@ evo_add_test(test_cli SOURCES app/test_cli.cpp LIBS Qt6::Core Qt6::Gui LABELS cl
 target_compile_definitions(test_cli PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 add_dependencies(test_cli motionevo-cli)
 
+# A real one-node Slurm cluster runs the farm script (label farm; skipped only without Slurm).
+add_test(NAME Farm.SlurmArrayMergesIntoTheSingleRun
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_array.sh" "$<TARGET_FILE:motionevo-cli>"
+                 "${PROJECT_SOURCE_DIR}/resources/samples/walk.motionevo" "${PROJECT_SOURCE_DIR}/packaging/slurm/amplify.sbatch")
+set_tests_properties(Farm.SlurmArrayMergesIntoTheSingleRun PROPERTIES LABELS farm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
 add_subdirectory(bench)
 if(EVO_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_subdirectory(fuzz)
