@@ -214,8 +214,12 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
     const Skeleton& s = *mSkeleton;
     const int frames = motion.frameCount();
     const int blend = std::max(1, int(std::lround(blendSeconds / motion.frameTime())));
-    Clip clip{QString(), s, motion, 0.0, std::nullopt, {}};
-    Poses poses = computePoses(clip);
+    // One forward kinematics for all legs: they share no joint, and no leg's joints lie below
+    // another's, so a leg's IK never moves what the next one reads.
+    std::vector<int> ends; // the legs' last joints: their chains are all the lock reads
+    for (const LegContacts& leg : mLegs)
+        ends.push_back(leg.toe >= 0 ? leg.toe : leg.foot);
+    const Poses poses = computeChainPoses(s, motion, ends);
     // Two horizontal axes, for headings about up.
     const Eigen::Vector3d side = std::abs(mUp.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     const Eigen::Vector3d h1 = flat(side, mUp).normalized(), h2 = mUp.cross(h1);
@@ -319,8 +323,6 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
                 writeRotation(motion, f, toeChannels, toeOrder, footWorld.transpose() * toeWorld);
             }
         }
-        clip.motion = motion;
-        poses = computePoses(clip); // the next leg sees this one's result (they share no joint)
     }
 }
 

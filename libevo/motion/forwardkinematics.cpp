@@ -99,4 +99,44 @@ Poses computePoses(const Skeleton& skeleton, const Motion& motion, bool withEndS
     return poses;
 }
 
+Poses computeChainPoses(const Skeleton& skeleton, const Motion& motion, const std::vector<int>& joints)
+{
+    Poses poses;
+    const int n = skeleton.jointCount(), frames = motion.frameCount();
+    if (motion.channelCount() != skeleton.channelCount())
+        return poses;
+    std::vector<bool> needed(size_t(n), false);
+    for (int j : joints)
+        for (int k = j; k >= 0 && !needed[size_t(k)]; k = skeleton.joint(k).parent)
+            needed[size_t(k)] = true;
+    std::vector<int> order; // pre-order: parents first
+    for (int j = 0; j < n; ++j)
+        if (needed[size_t(j)])
+            order.push_back(j);
+    poses.frameCount = frames;
+    poses.jointCount = n;
+    poses.positions.assign(size_t(frames) * size_t(n), Eigen::Vector3d::Zero());
+    poses.rotations.assign(size_t(frames) * size_t(n), Eigen::Matrix3d::Zero());
+    Eigen::Matrix3d localRotation;
+    Eigen::Vector3d localTranslation;
+    for (int f = 0; f < frames; ++f) {
+        const std::span<const double> frame = motion.frame(f);
+        const size_t at = size_t(f) * size_t(n);
+        for (int j : order) {
+            const Joint& joint = skeleton.joint(j);
+            localTransform(joint, frame.subspan(size_t(skeleton.firstChannel(j)), joint.channels.size()), localRotation, localTranslation);
+            const size_t i = at + size_t(j);
+            if (joint.parent < 0) {
+                poses.positions[i] = localTranslation;
+                poses.rotations[i] = localRotation;
+            } else {
+                const size_t p = at + size_t(joint.parent);
+                poses.positions[i] = poses.positions[p] + poses.rotations[p] * localTranslation;
+                poses.rotations[i] = poses.rotations[p] * localRotation;
+            }
+        }
+    }
+    return poses;
+}
+
 } // namespace evo

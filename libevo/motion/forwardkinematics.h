@@ -56,5 +56,8 @@ struct ForwardKinematicsJob {
 Poses computePoses(const Clip& clip, bool withEndSites = false);
 // The same for a motion of a skeleton (empty poses when they do not fit).
 Poses computePoses(const Skeleton& skeleton, const Motion& motion, bool withEndSites = false);
+// Only `joints` and their ancestors, for callers that read a few chains (the planted feet's
+// legs): the other joints' entries are left zero. Empty poses when the motion does not fit.
+Poses computeChainPoses(const Skeleton& skeleton, const Motion& motion, const std::vector<int>& joints);
 
 } // namespace evo

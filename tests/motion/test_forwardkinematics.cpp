@@ -1,4 +1,5 @@
 #include "libevo/motion/forwardkinematics.h"
+#include "tests/support/testdata.h"
 
 #include <gtest/gtest.h>
 
@@ -121,4 +122,24 @@ TEST(ForwardKinematics, JobMatchesFramePoseAndHonoursTheRange)
     Motion wrong(4, 1, 0.1);
     ForwardKinematicsJob mismatch{&clip.skeleton, &wrong, 0, -1, false, &poses};
     EXPECT_FALSE(mismatch.run().ok());
+}
+
+// Poses of a few chains: exactly the full forward kinematics on those joints and their
+// ancestors, on every shared clip (the planted feet read only the legs this way).
+TEST(ForwardKinematicsChains, AChainIsExactlyTheFullPoseOnItsJoints)
+{
+    for (const test::ClipInput& input : test::sharedClipInputs()) {
+        SCOPED_TRACE(input.label);
+        const Clip clip = test::loadInput(input);
+        const int last = clip.skeleton.jointCount() - 1; // a leaf: its chain runs to the root
+        const Poses full = computePoses(clip), chain = computeChainPoses(clip.skeleton, clip.motion, {last});
+        ASSERT_EQ(chain.frameCount, full.frameCount);
+        int checked = 0;
+        for (int j = last; j >= 0; j = clip.skeleton.joint(j).parent, ++checked)
+            for (int f = 0; f < full.frameCount; ++f) {
+                ASSERT_EQ(chain.position(f, j), full.position(f, j));
+                ASSERT_EQ(chain.rotation(f, j), full.rotation(f, j));
+            }
+        EXPECT_GE(checked, 2);
+    }
 }
