@@ -221,7 +221,7 @@ constexpr const char* kUsage =
     "   manifest gives each variant's \"contacts\" spans, glTF and FBX carry them too)\n"
     "  amplify P.motionevo --count N [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
     "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] [--profile P [--root-motion R]\n"
-    "          [--height M]] [--target TARGET [--map MAP.json]] --out DIR\n"
+    "          [--height M]] [--target TARGET [--map MAP.json]] [--progress text|json] --out DIR\n"
     "                               breed N variants around the library motions (or the\n"
     "                               current generation) into DIR with a manifest.json\n"
     "  merge OUT [--json]           check every shard of a sharded amplify run in OUT (each file\n"
@@ -233,7 +233,8 @@ constexpr const char* kUsage =
     "                               (a file, a project's library, or a folder of files)\n"
     "  bench [P.motionevo] [--json] [--foot-lock on|off]\n"
     "                               time one generation of 25 (bundled sample by default), the\n"
-    "                               feet planted unless --foot-lock off\n";
+    "                               feet planted unless --foot-lock off\n"
+    "\nExit codes: 0 done, 1 an input or run error (the message says which), 2 a usage error.\n";
 
 } // namespace
 
@@ -259,8 +260,8 @@ int main(int argc, char* argv[])
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("MotionEvo engine on the command line.\n\n") + QLatin1String(kUsage));
-    parser.addHelpOption();
-    parser.addVersionOption();
+    const QCommandLineOption helpOption = parser.addHelpOption();
+    const QCommandLineOption versionOption = parser.addVersionOption();
     const QCommandLineOption take({QStringLiteral("t"), QStringLiteral("take")},
                                   QStringLiteral("Animation to read from files with several (name or 0-based index)."),
                                   QStringLiteral("take"));
@@ -311,6 +312,9 @@ int main(int argc, char* argv[])
                                         QStringLiteral("mode"));
     const QCommandLineOption height(QStringLiteral("height"), QStringLiteral("With --profile: the character's height in metres."),
                                     QStringLiteral("M"));
+    const QCommandLineOption progress(QStringLiteral("progress"),
+                                      QStringLiteral("amplify: progress on stderr as text (default) or json (one line per block)."),
+                                      QStringLiteral("text|json"), QStringLiteral("text"));
     const QCommandLineOption plot(QStringLiteral("plot"), QStringLiteral("loop: draw the wrap before and after as a PNG."),
                                   QStringLiteral("WRAP.png"));
     const QCommandLineOption to(QStringLiteral("to"), QStringLiteral("retarget: the motion file whose skeleton the motion goes onto."),
@@ -326,9 +330,18 @@ int main(int argc, char* argv[])
         parser.addOption(o);
     parser.addOptions({take, out, genome, json, symmetric, reference, supportScale,
                        generations, population, select, filterList, footLock, seed, count, fromLibrary, format, shard, timing,
-                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap, targetOption, mirrorGene, plot});
+                       columns, cell, limit, profile, rootMotion, height, to, jointMap, saveMap, targetOption, mirrorGene, plot, progress});
     parser.addPositionalArgument(QStringLiteral("command"), QStringLiteral("info, positions, convert, init, genes or phenotype"));
-    parser.process(app);
+    // Exit codes: 0 done, 1 an input or run error, 2 a usage error (an unknown option too).
+    if (!parser.parse(app.arguments())) {
+        printError(parser.errorText());
+        std::fputs(kUsage, stderr);
+        return 2;
+    }
+    if (parser.isSet(helpOption))
+        parser.showHelp(0);
+    if (parser.isSet(versionOption))
+        parser.showVersion();
 
     const QStringList args = parser.positionalArguments();
     const QString command = args.value(0);
@@ -712,7 +725,12 @@ int main(int argc, char* argv[])
         }
         if (engine.profile && !output.target && !planAndNote(project->input, *engine.profile, args[1]))
             return 1;
-        // At most one progress line every half second, from whichever worker reports.
+        // Text: at most one progress line every half second, from whichever worker reports.
+        // JSON (--progress json, for schedulers and wrappers): one line per finished block.
+        const QString progressMode = parser.value(progress);
+        if (progressMode != QLatin1String("text") && progressMode != QLatin1String("json"))
+            return usage("--progress: expected text or json");
+        const bool jsonProgress = progressMode == QLatin1String("json");
         std::mutex progressLock;
         QElapsedTimer clock, sinceLine;
         clock.start();
@@ -720,6 +738,15 @@ int main(int argc, char* argv[])
         evo::BreedControl control;
         control.progress = [&](int done, int total) {
             const std::lock_guard lock(progressLock);
+            if (jsonProgress) {
+                const QJsonObject line{{"command", "amplify"},
+                                       {"done", done},
+                                       {"total", total},
+                                       {"shard", QStringLiteral("%1/%2").arg(options.shardIndex).arg(options.shardCount)},
+                                       {"seconds", double(clock.elapsed()) / 1000.0}};
+                std::fprintf(stderr, "%s\n", QJsonDocument(line).toJson(QJsonDocument::Compact).constData());
+                return;
+            }
             if (sinceLine.elapsed() < 500 || done == total)
                 return;
             sinceLine.restart();

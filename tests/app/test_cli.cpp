@@ -829,6 +829,43 @@ TEST(Cli, MergeChecksTheShardsAndNamesWhatToRerun)
     EXPECT_EQ(cli({QStringLiteral("merge")}).exitCode, 2);
 }
 
+// The CLI for pipelines: --progress json gives one JSON line per block on stderr (done rising
+// to the total); exit codes are 0 done, 1 an input error, 2 a usage error, an unknown option too.
+TEST(Cli, ProgressAsJsonAndExitCodes)
+{
+    QTemporaryDir dir;
+    const CliRun run = cli({QStringLiteral("amplify"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"), QStringLiteral("--count"),
+                            QStringLiteral("100"), QStringLiteral("--progress"), QStringLiteral("json"), QStringLiteral("--out"),
+                            dir.filePath(QStringLiteral("crowd"))});
+    ASSERT_EQ(run.exitCode, 0) << run.err.constData();
+    int lines = 0, last = 0;
+    for (const QByteArray& line : run.err.split('\n')) {
+        if (!line.startsWith('{'))
+            continue;
+        const QJsonObject o = json(line);
+        EXPECT_EQ(o[QStringLiteral("command")].toString(), QStringLiteral("amplify"));
+        EXPECT_EQ(o[QStringLiteral("total")].toInt(), 100);
+        EXPECT_EQ(o[QStringLiteral("shard")].toString(), QStringLiteral("1/1"));
+        EXPECT_GT(o[QStringLiteral("done")].toInt(), last);
+        last = o[QStringLiteral("done")].toInt();
+        ++lines;
+    }
+    EXPECT_EQ(lines, 4); // four blocks of 25
+    EXPECT_EQ(last, 100);
+    const QString walk = test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"));
+    EXPECT_EQ(cli({QStringLiteral("info"), walk}).exitCode, 0);
+    EXPECT_EQ(cli({QStringLiteral("info"), dir.filePath(QStringLiteral("missing.bvh"))}).exitCode, 1);
+    const CliRun unknown = cli({QStringLiteral("info"), walk, QStringLiteral("--frobnicate")});
+    EXPECT_EQ(unknown.exitCode, 2);
+    EXPECT_TRUE(unknown.err.contains("frobnicate")) << unknown.err.constData();
+    EXPECT_EQ(cli({QStringLiteral("amplify"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"), QStringLiteral("--count"), QStringLiteral("5"),
+                   QStringLiteral("--progress"), QStringLiteral("xml"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x"))})
+                  .exitCode,
+              2);
+    EXPECT_EQ(cli({QStringLiteral("transmogrify")}).exitCode, 2);
+    EXPECT_EQ(cli({QStringLiteral("--version")}).exitCode, 0);
+}
+
 TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)
 {
     QTemporaryDir dir;
