@@ -74,6 +74,15 @@ evo_add_test(test_cli SOURCES app/test_cli.cpp LIBS Qt6::Core Qt6::Gui LABELS cl
 target_compile_definitions(test_cli PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 add_dependencies(test_cli motionevo-cli)
 
+# No layer includes one above it (core ← motion ← curves/filters ← deform ← evolve ← io ← ui ← app),
+# and libevo stays free of Qt Gui, Widgets and Qt3D; the fixture with a violation must fail.
+add_test(NAME Layering.NoLayerIncludesOneAboveIt
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
+add_test(NAME Layering.AnUpwardIncludeIsCaught
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/violation -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
+set_tests_properties(Layering.AnUpwardIncludeIsCaught PROPERTIES
+  PASS_REGULAR_EXPRESSION "libevo/motion/upward.h \\(motion\\) includes libevo/evolve/amplify.h \\(evolve\\)")
+
 # A real one-node Slurm cluster runs the farm script (label farm; skipped only without Slurm).
 add_test(NAME Farm.SlurmArrayMergesIntoTheSingleRun
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_array.sh" "$<TARGET_FILE:motionevo-cli>"
