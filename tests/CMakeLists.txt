@@ -108,15 +108,22 @@ evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_disper
 evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp io/test_amplifymerge.cpp)
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(test_editor ui/test_editor.cpp)
-target_link_libraries(test_editor PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+# evo_add_gui_test(NAME PLATFORM offscreen|xcb SOURCES... [LIBS ...] [LABELS ...]): a widget or
+# view test with the shared main (support/guimain.cpp: a QApplication named after the test),
+# label gui; offscreen for widgets, xcb for views that draw (the suite runs under Xvfb).
+function(evo_add_gui_test name)
+  cmake_parse_arguments(ARG "" "PLATFORM" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} support/guimain.cpp)
+  target_link_libraries(${name} PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE EVO_GUI_PLATFORM="${ARG_PLATFORM}" EVO_GUI_TEST_NAME="${name}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;${ARG_LABELS}" ENVIRONMENT QT_QPA_PLATFORM=${ARG_PLATFORM})
+endfunction()
+
+evo_add_gui_test(test_editor PLATFORM offscreen SOURCES ui/test_editor.cpp)
 target_compile_definitions(test_editor PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
-gtest_discover_tests(test_editor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
 # The graph editor: channel colours, the curve view's axes, picking and lattices (offscreen).
-add_executable(test_grapheditor ui/test_grapheditor.cpp)
-target_link_libraries(test_grapheditor PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_grapheditor DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+evo_add_gui_test(test_grapheditor PLATFORM offscreen SOURCES ui/test_grapheditor.cpp)
 
 # The 3D character view, and the editor preview's camera. Their main() (a QApplication) is in
 # scenetest.cpp, so no gtest_main; Qt3D needs X (xcb).
@@ -133,25 +140,17 @@ target_link_libraries(test_tileview PRIVATE evo_testsupport evo_ui Qt6::Test GTe
 gtest_discover_tests(test_tileview DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # The editor's layout: dock widths, the channel tree's place, the toolbar, the status line.
-add_executable(test_layout ui/test_layout.cpp)
-target_link_libraries(test_layout PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_layout DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+evo_add_gui_test(test_layout PLATFORM offscreen SOURCES ui/test_layout.cpp)
 
 # The designer's loop in the population view, under X (the grid draws).
-add_executable(test_outliner ui/test_outliner.cpp)
-target_link_libraries(test_outliner PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)
-gtest_discover_tests(test_outliner DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
-add_executable(test_binddialog ui/test_binddialog.cpp)
-target_link_libraries(test_binddialog PRIVATE evo_testsupport evo_ui GTest::gtest)
-gtest_discover_tests(test_binddialog DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+evo_add_gui_test(test_outliner PLATFORM offscreen SOURCES ui/test_outliner.cpp)
+evo_add_gui_test(test_binddialog PLATFORM offscreen SOURCES ui/test_binddialog.cpp)
 
 add_executable(test_evolutioncontroller ui/test_evolutioncontroller.cpp)
 target_link_libraries(test_evolutioncontroller PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)
 gtest_discover_tests(test_evolutioncontroller DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
-add_executable(test_population ui/test_population.cpp)
-target_link_libraries(test_population PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_population DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+evo_add_gui_test(test_population PLATFORM xcb SOURCES ui/test_population.cpp)
 
 # The 2D pose sketches (QPainter on a QImage): offscreen, its own main() (a QGuiApplication).
 add_executable(test_posesketch ui/render/test_posesketch.cpp)
@@ -161,16 +160,10 @@ add_executable(test_sheet ui/render/test_sheet.cpp)
 target_link_libraries(test_sheet PRIVATE evo_testsupport evo_sketch GTest::gtest)
 gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 # The population view's docks on a real session, without the 3D grid.
-add_executable(test_panels ui/test_panels.cpp)
-target_link_libraries(test_panels PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_panels DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+evo_add_gui_test(test_panels PLATFORM offscreen SOURCES ui/test_panels.cpp)
 # Every shortcut of the real main window unique, and the keys reaching it from the docks' fields (X).
-add_executable(test_shortcuts ui/test_shortcuts.cpp)
-target_link_libraries(test_shortcuts PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_shortcuts DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
-add_executable(test_export ui/test_export.cpp)
-target_link_libraries(test_export PRIVATE evo_testsupport evo_ui GTest::gtest)
-gtest_discover_tests(test_export DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+evo_add_gui_test(test_shortcuts PLATFORM xcb SOURCES ui/test_shortcuts.cpp)
+evo_add_gui_test(test_export PLATFORM offscreen SOURCES ui/test_export.cpp)
 
 # Faults and limits (issue 8): atomic saves under injected faults and kills. The helper runs
 # as a child process that the test SIGKILLs mid-save.
@@ -195,8 +188,6 @@ evo_add_test(test_limits SOURCES io/test_limits.cpp LABELS limits)
 target_compile_definitions(test_limits PRIVATE EVO_LOADHELPER_PATH="$<TARGET_FILE:evo_loadhelper>")
 add_dependencies(test_limits evo_loadhelper)
 # The population view's size guard, under X (the view draws).
-add_executable(test_largeclip ui/test_largeclip.cpp)
-target_link_libraries(test_largeclip PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_largeclip DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+evo_add_gui_test(test_largeclip PLATFORM xcb SOURCES ui/test_largeclip.cpp)
 # Filters judged against the input (issue 12), over every shared clip.
 evo_add_test(test_filters SOURCES filters/test_judged.cpp)

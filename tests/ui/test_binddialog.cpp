@@ -119,11 +119,3 @@ TEST_P(BindGene, TheMidlineHasNoMirrorAndTheChooserListsOnlyUnboundAttributes)
 }
 
 INSTANTIATE_TEST_SUITE_P(Clips, BindGene, ::testing::Values("cmu_02_01_walk.bvh", "khronos_fox.glb", "makehuman_walk1.bvh"));
-
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

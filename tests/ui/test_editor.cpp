@@ -332,17 +332,6 @@ TEST(Editor, MakeLoopAndMirrorAreOneUndoStepEach)
     EXPECT_EQ(doc->input(), input);
 }
 
-int main(int argc, char** argv)
-{
-    // Offscreen, unless pictures are asked for (EVO_RENDER_SNAPSHOT_DIR, under X with xcb).
-    if (qEnvironmentVariableIsEmpty("EVO_RENDER_SNAPSHOT_DIR"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}
-
 TEST(Editor, PinningTheCurrentPoseHoldsItInEveryChild)
 {
     MainWindow window;

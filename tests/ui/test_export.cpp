@@ -270,12 +270,3 @@ TEST(Export, TheDialogPreviewsTheRealFirstFileName)
     EXPECT_EQ(planExport({entry}, request, QStringLiteral("walk"), entry.clip).value().paths, QStringList{QStringLiteral("/tmp/out/Proud_walk.fbx")});
     QSettings().remove(QStringLiteral("export"));
 }
-
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

@@ -166,15 +166,6 @@ TEST(GraphEditor, ChannelsCanBeHiddenSoloedAndLocked)
     EXPECT_TRUE(tree->hiddenChannels().empty());
 }
 
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests")); // the main window's settings
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}
-
 TEST(GraphEditor, AChannelsColourDependsOnItsJointAndAxisNotOnTheSelection)
 {
     Fixture f(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")));

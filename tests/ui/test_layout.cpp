@@ -99,16 +99,6 @@ class FirstStart : public ::testing::TestWithParam<QSize> {};
 
 } // namespace
 
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen"); // widgets only; also at test discovery, where there is no display
-    ::testing::InitGoogleTest(&argc, argv);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
-    QApplication::setApplicationName(QStringLiteral("test_layout"));
-    return RUN_ALL_TESTS();
-}
-
 // With no saved layout the Channels dock is as wide as the CMU walk's deepest names need (no
 // name cut, nothing scrolled off to the right), the preview dock is in the window at its
 // minimum size or more, and the genes table's sliders are in view.

@@ -140,11 +140,3 @@ INSTANTIATE_TEST_SUITE_P(Clips, Outliner, ::testing::Values(":/samples/walk.moti
                                      c = '_';
                              return name;
                          });
-
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen"); // widgets only; also at test discovery, where there is no display
-    ::testing::InitGoogleTest(&argc, argv);
-    QApplication app(argc, argv);
-    return RUN_ALL_TESTS();
-}

@@ -512,12 +512,3 @@ TEST(Panels, FieldsGiveTheWindowItsKeys)
     EXPECT_GE(edited.count(), 1);
     EXPECT_EQ(edited.last().at(0).toInt(), 0); // the population field
 }
-
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

@@ -743,13 +743,3 @@ TEST(Population, TheTimelineMarksWhereTheEnlargedOneFails)
     }
     f.view->enlarge(-1);
 }
-
-int main(int argc, char** argv)
-{
-    ::testing::InitGoogleTest(&argc, argv);
-    if (GTEST_FLAG_GET(list_tests)) // test discovery at build time: no window system needed
-        return RUN_ALL_TESTS();
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
-    return RUN_ALL_TESTS();
-}

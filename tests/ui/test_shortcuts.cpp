@@ -263,13 +263,3 @@ TEST(Shortcuts, F2RenamesInTheLibrary)
     EXPECT_TRUE(QTest::qWaitFor([&f] { return f.view->session()->library()[0].name == QStringLiteral("Strut"); }, 2000));
     EXPECT_EQ(f.doc->undoStack()->undoText(), QStringLiteral("Rename “Four” to “Strut”"));
 }
-
-int main(int argc, char** argv)
-{
-    ::testing::InitGoogleTest(&argc, argv);
-    if (GTEST_FLAG_GET(list_tests)) // test discovery at build time: no window system needed
-        return RUN_ALL_TESTS();
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests"));
-    return RUN_ALL_TESTS();
-}
