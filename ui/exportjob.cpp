@@ -46,12 +46,7 @@ namespace {
 // The item as it goes to the file: on the target skeleton, then through the profile.
 Result<Clip> written(const ExportPlan& plan, const Clip& clip)
 {
-    Clip onTarget = clip;
-    if (plan.retargeter) {
-        onTarget = retargetWithFeet(*plan.retargeter, clip);
-        if (!clip.contacts.empty())
-            onTarget.contacts = clip.contacts; // the bred motion's locked spans, on the same frames
-    }
+    const Clip onTarget = plan.retargeter ? retargetWithFeet(*plan.retargeter, clip) : clip;
     return plan.profile ? applyProfile(onTarget, *plan.profile) : Result<Clip>(onTarget);
 }
 

@@ -105,6 +105,24 @@ std::optional<evo::Genome> parseGenome(const QString& text)
     return genome;
 }
 
+// The joint map from `source` onto `target` by body role, overridden by the file at `mapPath`
+// when it is not empty; nullopt after printing why not (`context` starts the message).
+std::optional<evo::RetargetMap> jointMapFor(const evo::Clip& source, const evo::Clip& target, const QString& context,
+                                            const QString& mapPath)
+{
+    auto map = evo::matchByRole(source, target);
+    if (!map) {
+        printError(QStringLiteral("%1: %2").arg(context, map.error().message));
+        return std::nullopt;
+    }
+    if (!mapPath.isEmpty())
+        if (evo::Status s = evo::applyRetargetMap(mapPath, source.skeleton, target.skeleton, map.value()); !s) {
+            printError(s.error().toString());
+            return std::nullopt;
+        }
+    return std::move(map.value());
+}
+
 // Writes `bytes` to `path` atomically (the previous file stays on any error).
 evo::Status saveBytes(const QString& path, const QByteArray& bytes)
 {
@@ -476,16 +494,9 @@ int main(int argc, char* argv[])
         const auto target = clip ? load(parser.value(to), QString()) : std::nullopt;
         if (!clip || !target)
             return 1;
-        auto map = evo::matchByRole(*clip, *target);
-        if (!map) {
-            printError(QStringLiteral("%1 onto %2: %3").arg(args[1], parser.value(to), map.error().message));
+        auto map = jointMapFor(*clip, *target, QStringLiteral("%1 onto %2").arg(args[1], parser.value(to)), parser.value(jointMap));
+        if (!map)
             return 1;
-        }
-        if (parser.isSet(jointMap))
-            if (evo::Status s = evo::applyRetargetMap(parser.value(jointMap), clip->skeleton, target->skeleton, map.value()); !s) {
-                printError(s.error().toString());
-                return 1;
-            }
         auto retargeter = evo::Retargeter::prepare(*clip, *target, map.value());
         if (!retargeter) {
             printError(QStringLiteral("%1 onto %2: %3").arg(args[1], parser.value(to), retargeter.error().message));
@@ -707,16 +718,10 @@ int main(int argc, char* argv[])
             const auto target = load(parser.value(targetOption), QString());
             if (!target)
                 return 1;
-            auto map = evo::matchByRole(project->input, *target);
-            if (!map) {
-                printError(QStringLiteral("--target %1: %2").arg(parser.value(targetOption), map.error().message));
+            auto map = jointMapFor(project->input, *target, QStringLiteral("--target %1").arg(parser.value(targetOption)),
+                                   parser.value(jointMap));
+            if (!map)
                 return 1;
-            }
-            if (parser.isSet(jointMap))
-                if (evo::Status s = evo::applyRetargetMap(parser.value(jointMap), project->input.skeleton, target->skeleton, map.value()); !s) {
-                    printError(s.error().toString());
-                    return 1;
-                }
             output.target = *target;
             output.targetMap = std::move(map.value());
             output.targetName = QFileInfo(parser.value(targetOption)).fileName();

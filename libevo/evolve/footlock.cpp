@@ -6,7 +6,7 @@
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/bodyroles.h"
 #include "libevo/motion/forwardkinematics.h"
-#include "libevo/motion/rotation.h"
+#include "libevo/motion/rotationchannels.h"
 
 #include <Eigen/Geometry>
 
@@ -20,22 +20,11 @@ namespace evo {
 
 namespace {
 
-// The joint's three rotation channels (frame channel indices, listed order) and their order;
-// false when it has fewer or more.
-bool rotationChannels(const Skeleton& s, int joint, std::array<int, 3>& channels, RotationOrder& order)
+// Whether the joint has exactly three rotation channels (what the IK writes).
+bool threeRotations(const Skeleton& s, int joint)
 {
-    int n = 0;
-    const Joint& j = s.joint(joint);
-    for (size_t c = 0; c < j.channels.size(); ++c) {
-        if (!isRotation(j.channels[c]))
-            continue;
-        if (n == 3)
-            return false;
-        channels[size_t(n)] = s.firstChannel(joint) + int(c);
-        order[size_t(n)] = channelAxis(j.channels[c]);
-        ++n;
-    }
-    return n == 3;
+    const std::vector<Channel>& channels = s.joint(joint).channels;
+    return std::count_if(channels.begin(), channels.end(), isRotation) == 3;
 }
 
 double smoothstep(double x)
@@ -49,12 +38,10 @@ Eigen::Vector3d flat(const Eigen::Vector3d& v, const Eigen::Vector3d& up)
     return v - v.dot(up) * up;
 }
 
-void writeRotation(Motion& motion, int frame, const std::array<int, 3>& channels, const RotationOrder& order, const Eigen::Matrix3d& local)
+// The joint's local rotation written as its angles nearest to the frame's own.
+void writeRotation(Motion& motion, int frame, const RotationChannels& channels, const Eigen::Matrix3d& local)
 {
-    const Eigen::Vector3d previous(motion.value(frame, channels[0]), motion.value(frame, channels[1]), motion.value(frame, channels[2]));
-    const Eigen::Vector3d angles = matrixToEuler(order, local, previous);
-    for (int i = 0; i < 3; ++i)
-        motion.setValue(frame, channels[size_t(i)], angles[i]);
+    channels.write(motion, frame, local, channels.read(motion, frame));
 }
 
 // How close to the ground (body heights) a foot that has touched it is still down: lowFootSlide's
@@ -106,15 +93,13 @@ FootLock FootLock::prepare(const Clip& input)
         out.shin = leg.shin;
         out.foot = leg.foot;
         out.name = QString::fromLatin1(roles.kind == BodyKind::Quadruped && k < 4 ? quadrupedNames[k] : bipedNames[k % 2]);
-        std::array<int, 3> channels{};
-        RotationOrder order{};
-        if (leg.thigh < 0 || leg.shin < 0 || leg.foot < 0 || !rotationChannels(s, leg.thigh, channels, order)
-            || !rotationChannels(s, leg.shin, channels, order) || !rotationChannels(s, leg.foot, channels, order)
+        if (leg.thigh < 0 || leg.shin < 0 || leg.foot < 0 || !threeRotations(s, leg.thigh) || !threeRotations(s, leg.shin)
+            || !threeRotations(s, leg.foot)
             || std::find(points.ids.begin(), points.ids.end(), leg.foot) == points.ids.end()) {
             skipped << out.name;
             continue;
         }
-        if (leg.toe >= 0 && s.joint(leg.toe).parent == leg.foot && rotationChannels(s, leg.toe, channels, order))
+        if (leg.toe >= 0 && s.joint(leg.toe).parent == leg.foot && threeRotations(s, leg.toe))
             out.toe = leg.toe;
         // The foot's own contact points: the ankle, the toe and everything below them.
         std::vector<int> mine;
@@ -204,6 +189,8 @@ Clip retargetWithFeet(const Retargeter& retargeter, const Clip& source)
 {
     Clip out = retargeter.apply(source.motion, source.name);
     holdRetargetedFeet(retargeter, source, out);
+    if (!source.contacts.empty())
+        out.contacts = source.contacts; // the spans it is known by (a variant's locked ones), on the same frames
     return out;
 }
 
@@ -258,13 +245,9 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
                 }
             }
         }
-        std::array<int, 3> hipChannels{}, kneeChannels{}, footChannels{}, toeChannels{};
-        RotationOrder hipOrder{}, kneeOrder{}, footOrder{}, toeOrder{};
-        rotationChannels(s, leg.thigh, hipChannels, hipOrder);
-        rotationChannels(s, leg.shin, kneeChannels, kneeOrder);
-        rotationChannels(s, leg.foot, footChannels, footOrder);
-        if (leg.toe >= 0)
-            rotationChannels(s, leg.toe, toeChannels, toeOrder);
+        const RotationChannels hipChannels = RotationChannels::of(s, leg.thigh), kneeChannels = RotationChannels::of(s, leg.shin),
+                               footChannels = RotationChannels::of(s, leg.foot),
+                               toeChannels = leg.toe >= 0 ? RotationChannels::of(s, leg.toe) : RotationChannels{};
         const int hipParent = s.joint(leg.thigh).parent;
         for (int f = 0; f < frames; ++f) {
             // On a loop the lock lets go towards both ends, so the frame after the last is still
@@ -314,13 +297,13 @@ void FootLock::apply(Motion& motion, double blendSeconds) const
             const Eigen::Matrix3d kneeWorld = swing * bend * poses.rotation(f, leg.shin);
             // 3. The foot and toe turn to the held orientations, eased by the same weight.
             const Eigen::Matrix3d footWorld = footWas.slerp(w, footHeld).toRotationMatrix();
-            writeRotation(motion, f, hipChannels, hipOrder, parent.transpose() * hipWorld);
-            writeRotation(motion, f, kneeChannels, kneeOrder, hipWorld.transpose() * kneeWorld);
-            writeRotation(motion, f, footChannels, footOrder, kneeWorld.transpose() * footWorld);
+            writeRotation(motion, f, hipChannels, parent.transpose() * hipWorld);
+            writeRotation(motion, f, kneeChannels, hipWorld.transpose() * kneeWorld);
+            writeRotation(motion, f, footChannels, kneeWorld.transpose() * footWorld);
             if (leg.toe >= 0) {
                 const Eigen::Quaterniond toeWas(poses.rotation(f, leg.toe));
                 const Eigen::Matrix3d toeWorld = toeWas.slerp(w, Eigen::Quaterniond(Eigen::Matrix3d(p.turn * held.toe))).toRotationMatrix();
-                writeRotation(motion, f, toeChannels, toeOrder, footWorld.transpose() * toeWorld);
+                writeRotation(motion, f, toeChannels, footWorld.transpose() * toeWorld);
             }
         }
     }

@@ -85,7 +85,8 @@ private:
 // target's legs (never past their reach). `retargeted` is retargeter.apply() of `source`'s motion;
 // its contacts become the source's. Without legs on either side it is left as it is.
 void holdRetargetedFeet(const Retargeter& retargeter, const Clip& source, Clip& retargeted);
-// retargeter.apply() of the source's motion (named as `source`) with its feet held so.
+// retargeter.apply() of the source's motion (named as `source`) with its feet held so; the clip
+// carries the source's own contacts when it has them (a variant's locked spans), else those found.
 Clip retargetWithFeet(const Retargeter& retargeter, const Clip& source);
 
 // Independent of the lock: how far ankles and toes slide over the ground while they are low —

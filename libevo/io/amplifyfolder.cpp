@@ -206,13 +206,8 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
         Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes, v.contacts};
-        if (retargeter) {
-            // On the target's skeleton, its feet held over the variant's own contacts (its
-            // locked spans when the feet were locked, on the same frames).
+        if (retargeter) // on the target's skeleton, its feet held where the variant's are down
             clip = retargetWithFeet(*retargeter, clip);
-            if (!v.contacts.empty())
-                clip.contacts = v.contacts;
-        }
         if (plan) {
             auto profiled = applyProfile(clip, *plan);
             if (!profiled)

@@ -29,6 +29,23 @@ struct Pose {
     std::vector<Matrix3d> rotations;
 };
 
+bool hasPositionChannel(const Skeleton& s, int joint)
+{
+    const std::vector<Channel>& channels = s.joint(joint).channels;
+    return std::any_of(channels.begin(), channels.end(), [](Channel c) { return !isRotation(c); });
+}
+
+// Every joint's local rotation and translation in one frame of channel values.
+void localTransforms(const Skeleton& s, const std::vector<double>& frame, std::vector<Matrix3d>& rotations,
+                     std::vector<Vector3d>& translations)
+{
+    rotations.resize(size_t(s.jointCount()));
+    translations.resize(size_t(s.jointCount()));
+    for (int k = 0; k < s.jointCount(); ++k)
+        localTransform(s.joint(k), std::span<const double>(frame).subspan(size_t(s.firstChannel(k)), s.joint(k).channels.size()),
+                       rotations[size_t(k)], translations[size_t(k)]);
+}
+
 Pose poseOf(const Skeleton& s, std::span<const double> frame)
 {
     Pose p;
@@ -335,31 +352,20 @@ Result<Retargeter> Retargeter::prepare(const Clip& source, const Clip& target, R
     }
 
     // The reference's local rotations and translations, and where the pelvis's travel goes.
-    std::vector<Matrix3d> refLocal(static_cast<size_t>(n));
-    std::vector<Vector3d> refTranslation(static_cast<size_t>(n));
-    for (int k = 0; k < n; ++k)
-        localTransform(ts.joint(k), std::span<const double>(refTargetValues).subspan(size_t(ts.firstChannel(k)), ts.joint(k).channels.size()),
-                       refLocal[size_t(k)], refTranslation[size_t(k)]);
-    auto hasPosition = [&](int k) {
-        const auto& ch = ts.joint(k).channels;
-        return std::any_of(ch.begin(), ch.end(), [](Channel x) { return !isRotation(x); });
-    };
+    std::vector<Matrix3d> refLocal;
+    std::vector<Vector3d> refTranslation;
+    localTransforms(ts, refTargetValues, refLocal, refTranslation);
+    auto hasPosition = [&](int k) { return hasPositionChannel(ts, k); };
     // A matched joint with position channels whose source has them too moves off its reference
     // as its source does (the change in the world, scaled by legRatio): a rig whose bones
     // stretch, or the same rig carried whole.
-    std::vector<Matrix3d> sourceRefLocal(static_cast<size_t>(ss.jointCount()));
-    std::vector<Vector3d> sourceRefTranslation(static_cast<size_t>(ss.jointCount()));
-    for (int k = 0; k < ss.jointCount(); ++k)
-        localTransform(ss.joint(k), std::span<const double>(refSourceValues).subspan(size_t(ss.firstChannel(k)), ss.joint(k).channels.size()),
-                       sourceRefLocal[size_t(k)], sourceRefTranslation[size_t(k)]);
-    auto sourceHasPosition = [&](int k) {
-        const auto& ch = ss.joint(k).channels;
-        return std::any_of(ch.begin(), ch.end(), [](Channel x) { return !isRotation(x); });
-    };
+    std::vector<Matrix3d> sourceRefLocal;
+    std::vector<Vector3d> sourceRefTranslation;
+    localTransforms(ss, refSourceValues, sourceRefLocal, sourceRefTranslation);
     std::vector<bool> stretches(size_t(n), false);
     for (int k = 1; k < n; ++k) {
         const int src = map.sourceOf[size_t(k)];
-        stretches[size_t(k)] = src > 0 && hasPosition(k) && sourceHasPosition(src);
+        stretches[size_t(k)] = src > 0 && hasPosition(k) && hasPositionChannel(ss, src);
     }
     const int pelvis = rt.pelvis, sourcePelvis = pelvis >= 0 ? map.sourceOf[size_t(pelvis)] : -1;
     // The travel goes to the topmost joint from the root down to the pelvis that has position
