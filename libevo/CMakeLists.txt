@@ -41,6 +41,7 @@ set(EVO_SOURCES
   io/contactsjson.cpp
   io/projectfile.cpp
   io/jsonreader.cpp
+  io/jsonstream.cpp
   io/filterreport.cpp
   io/pipeline.cpp
   io/exportprofile.cpp

@@ -105,7 +105,7 @@ evo_add_test(test_collision SOURCES filters/test_selfcollision.cpp filters/test_
 evo_add_test(test_balance SOURCES filters/test_balance.cpp filters/test_convexhull.cpp motion/test_massmodel.cpp)
 evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_dispersion.cpp evolve/test_session.cpp
   evolve/test_frozenjoints.cpp evolve/test_variety.cpp evolve/test_footlock.cpp evolve/test_retargetfeet.cpp)
-evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp io/test_amplifymerge.cpp)
+evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp io/test_amplifymerge.cpp io/test_amplifystream.cpp)
 
 find_package(Qt6 REQUIRED COMPONENTS Test)
 # evo_add_gui_test(NAME PLATFORM offscreen|xcb SOURCES... [LIBS ...] [LABELS ...]): a widget or
@@ -186,7 +186,7 @@ add_executable(evo_loadhelper support/loadhelper.cpp)
 target_link_libraries(evo_loadhelper PRIVATE evo)
 evo_add_test(test_limits SOURCES io/test_limits.cpp LABELS limits)
 target_compile_definitions(test_limits PRIVATE EVO_LOADHELPER_PATH="$<TARGET_FILE:evo_loadhelper>")
-add_dependencies(test_limits evo_loadhelper)
+add_dependencies(test_limits evo_loadhelper motionevo-cli) # and the CLI: amplify's peak memory
 # The population view's size guard, under X (the view draws).
 evo_add_gui_test(test_largeclip PLATFORM xcb SOURCES ui/test_largeclip.cpp)
 # Filters judged against the input (issue 12), over every shared clip.

@@ -21,4 +21,15 @@ constexpr std::int64_t kPopulationFrameJoints = 200'000;
 // past this many; it is computed again if asked for again.
 constexpr int kInputReferences = 8;
 
+// amplify hands its variants to the manifest in index order while blocks finish in any order:
+// a block is started only while fewer than this many blocks separate it from the oldest one not
+// yet recorded, so the variants waiting (25 a block, a genome and a few spans each: a few kB a
+// block) stay bounded whatever the count. Far more than the threads, so none waits in practice.
+constexpr int kAmplifyBlocksAhead = 64;
+
+// merge lists at most this many missing or damaged files per shard, then one line counting the
+// rest: a shard whose files are all gone (250,000 of a 10^6-variant run over four tasks) is one
+// task to re-run, not a quarter of a million lines held and printed.
+constexpr int kMergeProblemsPerShard = 1000;
+
 } // namespace evo::limits

@@ -1,14 +1,19 @@
 #include "libevo/evolve/amplify.h"
 
+#include "libevo/core/limits.h"
 #include "libevo/deform/loop.h"
 #include "libevo/evolve/filtertable.h"
 
 #include <QMutex>
+#include <QThread>
 #include <QThreadPool>
-#include <QtConcurrent/QtConcurrentMap>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <map>
+#include <mutex>
 #include <numeric>
 
 namespace evo {
@@ -216,7 +221,7 @@ std::vector<FootContacts> retimedContacts(const std::vector<FootContacts>& conta
 }
 
 Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOptions& options, const VariantSink& sink,
-                              const BreedControl& control)
+                              const BreedControl& control, const VariantRecord& record)
 {
     if (Status s = validateOptions(options); !s)
         return s.error();
@@ -254,7 +259,6 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
     const VariantRange range = shardVariants(options.count, options.shardIndex, options.shardCount);
     report.firstVariant = range.first;
     report.endVariant = range.end;
-    report.variants.resize(size_t(range.end - range.first));
 
     const std::vector<std::vector<int>> units = crossoverUnits(space);
     const std::vector<bool> frozen = frozenGenes(space, ga.frozenJoints);
@@ -275,20 +279,26 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
     const std::vector<FootContacts> heldMirrored = filters.footLock ? evaluator.mirroredFootLock().contacts() : held;
     const int inputFrames = input.motion.frameCount();
 
-    std::vector<int> blocks;
-    for (int b = range.first / kAmplifyBlock; b * kAmplifyBlock < range.end; ++b)
-        blocks.push_back(b);
+    const int firstBlock = range.first / kAmplifyBlock;
+    const int endBlock = (range.end + kAmplifyBlock - 1) / kAmplifyBlock;
 
     std::atomic<bool> stop{false};
     QMutex errorLock;
     std::optional<Error> firstError;
+    auto fail = [&](const Error& error) {
+        QMutexLocker lock(&errorLock);
+        if (!firstError)
+            firstError = error;
+        stop = true;
+    };
     std::atomic<int> done{0};
     const int total = range.end - range.first;
     auto cancelled = [&] { return stop.load() || (control.cancel && control.cancel->load()); };
 
-    auto breedBlock = [&](int block) {
+    // A block's variants, sunk; nullopt when cancelled or the sink failed.
+    auto breedBlock = [&](int block) -> std::optional<std::vector<AmplifiedVariant>> {
         if (cancelled())
-            return;
+            return std::nullopt;
         Rng rng(amplifyBlockSeed(options.seed, block));
         std::vector<Candidate> candidates(size_t(kAmplifyBlock + extra));
         for (Candidate& c : candidates)
@@ -297,7 +307,7 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
             Rng local(c.seed);
             TriedChild child = breedUntilPass(evaluator, units, parentGenomes, ga, frozen, filters, local, cancelled);
             if (cancelled())
-                return;
+                return std::nullopt;
             c.genome = std::move(child.genome);
             c.parents = std::move(child.parents);
             c.scores = child.evaluated.scores;
@@ -317,13 +327,15 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
             }
             keep = passingFirstSubset(clouds, passes, fixed, kAmplifyBlock);
         }
-        int sunk = 0;
+        std::vector<AmplifiedVariant> variants;
         for (int j = 0; j < kAmplifyBlock; ++j) {
             const int k = block * kAmplifyBlock + j;
-            if (k >= range.end || cancelled())
+            if (k >= range.end)
                 break;
+            if (cancelled())
+                return std::nullopt;
             Candidate& c = candidates[size_t(keep[size_t(j)])];
-            AmplifiedVariant& v = report.variants[size_t(k - range.first)];
+            AmplifiedVariant& v = variants.emplace_back();
             v.index = k;
             v.seed = c.seed;
             v.genome = std::move(c.genome);
@@ -342,40 +354,82 @@ Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOpti
                                          timed.frameCount(), v.offset);
             if (sink) {
                 if (Status s = sink(v, timed); !s) {
-                    QMutexLocker lock(&errorLock);
-                    if (!firstError)
-                        firstError = s.error();
-                    stop = true;
-                    return;
+                    fail(s.error());
+                    return std::nullopt;
                 }
             }
-            ++sunk;
         }
-        const int now = done += sunk;
+        const int now = done += int(variants.size());
         if (control.progress)
             control.progress(now, total);
+        return variants;
     };
 
-    if (control.threads == 1 || blocks.size() < 2) {
-        for (int b : blocks)
-            breedBlock(b);
+    // Workers take the blocks in order; a finished block waits in `finished` until every earlier
+    // one is recorded, and no block starts kAmplifyBlocksAhead or more past the oldest one not
+    // recorded. The oldest block is always being bred (never waiting), so the run cannot stall.
+    std::mutex orderLock;
+    std::condition_variable orderChanged;
+    int nextBlock = firstBlock, recordedBlock = firstBlock;
+    std::map<int, std::vector<AmplifiedVariant>> finished;
+    auto recordInOrder = [&] { // with orderLock held
+        for (auto it = finished.find(recordedBlock); it != finished.end() && !stop; it = finished.find(recordedBlock)) {
+            for (AmplifiedVariant& v : it->second) {
+                report.rejected += v.tries - (v.scores.pass() ? 1 : 0);
+                report.bestEffort += v.bestEffort;
+                report.notLooping += !v.loops;
+                if (!record) {
+                    report.variants.push_back(std::move(v));
+                } else if (Status s = record(report, v); !s) {
+                    fail(s.error());
+                    break;
+                }
+            }
+            finished.erase(it);
+            ++recordedBlock;
+        }
+    };
+    auto work = [&] {
+        for (;;) {
+            int block = 0;
+            {
+                std::unique_lock lock(orderLock);
+                orderChanged.wait(lock, [&] {
+                    return cancelled() || nextBlock == endBlock || nextBlock - recordedBlock < limits::kAmplifyBlocksAhead;
+                });
+                if (cancelled() || nextBlock == endBlock)
+                    return;
+                block = nextBlock++;
+            }
+            std::optional<std::vector<AmplifiedVariant>> variants = breedBlock(block);
+            {
+                std::unique_lock lock(orderLock);
+                if (variants) {
+                    finished.emplace(block, std::move(*variants));
+                    recordInOrder();
+                }
+            }
+            orderChanged.notify_all();
+        }
+    };
+
+    const int workers = control.threads > 0 ? control.threads : QThread::idealThreadCount();
+    if (workers <= 1 || endBlock - firstBlock < 2) {
+        work();
     } else {
         QThreadPool pool;
-        if (control.threads > 0)
-            pool.setMaxThreadCount(control.threads);
-        QtConcurrent::blockingMap(&pool, blocks, breedBlock);
+        pool.setMaxThreadCount(workers);
+        std::vector<QFuture<void>> running;
+        for (int w = 0; w < workers; ++w)
+            running.push_back(QtConcurrent::run(&pool, work));
+        for (QFuture<void>& f : running)
+            f.waitForFinished();
     }
     if (firstError)
         return *firstError;
     if (cancelled())
         return failure(QStringLiteral("cancelled"));
-
-    for (const AmplifiedVariant& v : report.variants) {
-        report.rejected += v.tries - (v.scores.pass() ? 1 : 0);
-        report.bestEffort += v.bestEffort;
-        report.notLooping += !v.loops;
-    }
-    report.dispersed = extra * int(blocks.size());
+    report.dispersed = extra * (endBlock - firstBlock);
     return report;
 }
 

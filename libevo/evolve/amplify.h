@@ -95,7 +95,9 @@ struct AmplifyReport {
     FilterApplicability applicable;       // which filters could judge the input at all
     int count = 0;                        // of the whole run
     int firstVariant = 0, endVariant = 0; // this shard's variants: [firstVariant, endVariant)
-    std::vector<AmplifiedVariant> variants; // this shard's, in index order
+    // This shard's, in index order, when amplify() was given no VariantRecord (else empty: they
+    // went to the record, and memory stays bounded whatever the count).
+    std::vector<AmplifiedVariant> variants;
     int rejected = 0;   // tries that failed a filter, over this shard's variants
     int bestEffort = 0; // variants kept although failing
     int dispersed = 0;  // candidates dropped by dispersion, over this shard's blocks
@@ -106,6 +108,11 @@ struct AmplifyReport {
 // time). Called from worker threads, several at once, in no particular order; an error stops
 // the run and is returned by amplify().
 using VariantSink = std::function<Status(const AmplifiedVariant&, const Motion&)>;
+// Receives each variant after the sink had it, in index order, from one thread at a time (a
+// streamed manifest). `run` is the report as far as it is settled before breeding: parents,
+// filters, applicable, count, firstVariant and endVariant (not its counters or variants). An
+// error stops the run and is returned by amplify().
+using VariantRecord = std::function<Status(const AmplifyReport& run, const AmplifiedVariant&)>;
 
 // Breeds this shard's variants (see above) and hands each to `sink`. Every variant is a child
 // of the parents (makeChild with the session's GA settings, elitism ignored, frozen joints
@@ -116,8 +123,11 @@ using VariantSink = std::function<Status(const AmplifiedVariant&, const Motion&)
 // threads); `control.cancel` is polled between tries and gives an Error "cancelled" (the
 // variants already sunk stay sunk). Errors (before any work) name a bad count, shard, timing,
 // filter name, selection index or frozen joint, or an empty library.
+// With `record`, each variant goes to it once its block and all earlier ones are bred, and the
+// report keeps none: at most limits::kAmplifyBlocksAhead blocks wait for an earlier one, so
+// memory does not grow with the count. Without, the report's `variants` holds them all.
 Result<AmplifyReport> amplify(const EvolutionSession& session, const AmplifyOptions& options, const VariantSink& sink,
-                              const BreedControl& control = {});
+                              const BreedControl& control = {}, const VariantRecord& record = {});
 
 // The generator seed of block `block` of a run seeded with `seed`.
 std::uint64_t amplifyBlockSeed(std::uint64_t seed, int block);

@@ -4,8 +4,10 @@
 
 #include "libevo/evolve/filtertable.h"
 
+#include "libevo/io/atomicsave.h"
 #include "libevo/io/contactsjson.h"
 #include "libevo/io/jsonreader.h"
+#include "libevo/io/jsonstream.h"
 #include "libevo/io/motionformat.h"
 #include "libevo/io/sessionfile.h"
 
@@ -16,7 +18,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
+#include <QMutex>
 
 #include <filesystem>
 #include <system_error>
@@ -111,27 +113,31 @@ QJsonObject timingJson(const AmplifiedVariant& v)
 
 } // namespace
 
-QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
-                           const ProfilePlan* plan, const Retargeter* retargeter, const std::vector<QByteArray>* hashes)
+namespace {
+
+// One entry of the manifest's "variants"; `hash` is left out when empty.
+QJsonObject variantJson(const AmplifyReport& report, const AmplifiedVariant& v, const QString& format, const QByteArray& hash)
 {
-    const QString format = output.format.toLower();
-    QJsonArray variants;
-    for (const AmplifiedVariant& v : report.variants) {
-        QJsonObject scores{{"pass", v.scores.pass()}, {"tries", v.tries}, {"bestEffort", v.bestEffort}};
-        for (const FilterDescriptor& d : filterTable())
-            scores[QLatin1String(d.key)] = d.score(v.scores);
-        QJsonObject variant{{"file", variantFileName(v.index, report.count, format)},
-                            {"genome", numbersJson(v.genome)},
-                            {"parents", sources(report.parents, v.parents)},
-                            {"seed", QString::number(v.seed)},
-                            {"scores", scores},
-                            {"timing", timingJson(v)}};
-        if (!v.contacts.empty())
-            variant[QStringLiteral("contacts")] = contactsJson(v.contacts);
-        if (const size_t at = size_t(v.index - report.firstVariant); hashes && at < hashes->size() && !(*hashes)[at].isEmpty())
-            variant[QStringLiteral("sha256")] = QString::fromLatin1((*hashes)[at]);
-        variants.append(variant);
-    }
+    QJsonObject scores{{"pass", v.scores.pass()}, {"tries", v.tries}, {"bestEffort", v.bestEffort}};
+    for (const FilterDescriptor& d : filterTable())
+        scores[QLatin1String(d.key)] = d.score(v.scores);
+    QJsonObject variant{{"file", variantFileName(v.index, report.count, format)},
+                        {"genome", numbersJson(v.genome)},
+                        {"parents", sources(report.parents, v.parents)},
+                        {"seed", QString::number(v.seed)},
+                        {"scores", scores},
+                        {"timing", timingJson(v)}};
+    if (!v.contacts.empty())
+        variant[QStringLiteral("contacts")] = contactsJson(v.contacts);
+    if (!hash.isEmpty())
+        variant[QStringLiteral("sha256")] = QString::fromLatin1(hash);
+    return variant;
+}
+
+// The manifest but its "variants".
+QJsonObject manifestHead(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
+                         const ProfilePlan* plan, const Retargeter* retargeter)
+{
     QJsonArray parents;
     for (const Parent& p : report.parents)
         parents.append(p.source);
@@ -148,15 +154,14 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
                   {"units", units},
                   {"count", report.count},
                   {"seed", QString::number(options.seed)},
-                  {"format", format},
+                  {"format", output.format.toLower()},
                   {"block", kAmplifyBlock},
                   {"filters", QJsonArray::fromStringList(enabledNames(report.filters))},
                   {"footLock", report.filters.footLock},
                   {"timing", QJsonObject{{"maxOffset", options.timing.maxOffset},
                                          {"minSpeed", options.timing.minSpeed},
                                          {"maxSpeed", options.timing.maxSpeed}}},
-                  {"parents", parents},
-                  {"variants", variants}};
+                  {"parents", parents}};
     if (plan)
         o[QStringLiteral("profile")] = profilePlanJson(*plan);
     if (retargeter && output.target)
@@ -165,6 +170,22 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
                                                   {"legRatio", retargeter->legRatio()}};
     if (options.shardCount > 1)
         o[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(options.shardIndex).arg(options.shardCount);
+    return o;
+}
+
+} // namespace
+
+QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
+                           const ProfilePlan* plan, const Retargeter* retargeter, const std::vector<QByteArray>* hashes)
+{
+    const QString format = output.format.toLower();
+    QJsonArray variants;
+    for (const AmplifiedVariant& v : report.variants) {
+        const size_t at = size_t(v.index - report.firstVariant);
+        variants.append(variantJson(report, v, format, hashes && at < hashes->size() ? (*hashes)[at] : QByteArray()));
+    }
+    QJsonObject o = manifestHead(report, options, output, plan, retargeter);
+    o[QStringLiteral("variants")] = variants;
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
@@ -198,11 +219,10 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
         plan = std::move(planned.value());
     }
     const int count = options.count;
-    // Each variant's file hash, by its place in this shard (the sink writes each from one thread).
-    const bool validShard = count >= 0 && options.shardIndex >= 1 && options.shardIndex <= options.shardCount; // else amplify() refuses
-    const VariantRange shard = validShard ? shardVariants(count, options.shardIndex, options.shardCount) : VariantRange{};
-    const int firstVariant = shard.first;
-    std::vector<QByteArray> hashes(size_t(std::max(0, shard.end - shard.first)));
+    // The hashes of files written whose variants the manifest has not recorded yet (the sink runs
+    // on worker threads, the record after it): bounded like the variants waiting for the record.
+    QMutex hashLock;
+    QHash<int, QByteArray> hashes;
     const VariantSink sink = [&](const AmplifiedVariant& v, const Motion& motion) -> Status {
         const QString name = variantFileName(v.index, count, format);
         Clip clip{QFileInfo(name).completeBaseName(), input.skeleton, motion, input.metresPerUnit, input.axes, v.contacts};
@@ -214,19 +234,50 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
                 return Error{dir.filePath(name), 0, profiled.error().message};
             clip = std::move(profiled.value());
         }
-        return writeVariant(*writer, dir.filePath(name), clip, hashes[size_t(v.index - firstVariant)]);
+        QByteArray hash;
+        if (Status s = writeVariant(*writer, dir.filePath(name), clip, hash); !s)
+            return s;
+        QMutexLocker lock(&hashLock);
+        hashes.insert(v.index, hash);
+        return Ok{};
     };
-    auto report = amplify(session, options, sink, control);
-    if (!report)
-        return report;
+    // The manifest streams into a temporary file as blocks finish, renamed over its name only
+    // when the run succeeded: a killed or failed run leaves the previous manifest (or none).
     const QString manifest = dir.filePath(manifestFileName(options.shardIndex, options.shardCount));
-    QSaveFile file(manifest);
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{manifest, 0, QStringLiteral("cannot open for writing: %1").arg(file.errorString())};
-    file.write(amplifyManifest(report.value(), options, output, plan ? &*plan : nullptr, retargeter ? &*retargeter : nullptr, &hashes));
-    if (!file.commit())
-        return Error{manifest, 0, QStringLiteral("cannot save: %1").arg(file.errorString())};
-    return report;
+    std::optional<Result<AmplifyReport>> result;
+    std::vector<AmplifiedVariant> kept;
+    const Status saved = saveAtomically(manifest, [&](QIODevice& device) -> Status {
+        std::optional<JsonArrayWriter> json;
+        auto open = [&](const AmplifyReport& run) -> Status {
+            if (json)
+                return Ok{};
+            json.emplace(device, manifestHead(run, options, output, plan ? &*plan : nullptr, retargeter ? &*retargeter : nullptr),
+                         QStringLiteral("variants"), manifest);
+            return json->begin();
+        };
+        const VariantRecord record = [&](const AmplifyReport& run, const AmplifiedVariant& v) -> Status {
+            if (Status s = open(run); !s)
+                return s;
+            QByteArray hash;
+            {
+                QMutexLocker lock(&hashLock);
+                hash = hashes.take(v.index);
+            }
+            if (output.keepVariants)
+                kept.push_back(v);
+            return json->append(variantJson(run, v, format, hash));
+        };
+        result = amplify(session, options, sink, control, record);
+        if (!result->ok())
+            return result->error();
+        if (Status s = open(result->value()); !s) // an empty shard: nothing recorded
+            return s;
+        return json->finish();
+    });
+    if (!saved)
+        return saved.error();
+    result->value().variants = std::move(kept);
+    return std::move(*result);
 }
 
 Result<AmplifyReport> amplifyToFolder(const Project& project, const AmplifyOptions& options, const AmplifyOutput& output,

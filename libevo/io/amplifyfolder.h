@@ -30,6 +30,9 @@ struct AmplifyOutput {
     std::optional<Clip> target;
     RetargetMap targetMap;
     QString targetName;
+    // Also return every variant in the report (AmplifyReport::variants), memory growing with the
+    // count: for tests and small runs. Off, memory stays bounded whatever the count.
+    bool keepVariants = false;
 };
 
 // "variant_<k + 1>.<format>", the number zero-padded to as many digits as `count` has
@@ -57,6 +60,8 @@ QString manifestFileName(int shardIndex, int shardCount);
 // before timing. Merge rule: the shards' manifests have the same fields but "shard", and
 // their "variants" concatenated in shard order are the unsharded run's "variants".
 // `hashes`: each written file's SHA-256 (hex), by its place in the shard, recorded as "sha256".
+// This builds the whole document in memory (QJsonDocument) from report.variants; amplifyToFolder
+// streams the same bytes to the file instead (JsonArrayWriter), a variant at a time.
 QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& options, const AmplifyOutput& output,
                            const ProfilePlan* plan = nullptr, const Retargeter* retargeter = nullptr,
                            const std::vector<QByteArray>* hashes = nullptr);
@@ -64,7 +69,10 @@ QByteArray amplifyManifest(const AmplifyReport& report, const AmplifyOptions& op
 // Amplifies and writes: the output folder is created; a format this build cannot write, or
 // not one of the three, or a target the input's motion cannot go onto, is refused before any work ("unknown format \"obj\"; expected bvh,
 // fbx or glb"). Errors of amplify() and of writing (naming the file) are returned; files
-// written before an error or a cancel stay, and no manifest is written then.
+// written before an error or a cancel stay, and no manifest is written then (it is written to a
+// temporary file as the blocks finish and renamed over its name at the end: a killed run leaves
+// the previous manifest, if any, as it was). Memory does not grow with the count (but see
+// keepVariants).
 Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const AmplifyOptions& options,
                                       const AmplifyOutput& output, const BreedControl& control = {});
 // The same for a project: its session (openSession) first.

@@ -1,6 +1,9 @@
 #include "libevo/io/amplifymerge.h"
 
+#include "libevo/core/limits.h"
 #include "libevo/io/amplifyfolder.h"
+#include "libevo/io/atomicsave.h"
+#include "libevo/io/jsonstream.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -9,8 +12,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRegularExpression>
-#include <QSaveFile>
 
+#include <optional>
 #include <set>
 
 namespace evo {
@@ -57,78 +60,128 @@ Result<MergeReport> mergeShards(const QString& path, bool write)
                                   .arg(splits.size()).arg(*splits.begin()).arg(*splits.rbegin())};
     MergeReport report;
     report.shards = *splits.begin();
-    std::optional<QJsonObject> reference;
-    int referenceShard = 0;
-    QJsonArray variants;
-    std::set<int> rerun;
-    auto problem = [&](int shard, const QString& file, const QString& what) {
-        report.problems.push_back(MergeProblem{shard, file, what});
-        rerun.insert(shard);
-    };
-    for (int i = 1; i <= report.shards; ++i) {
-        const QString name = manifestFileName(i, report.shards);
-        QFile file(dir.filePath(name));
-        if (!file.open(QIODevice::ReadOnly)) {
-            problem(i, name, QStringLiteral("no manifest: the task did not finish"));
-            continue;
-        }
-        QJsonParseError parseError;
-        const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
-        if (!doc.isObject()) {
-            problem(i, name, QStringLiteral("damaged manifest (%1)").arg(parseError.errorString()));
-            continue;
-        }
-        const QJsonObject manifest = doc.object();
-        if (manifest.value(QLatin1String("shard")).toString() != QStringLiteral("%1/%2").arg(i).arg(report.shards)) {
-            problem(i, name, QStringLiteral("damaged manifest (its \"shard\" is not %1/%2)").arg(i).arg(report.shards));
-            continue;
-        }
-        if (!reference) {
-            reference = common(manifest);
-            referenceShard = i;
-        } else if (const QJsonObject mine = common(manifest); mine != *reference) {
-            return Error{dir.filePath(name), 0,
-                         QStringLiteral("shard %1 is from another run than shard %2: their \"%3\" differ")
-                             .arg(i)
-                             .arg(referenceShard)
-                             .arg(firstDifference(mine, *reference))};
-        }
-        for (const QJsonValue& value : manifest.value(QLatin1String("variants")).toArray()) {
-            const QJsonObject variant = value.toObject();
-            const QString fileName = variant.value(QLatin1String("file")).toString();
-            const QString hash = variant.value(QLatin1String("sha256")).toString();
-            ++report.variants;
-            variants.append(variant);
-            if (fileName.isEmpty() || fileName.contains(QLatin1Char('/')) || fileName.contains(QLatin1Char('\\'))) {
-                problem(i, name, QStringLiteral("damaged manifest (a variant's file is \"%1\")").arg(fileName));
-                continue;
-            }
-            QFile motion(dir.filePath(fileName));
-            if (!motion.open(QIODevice::ReadOnly)) {
-                problem(i, fileName, QStringLiteral("missing"));
-                continue;
-            }
-            if (hash.isEmpty()) {
-                problem(i, fileName, QStringLiteral("no sha256 in its manifest (written before merge existed)"));
-                continue;
-            }
-            QCryptographicHash sha(QCryptographicHash::Sha256);
-            if (!sha.addData(&motion) || QString::fromLatin1(sha.result().toHex()) != hash)
-                problem(i, fileName, QStringLiteral("damaged (%1 bytes, not the bytes its manifest records)").arg(motion.size()));
-        }
-    }
-    report.rerun.assign(rerun.begin(), rerun.end());
-    if (!report.ok() || !write)
-        return report;
-    QJsonObject merged = *reference;
-    merged[QStringLiteral("variants")] = variants;
     const QString target = dir.filePath(manifestFileName(1, 1));
-    QSaveFile out(target);
-    if (!out.open(QIODevice::WriteOnly))
-        return Error{target, 0, QStringLiteral("cannot open for writing: %1").arg(out.errorString())};
-    out.write(QJsonDocument(merged).toJson(QJsonDocument::Indented));
-    if (!out.commit())
-        return Error{target, 0, QStringLiteral("cannot save: %1").arg(out.errorString())};
+    const QByteArray variantsKey("variants");
+
+    // Checks every shard, a variant at a time (each manifest is read twice: its settings first,
+    // then its variants), streaming the merged manifest into `out` while nothing is wrong. Returns
+    // the errors; the problems go to the report.
+    auto check = [&](QIODevice* out) -> Status {
+        std::optional<QJsonObject> reference;
+        int referenceShard = 0;
+        std::optional<JsonArrayWriter> merged;
+        std::set<int> rerun;
+        for (int i = 1; i <= report.shards; ++i) {
+            const QString name = manifestFileName(i, report.shards);
+            std::vector<MergeProblem> problems; // this shard's
+            int unlisted = 0;
+            auto problem = [&](const QString& file, const QString& what) {
+                if (problems.size() < size_t(limits::kMergeProblemsPerShard))
+                    problems.push_back(MergeProblem{i, file, what});
+                else
+                    ++unlisted;
+            };
+            auto damaged = [&](const QString& what) {
+                problems = {MergeProblem{i, name, QStringLiteral("damaged manifest (%1)").arg(what)}};
+                unlisted = 0;
+            };
+            int variants = 0;
+            QFile file(dir.filePath(name));
+            if (!file.open(QIODevice::ReadOnly)) {
+                problem(name, QStringLiteral("no manifest: the task did not finish"));
+            } else if (auto head = readJsonArray(file, variantsKey, name, [](const QByteArray&) -> Status { return Ok{}; }); !head) {
+                damaged(head.error().message);
+            } else if (QJsonParseError parseError; !QJsonDocument::fromJson(head.value(), &parseError).isObject()) {
+                damaged(parseError.errorString());
+            } else if (const QJsonObject manifest = QJsonDocument::fromJson(head.value()).object();
+                       manifest.value(QLatin1String("shard")).toString() != QStringLiteral("%1/%2").arg(i).arg(report.shards)) {
+                damaged(QStringLiteral("its \"shard\" is not %1/%2").arg(i).arg(report.shards));
+            } else {
+                if (!reference) {
+                    reference = common(manifest);
+                    referenceShard = i;
+                } else if (const QJsonObject mine = common(manifest); mine != *reference) {
+                    return Error{dir.filePath(name), 0,
+                                 QStringLiteral("shard %1 is from another run than shard %2: their \"%3\" differ")
+                                     .arg(i)
+                                     .arg(referenceShard)
+                                     .arg(firstDifference(mine, *reference))};
+                }
+                if (out && !merged && report.ok()) {
+                    merged.emplace(*out, *reference, QString::fromLatin1(variantsKey), target);
+                    if (Status s = merged->begin(); !s)
+                        return s;
+                }
+                std::optional<Error> writeError;
+                auto variant = [&](const QByteArray& text) -> Status {
+                    QJsonParseError parseError;
+                    const QJsonDocument doc = QJsonDocument::fromJson(text, &parseError);
+                    if (!doc.isObject())
+                        return Error{name, 0, parseError.errorString()};
+                    const QJsonObject v = doc.object();
+                    ++variants;
+                    const QString fileName = v.value(QLatin1String("file")).toString();
+                    const QString hash = v.value(QLatin1String("sha256")).toString();
+                    if (fileName.isEmpty() || fileName.contains(QLatin1Char('/')) || fileName.contains(QLatin1Char('\\'))) {
+                        problem(name, QStringLiteral("damaged manifest (a variant's file is \"%1\")").arg(fileName));
+                    } else if (QFile motion(dir.filePath(fileName)); !motion.open(QIODevice::ReadOnly)) {
+                        problem(fileName, QStringLiteral("missing"));
+                    } else if (hash.isEmpty()) {
+                        problem(fileName, QStringLiteral("no sha256 in its manifest (written before merge existed)"));
+                    } else if (QCryptographicHash sha(QCryptographicHash::Sha256);
+                               !sha.addData(&motion) || QString::fromLatin1(sha.result().toHex()) != hash) {
+                        problem(fileName, QStringLiteral("damaged (%1 bytes, not the bytes its manifest records)").arg(motion.size()));
+                    }
+                    if (!problems.empty())
+                        merged.reset(); // not merged: stop writing
+                    if (merged) {
+                        if (Status s = merged->append(v); !s) {
+                            writeError = s.error();
+                            return s;
+                        }
+                    }
+                    return Ok{};
+                };
+                file.seek(0);
+                if (auto read = readJsonArray(file, variantsKey, name, variant); !read) {
+                    if (writeError)
+                        return *writeError;
+                    damaged(read.error().message);
+                    variants = 0;
+                }
+            }
+            report.variants += variants;
+            if (unlisted > 0)
+                problems.push_back(MergeProblem{i, QStringLiteral("(%1 more files)").arg(unlisted),
+                                                QStringLiteral("missing or damaged, not listed")});
+            if (!problems.empty()) {
+                merged.reset();
+                rerun.insert(i);
+                report.problems.insert(report.problems.end(), problems.begin(), problems.end());
+            }
+        }
+        report.rerun.assign(rerun.begin(), rerun.end());
+        return merged ? merged->finish() : Status(Ok{});
+    };
+    if (!write) {
+        if (Status s = check(nullptr); !s)
+            return s.error();
+        return report;
+    }
+    std::optional<Error> failed;
+    const Status saved = saveAtomically(target, [&](QIODevice& out) -> Status {
+        if (Status s = check(&out); !s) {
+            failed = s.error();
+            return s;
+        }
+        if (!report.ok()) // problems: keep whatever manifest.json there was
+            return Error{target, 0, QStringLiteral("not merged")};
+        return Ok{};
+    });
+    if (failed)
+        return *failed;
+    if (!saved && report.ok())
+        return saved.error();
     return report;
 }
 

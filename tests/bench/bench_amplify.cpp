@@ -1,5 +1,6 @@
 // Crowd amplification speed on the bundled sample (32 frames, 14 genes), balance and
-// self-collision on: variants per second bred (no files), and bred and written as BVH files.
+// self-collision on: variants per second bred (no files), and bred and written as BVH and as FBX
+// files with their manifest.
 // The target is 10,000 filtered variants in under a minute on 2 cores.
 
 #include "libevo/evolve/amplify.h"
@@ -55,8 +56,9 @@ void BM_AmplifyBreed(benchmark::State& state)
 }
 BENCHMARK(BM_AmplifyBreed)->Arg(250)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The whole job: BVH files and the manifest in a temporary folder.
-void BM_AmplifyToBvhFiles(benchmark::State& state)
+// The whole job, amplifyToFolder: files of `format` and the streamed manifest in a temporary
+// folder; items_per_second is variants written per second (the README's throughput figures).
+void amplifyToFiles(benchmark::State& state, const QString& format)
 {
     const auto session = sampleSession(state);
     if (!session)
@@ -65,6 +67,7 @@ void BM_AmplifyToBvhFiles(benchmark::State& state)
     QTemporaryDir dir;
     AmplifyOutput output;
     output.outDir = dir.path();
+    output.format = format;
     output.projectName = QStringLiteral("walk.motionevo");
     std::uint64_t seed = 1;
     for (auto _ : state) {
@@ -78,7 +81,18 @@ void BM_AmplifyToBvhFiles(benchmark::State& state)
     }
     state.SetItemsProcessed(state.iterations() * count);
 }
+
+void BM_AmplifyToBvhFiles(benchmark::State& state)
+{
+    amplifyToFiles(state, QStringLiteral("bvh"));
+}
 BENCHMARK(BM_AmplifyToBvhFiles)->Arg(250)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_AmplifyToFbxFiles(benchmark::State& state)
+{
+    amplifyToFiles(state, QStringLiteral("fbx"));
+}
+BENCHMARK(BM_AmplifyToFbxFiles)->Arg(250)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 

@@ -61,6 +61,7 @@ AmplifyReport run(const EvolutionSession& session, const AmplifyOptions& options
     output.outDir = dir;
     output.format = format;
     output.projectName = QStringLiteral("walk.motionevo");
+    output.keepVariants = true;
     auto report = amplifyToFolder(session, options, output, control);
     EXPECT_TRUE(report.ok()) << qPrintable(report.error().toString());
     return report.ok() ? std::move(report.value()) : AmplifyReport{};

@@ -116,6 +116,7 @@ TEST_P(ContactsInterop, ManifestGltfAndFbxCarryTheLockedSpans)
         output.outDir = dir.filePath(QLatin1String(format));
         output.format = QLatin1String(format);
         output.projectName = QStringLiteral("clip.motionevo");
+        output.keepVariants = true;
         auto report = amplifyToFolder(session.value(), options, output);
         ASSERT_TRUE(report.ok()) << qPrintable(report.error().toString());
         const QJsonArray variants = jsonObject(fileBytes(output.outDir + QStringLiteral("/manifest.json")))[QStringLiteral("variants")].toArray();

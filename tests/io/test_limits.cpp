@@ -4,9 +4,11 @@
 // must load, with memory bounded by what it decodes. The figures are printed for the README.
 
 #include "libevo/io/motionformat.h"
+#include "libevo/io/projectfile.h"
 #include "tests/support/testdata.h"
 
 #include <QFile>
+#include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -18,6 +20,14 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+extern char** environ;
 
 namespace evo {
 namespace {
@@ -162,6 +172,69 @@ TEST(Limits, AFiveHundredJointSkeletonLoadsWithBoundedMemory)
     EXPECT_TRUE(o["phenotypeOk"].toBool());
     printFigures("500-joint BVH", bvh.size(), o);
     expectBoundedMemory(bvh.size(), o);
+}
+
+// Runs the real motionevo-cli with `arguments` (its output dropped) and returns its own peak
+// resident memory in kB (wait4's ru_maxrss: this child's, not the test's), or -1 when it failed.
+long cliPeakKb(const QStringList& arguments)
+{
+    std::vector<std::string> strings{EVO_CLI_PATH};
+    for (const QString& a : arguments)
+        strings.push_back(a.toStdString());
+    std::vector<char*> argv;
+    for (std::string& s : strings)
+        argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0)
+        return -1;
+    int status = 0;
+    rusage usage{};
+    if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return -1;
+    return usage.ru_maxrss;
+}
+
+// Issue 16, flat memory: amplify streams its manifest and keeps no per-variant state, so 20,000
+// variants peak where 2,000 do. Before, each variant's entry stayed in memory until the end
+// (about 3 kB, here +40 MB for the 18,000 more). A tiny project (the sample walk cut to 4 frames,
+// files of 2 kB) keeps it short: 20,000 variants in ~5 s on 2 cores.
+TEST(Limits, AmplifyPeakMemoryDoesNotGrowWithTheCount)
+{
+    auto project = loadProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"));
+    ASSERT_TRUE(project.ok()) << qPrintable(project.error().toString());
+    const Clip& walk = project->input;
+    const int frames = 4, channels = walk.motion.channelCount();
+    std::vector<double> values(walk.motion.values().begin(), walk.motion.values().begin() + frames * channels);
+    const Clip tiny{QStringLiteral("tiny"), walk.skeleton, Motion(channels, walk.motion.frameTime(), std::move(values)),
+                    walk.metresPerUnit, walk.axes, {}};
+    QTemporaryDir dir;
+    const QString clip = dir.filePath(QStringLiteral("tiny.bvh")), tinyProject = dir.filePath(QStringLiteral("tiny.motionevo"));
+    ASSERT_TRUE(writeMotionFile(clip, tiny).ok());
+    ASSERT_EQ(cliPeakKb({QStringLiteral("init"), clip, QStringLiteral("--out"), tinyProject}) > 0, true);
+
+    auto amplifyPeakKb = [&](int count) {
+        const QString out = dir.filePath(QString::number(count));
+        const long peak = cliPeakKb({QStringLiteral("amplify"), tinyProject, QStringLiteral("--count"), QString::number(count),
+                                     QStringLiteral("--filters"), QStringLiteral("balance,collision"), QStringLiteral("--seed"),
+                                     QStringLiteral("7"), QStringLiteral("--out"), out});
+        EXPECT_TRUE(QFileInfo(out + QStringLiteral("/manifest.json")).size() > count * 1000LL) << count;
+        EXPECT_TRUE(QDir(out).removeRecursively());
+        return peak;
+    };
+    const long small = amplifyPeakKb(2'000), large = amplifyPeakKb(20'000);
+    ASSERT_GT(small, 0);
+    ASSERT_GT(large, 0);
+    std::printf("[ figures  ] amplify peak: 2,000 variants %.1f MB, 20,000 variants %.1f MB (%+.1f MB)\n", small / 1024.0,
+                large / 1024.0, (large - small) / 1024.0);
+    // Ten times the variants, the same peak: within 10 % (threads, allocator arenas) plus 2 MB.
+    EXPECT_LE(large, small + small / 10 + 2048);
 }
 
 } // namespace
