@@ -152,8 +152,8 @@ Result<MergeReport> mergeShards(const QString& path, bool write)
             }
             report.variants += variants;
             if (unlisted > 0)
-                problems.push_back(MergeProblem{i, QStringLiteral("(%1 more files)").arg(unlisted),
-                                                QStringLiteral("missing or damaged, not listed")});
+                problems.push_back(
+                    MergeProblem{i, QStringLiteral("(%1 more files)").arg(unlisted), QStringLiteral("missing or damaged, not listed")});
             if (!problems.empty()) {
                 merged.reset();
                 rerun.insert(i);

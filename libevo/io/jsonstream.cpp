@@ -71,11 +71,11 @@ Result<QByteArray> readJsonArray(QIODevice& in, const QByteArray& key, const QSt
                                  const std::function<Status(const QByteArray&)>& element)
 {
     QByteArray head, current, topString;
-    int depth = 0;              // containers open, outside the array's elements
-    int elementDepth = 0;       // within an element
+    int depth = 0;        // containers open, outside the array's elements
+    int elementDepth = 0; // within an element
     bool inString = false, escaped = false;
-    bool keyRead = false;       // the last top-level token was a string equal to `key`
-    bool keyFound = false;      // `key` and its colon: the next value may be the array
+    bool keyRead = false;  // the last top-level token was a string equal to `key`
+    bool keyFound = false; // `key` and its colon: the next value may be the array
     bool inArray = false, inElement = false;
     bool afterElement = false, afterComma = false;
     qint64 offset = 0;
@@ -144,8 +144,10 @@ Result<QByteArray> readJsonArray(QIODevice& in, const QByteArray& key, const QSt
                 continue;
             }
             switch (c) {
-            case ' ': case '\n': case '\r': case '\t':
-                continue;
+            case ' ':
+            case '\n':
+            case '\r':
+            case '\t': continue;
             case '"':
                 inString = true;
                 topString.clear();
@@ -160,14 +162,10 @@ Result<QByteArray> readJsonArray(QIODevice& in, const QByteArray& key, const QSt
                 afterElement = afterComma = false;
                 ++depth;
                 break;
-            case '{':
-                ++depth;
-                break;
-            case '}': case ']':
-                --depth;
-                break;
-            default:
-                break;
+            case '{': ++depth; break;
+            case '}':
+            case ']': --depth; break;
+            default: break;
             }
             keyRead = keyFound = false;
         }

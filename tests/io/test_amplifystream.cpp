@@ -109,7 +109,9 @@ TEST(AmplifyStream, ReaderGivesBackTheElementsAndTheRest)
     QJsonObject big = awkward(99); // one element longer than a read (64 KiB)
     big[QStringLiteral("long")] = QString(100000, QLatin1Char('x'));
     elements.push_back(big);
-    for (const QByteArray& text : {whole(head, elements), QJsonDocument(QJsonObject{{"variants", QJsonArray{elements[0], elements[1]}}}).toJson(QJsonDocument::Compact)}) {
+    for (const QByteArray& text :
+         {whole(head, elements),
+          QJsonDocument(QJsonObject{{"variants", QJsonArray{elements[0], elements[1]}}}).toJson(QJsonDocument::Compact)}) {
         std::vector<QJsonObject> read;
         auto rest = readBack(text, read);
         ASSERT_TRUE(rest.ok()) << qPrintable(rest.error().toString());
@@ -126,10 +128,10 @@ TEST(AmplifyStream, ReaderRefusesBrokenText)
 {
     const QByteArray good = whole(QJsonObject{{"a", 1}}, {awkward(0), awkward(1)});
     for (const QByteArray& text : {good.left(good.size() / 2), good.left(good.indexOf("},") + 1), // cut inside, after an element
-                                   QByteArray(R"({"variants": [{"a": 1} {"b": 2}]})"),                   // no comma
-                                   QByteArray(R"({"variants": [{"a": 1},]})"),                           // a comma too many
-                                   QByteArray(R"({"variants": [{"a": 1}, 2]})"),                         // not an object
-                                   QByteArray(R"({"variants": [{"a": "}]})")}) {                         // ends in a string
+                                   QByteArray(R"({"variants": [{"a": 1} {"b": 2}]})"),            // no comma
+                                   QByteArray(R"({"variants": [{"a": 1},]})"),                    // a comma too many
+                                   QByteArray(R"({"variants": [{"a": 1}, 2]})"),                  // not an object
+                                   QByteArray(R"({"variants": [{"a": "}]})")}) {                  // ends in a string
         std::vector<QJsonObject> read;
         auto rest = readBack(text, read);
         ASSERT_FALSE(rest.ok()) << text.constData();
@@ -171,9 +173,10 @@ TEST(AmplifyStream, StreamedManifestIsTheQJsonDocumentOfTheRun)
         ASSERT_EQ(report->variants.size(), size_t(report->endVariant - report->firstVariant));
         std::vector<QByteArray> hashes;
         for (const AmplifiedVariant& v : report->variants)
-            hashes.push_back(QCryptographicHash::hash(bytes(QDir(output.outDir).filePath(variantFileName(v.index, c.count, QStringLiteral("bvh")))),
-                                                      QCryptographicHash::Sha256)
-                                 .toHex());
+            hashes.push_back(
+                QCryptographicHash::hash(bytes(QDir(output.outDir).filePath(variantFileName(v.index, c.count, QStringLiteral("bvh")))),
+                                         QCryptographicHash::Sha256)
+                    .toHex());
         const QByteArray file = bytes(QDir(output.outDir).filePath(manifestFileName(c.shard, c.shards)));
         EXPECT_EQ(file, amplifyManifest(report.value(), options, output, nullptr, nullptr, &hashes)) << "case " << run;
         EXPECT_EQ(file.count("\"sha256\""), qsizetype(hashes.size()));
@@ -212,7 +215,8 @@ TEST(AmplifyStream, ACancelledRunLeavesThePreviousManifestAndNoTemporaryFile)
     ASSERT_FALSE(cancelled.ok());
     EXPECT_EQ(cancelled.error().message, QStringLiteral("cancelled"));
     EXPECT_EQ(bytes(manifest), before);
-    EXPECT_EQ(QDir(dir.path()).entryList({QStringLiteral("*manifest*")}, QDir::Files | QDir::Hidden), QStringList{QStringLiteral("manifest.json")});
+    EXPECT_EQ(QDir(dir.path()).entryList({QStringLiteral("*manifest*")}, QDir::Files | QDir::Hidden),
+              QStringList{QStringLiteral("manifest.json")});
 }
 
 TEST(AmplifyStream, MergeNamesATruncatedShardManifestAndWritesNothing)

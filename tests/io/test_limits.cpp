@@ -7,8 +7,8 @@
 #include "libevo/io/projectfile.h"
 #include "tests/support/testdata.h"
 
-#include <QFile>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -202,9 +202,10 @@ long cliPeakKb(const QStringList& arguments)
 }
 
 // Issue 16, flat memory: amplify streams its manifest and keeps no per-variant state, so 20,000
-// variants peak where 2,000 do. Before, each variant's entry stayed in memory until the end
-// (about 3 kB, here +40 MB for the 18,000 more). A tiny project (the sample walk cut to 4 frames,
-// files of 2 kB) keeps it short: 20,000 variants in ~5 s on 2 cores.
+// variants peak where 2,000 do. Before, every variant's entry stayed in memory to be written at
+// the end as one QJsonDocument (8.5 kB a variant at the peak: +154 MB for the 18,000 more; now
+// +0.1 MB). A tiny project (the sample walk cut to 4 frames, files of 10 kB) keeps it short:
+// 20,000 variants in ~10 s on 2 cores.
 TEST(Limits, AmplifyPeakMemoryDoesNotGrowWithTheCount)
 {
     auto project = loadProject(QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"));
@@ -213,7 +214,7 @@ TEST(Limits, AmplifyPeakMemoryDoesNotGrowWithTheCount)
     const int frames = 4, channels = walk.motion.channelCount();
     std::vector<double> values(walk.motion.values().begin(), walk.motion.values().begin() + frames * channels);
     const Clip tiny{QStringLiteral("tiny"), walk.skeleton, Motion(channels, walk.motion.frameTime(), std::move(values)),
-                    walk.metresPerUnit, walk.axes, {}};
+                    walk.metresPerUnit,     walk.axes,     {}};
     QTemporaryDir dir;
     const QString clip = dir.filePath(QStringLiteral("tiny.bvh")), tinyProject = dir.filePath(QStringLiteral("tiny.motionevo"));
     ASSERT_TRUE(writeMotionFile(clip, tiny).ok());
@@ -231,8 +232,8 @@ TEST(Limits, AmplifyPeakMemoryDoesNotGrowWithTheCount)
     const long small = amplifyPeakKb(2'000), large = amplifyPeakKb(20'000);
     ASSERT_GT(small, 0);
     ASSERT_GT(large, 0);
-    std::printf("[ figures  ] amplify peak: 2,000 variants %.1f MB, 20,000 variants %.1f MB (%+.1f MB)\n", small / 1024.0,
-                large / 1024.0, (large - small) / 1024.0);
+    std::printf("[ figures  ] amplify peak: 2,000 variants %.1f MB, 20,000 variants %.1f MB (%+.1f MB)\n", small / 1024.0, large / 1024.0,
+                (large - small) / 1024.0);
     // Ten times the variants, the same peak: within 10 % (threads, allocator arenas) plus 2 MB.
     EXPECT_LE(large, small + small / 10 + 2048);
 }
