@@ -89,7 +89,7 @@ Result<MergeReport> mergeShards(const QString& path, bool write)
             QFile file(dir.filePath(name));
             if (!file.open(QIODevice::ReadOnly)) {
                 problem(name, QStringLiteral("no manifest: the task did not finish"));
-            } else if (auto head = readJsonArray(file, variantsKey, name, [](const QByteArray&) -> Status { return Ok{}; }); !head) {
+            } else if (auto head = readJsonArray(file, variantsKey, name, {}); !head) {
                 damaged(head.error().message);
             } else if (QJsonParseError parseError; !QJsonDocument::fromJson(head.value(), &parseError).isObject()) {
                 damaged(parseError.errorString());

@@ -86,7 +86,8 @@ Result<QByteArray> readJsonArray(QIODevice& in, const QByteArray& key, const QSt
         for (const char c : std::as_const(chunk)) {
             ++offset;
             if (inElement) {
-                current += c;
+                if (element)
+                    current += c;
                 if (inString) {
                     if (escaped)
                         escaped = false;
@@ -99,7 +100,7 @@ Result<QByteArray> readJsonArray(QIODevice& in, const QByteArray& key, const QSt
                 } else if (c == '{' || c == '[') {
                     ++elementDepth;
                 } else if ((c == '}' || c == ']') && --elementDepth == 0) {
-                    if (Status s = element(current); !s)
+                    if (Status s = element ? element(current) : Status(Ok{}); !s)
                         return s.error();
                     current.clear();
                     inElement = false;

@@ -48,7 +48,7 @@ private:
 // dropped; the object's other bytes, with that array left empty ("key": []), are returned (to be
 // parsed with QJsonDocument, which checks them). The elements must be objects or arrays,
 // separated by single commas; each is checked as a bracket-balanced text only (parsing it is the
-// caller's). Errors (`element`'s, or the text's: it ends inside a string or a container, or an
+// caller's; with no `element`, they are only checked). Errors (`element`'s, or the text's: it ends inside a string or a container, or an
 // element is not an object, or commas are missing or doubled) stop the reading; they name
 // `fileName` and the byte offset.
 Result<QByteArray> readJsonArray(QIODevice& in, const QByteArray& key, const QString& fileName,
