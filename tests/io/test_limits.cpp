@@ -204,7 +204,7 @@ long cliPeakKb(const QStringList& arguments)
 // Issue 16, flat memory: amplify streams its manifest and keeps no per-variant state, so 20,000
 // variants peak where 2,000 do. Before, every variant's entry stayed in memory to be written at
 // the end as one QJsonDocument (8.5 kB a variant at the peak: +154 MB for the 18,000 more; now
-// +0.1 MB). A tiny project (the sample walk cut to 4 frames, files of 10 kB) keeps it short:
+// +0.1 MB). A tiny project (the sample walk cut to 4 frames, files of 5 kB) keeps it short:
 // 20,000 variants in ~10 s on 2 cores.
 TEST(Limits, AmplifyPeakMemoryDoesNotGrowWithTheCount)
 {
