@@ -31,11 +31,8 @@ set(EVO_SOURCES
   io/assimpscene.cpp
   io/assimpiosystem.cpp
   io/importhelper.cpp
-  io/fbxformat.cpp
   io/fbxwriter.cpp
-  io/gltfformat.cpp
   io/gltfwriter.cpp
-  io/colladaformat.cpp
   io/colladawriter.cpp
   io/jsonreport.cpp
   io/contactsjson.cpp

@@ -56,6 +56,10 @@ evo_add_test(test_deform SOURCES
   deform/test_loop.cpp
   deform/test_mirrorgene.cpp)
 evo_add_test(test_resources SOURCES resources/test_sample.cpp)
+# The format registry: claims, filters, writable keys, a round trip per writable format over
+# every shared clip (read back through the import helper, as the app reads).
+evo_add_test(test_formats SOURCES io/test_motionformat.cpp)
+add_dependencies(test_formats motionevo-import)
 evo_add_test(test_bvh_interop SOURCES io/test_bvh_interop.cpp LABELS interop)
 evo_add_test(test_gltf SOURCES io/test_gltfwriter.cpp)
 evo_add_test(test_gltf_interop SOURCES io/test_gltf_interop.cpp LABELS interop)

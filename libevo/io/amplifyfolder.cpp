@@ -172,11 +172,11 @@ Result<AmplifyReport> amplifyToFolder(const EvolutionSession& session, const Amp
                                       const AmplifyOutput& output, const BreedControl& control)
 {
     const QString format = output.format.toLower();
-    if (!QStringList{QStringLiteral("bvh"), QStringLiteral("fbx"), QStringLiteral("glb"), QStringLiteral("dae")}.contains(format))
-        return Error{QString(), 0, QStringLiteral("unknown format \"%1\"; expected bvh, fbx, glb or dae").arg(output.format)};
-    const MotionFormat* writer = formatForPath(QStringLiteral("variant.") + format);
-    if (!writer || !writer->canWrite())
-        return Error{QString(), 0, QStringLiteral("this build cannot write %1 files").arg(format)};
+    const MotionFormat* writer = findWritableFormat(format);
+    if (!writer)
+        return Error{QString(), 0,
+                     QStringLiteral("unknown format \"%1\"; expected one of: %2")
+                         .arg(output.format, writableFormatKeys().join(QStringLiteral(", ")))};
     const QDir dir(output.outDir);
     if (!dir.mkpath(QStringLiteral(".")))
         return Error{output.outDir, 0, QStringLiteral("cannot create the output folder")};

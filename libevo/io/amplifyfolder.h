@@ -19,7 +19,7 @@ namespace evo {
 // damaged).
 struct AmplifyOutput {
     QString outDir;
-    QString format = QStringLiteral("bvh"); // "bvh", "fbx", "glb" or "dae" (case-insensitive)
+    QString format = QStringLiteral("bvh"); // a key of writableFormatKeys(), case-insensitive
     QString projectName;                    // the manifest's "project", e.g. "walk.motionevo"
     // When set, every variant is written through this engine profile (planned once on the
     // input, so all variants share one size and axes).

@@ -14,6 +14,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 // Debian 12's Assimp 5.2.5 is built with its internal checks (ai_assert) on, and their handler
 // aborts the process: a malformed FBX can fail one deep in Assimp's converter (found by
@@ -32,9 +33,9 @@ void aiAssertViolation(const char* expression, const char* file, int line)
 
 namespace evo {
 
-QStringList AssimpFormat::extensions() const
+AssimpFormat::AssimpFormat(QString name, QString description, QStringList extensions, Writer writer)
+    : mName(std::move(name)), mDescription(std::move(description)), mExtensions(std::move(extensions)), mWriter(writer)
 {
-    return {QStringLiteral("fbx"), QStringLiteral("glb"), QStringLiteral("gltf"), QStringLiteral("dae")};
 }
 
 std::optional<int> fbxVersion(const QByteArray& head)
@@ -118,7 +119,7 @@ Status parseWithAssimp(QByteArray bytes, const QString& fileName)
     return Ok{};
 }
 
-Result<LoadedClip> AssimpFormat::read(QIODevice& device, const ReadOptions& options) const
+Result<LoadedClip> readThroughAssimp(QIODevice& device, const ReadOptions& options)
 {
     const QString& file = options.fileName;
     if (!device.isReadable())
@@ -136,6 +137,18 @@ Result<LoadedClip> AssimpFormat::read(QIODevice& device, const ReadOptions& opti
         return loaded;
     }
     return importInHelper(helper, bytes, options);
+}
+
+Result<LoadedClip> AssimpFormat::read(QIODevice& device, const ReadOptions& options) const
+{
+    return readThroughAssimp(device, options);
+}
+
+Status AssimpFormat::write(QIODevice& device, const Clip& clip, const QString& fileName) const
+{
+    if (!mWriter)
+        return MotionFormat::write(device, clip, fileName);
+    return mWriter(device, clip, fileName);
 }
 
 } // namespace evo

@@ -20,14 +20,37 @@ namespace evo {
 //   channels; uniform node scales are baked into the offsets;
 // - the take is named after the animation (Collada: Assimp's doubled "X_X" read back as "X").
 //
-// read() runs Assimp in the import helper process (libevo/io/importhelper.h): Debian's Assimp
+// It runs Assimp in the import helper process (libevo/io/importhelper.h): Debian's Assimp
 // 5.2.5 crashes, or asks for gigabytes, on some malformed files, and that must not close the
 // program with the user's work. Without the helper it imports in this process, with a warning.
+// options.cancel ends the helper (importInHelper()).
+Result<LoadedClip> readThroughAssimp(QIODevice& device, const ReadOptions& options);
+
+// A format that is read through Assimp (readThroughAssimp(), whatever the extension: Assimp
+// tells the file type from the bytes and options.fileName) and written by one of our own
+// writers (Assimp 5.2.5's exporters write FBX and glTF that readers cannot use). One instance
+// per row of motionFormats(); a format without a writer only reads.
 class AssimpFormat final : public MotionFormat {
 public:
-    QString name() const override { return QStringLiteral("Assimp"); }
-    QStringList extensions() const override;
+    // Writes a valid clip to the device or returns an Error naming fileName (the contract of
+    // MotionFormat::write()).
+    using Writer = Status (*)(QIODevice& device, const Clip& clip, const QString& fileName);
+
+    // `extensions` as MotionFormat::extensions() (lower case, no dot, the key first).
+    AssimpFormat(QString name, QString description, QStringList extensions, Writer writer = nullptr);
+
+    QString name() const override { return mName; }
+    QString description() const override { return mDescription; }
+    QStringList extensions() const override { return mExtensions; }
+    bool canWrite() const override { return mWriter != nullptr; }
     Result<LoadedClip> read(QIODevice& device, const ReadOptions& options) const override;
+    Status write(QIODevice& device, const Clip& clip, const QString& fileName) const override;
+
+private:
+    QString mName;
+    QString mDescription;
+    QStringList mExtensions;
+    Writer mWriter;
 };
 
 // The import above inside this process (what the import helper runs): a fault inside Assimp

@@ -11,6 +11,7 @@ namespace evo {
 class BvhFormat final : public MotionFormat {
 public:
     QString name() const override { return QStringLiteral("BVH"); }
+    QString description() const override { return QStringLiteral("BVH — same skeleton and channels as the input"); }
     QStringList extensions() const override { return {QStringLiteral("bvh")}; }
     bool canWrite() const override { return true; }
     Result<LoadedClip> read(QIODevice& device, const ReadOptions& options) const override;

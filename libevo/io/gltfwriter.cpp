@@ -8,7 +8,7 @@
 // What skeleton + animation needs from glTF is small and fully specified (nodes, skins, one
 // animation, a few accessors), so writing it directly is less code and keeps what matters
 // under our control and under test: key times exactly k × frameTime, quaternion signs
-// continuous, End Sites as real bones. Reading stays with Assimp (GltfFormat::read).
+// continuous, End Sites as real bones. Reading stays with Assimp (AssimpFormat).
 //
 // The one concession to readers: a one-point "<clip>_anchor" mesh (POINTS, at the root's
 // rest position, weighted fully to the root) skinned to the joints. Without a mesh Assimp

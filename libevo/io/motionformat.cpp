@@ -3,14 +3,27 @@
 #include "libevo/io/assimpformat.h"
 #include "libevo/io/atomicsave.h"
 #include "libevo/io/bvhformat.h"
-#include "libevo/io/colladaformat.h"
-#include "libevo/io/fbxformat.h"
-#include "libevo/io/gltfformat.h"
+#include "libevo/io/colladawriter.h"
+#include "libevo/io/fbxwriter.h"
+#include "libevo/io/gltfwriter.h"
 
 #include <QFile>
 #include <QFileInfo>
 
 namespace evo {
+
+QString MotionFormat::key() const
+{
+    return extensions().value(0);
+}
+
+QString MotionFormat::nameFilter() const
+{
+    QStringList patterns;
+    for (const QString& extension : extensions())
+        patterns << QStringLiteral("*.") + extension;
+    return QStringLiteral("%1 (%2)").arg(name(), patterns.join(QLatin1Char(' ')));
+}
 
 Status MotionFormat::write(QIODevice&, const Clip&, const QString& fileName) const
 {
@@ -19,12 +32,20 @@ Status MotionFormat::write(QIODevice&, const Clip&, const QString& fileName) con
 
 const std::vector<const MotionFormat*>& motionFormats()
 {
+    // Claim order (see the header): BVH first, so Assimp never reads a .bvh.
     static const BvhFormat bvh;
-    static const GltfFormat gltf; // before Assimp: it claims .gltf/.glb first, so they can be written
-    static const FbxFormat fbx; // before Assimp: it claims .fbx first, so FBX can be written
-    static const ColladaFormat collada; // before Assimp: it claims .dae first, so Collada can be written
-    static const AssimpFormat assimp;
-    static const std::vector<const MotionFormat*> all{&bvh, &gltf, &fbx, &collada, &assimp};
+    static const AssimpFormat fbx(QStringLiteral("FBX"), QStringLiteral("FBX 7.4 binary — Maya, MotionBuilder, Blender, Unreal, Unity"),
+                                  {QStringLiteral("fbx")}, &writeFbx);
+    static const AssimpFormat glb(
+        QStringLiteral("glTF 2.0 binary"), QStringLiteral("glTF 2.0 binary (.glb) — game engines, the web"), {QStringLiteral("glb")},
+        [](QIODevice& device, const Clip& clip, const QString& fileName) { return writeGltf(device, clip, fileName, true); });
+    // The buffer is embedded as a data URI, so the one .gltf file is the whole motion.
+    static const AssimpFormat gltf(
+        QStringLiteral("glTF 2.0"), QStringLiteral("glTF 2.0 (.gltf, one file)"), {QStringLiteral("gltf")},
+        [](QIODevice& device, const Clip& clip, const QString& fileName) { return writeGltf(device, clip, fileName, false); });
+    static const AssimpFormat collada(QStringLiteral("Collada"), QStringLiteral("Collada 1.4 (.dae) — Blender, older tools"),
+                                      {QStringLiteral("dae")}, &writeCollada);
+    static const std::vector<const MotionFormat*> all{&bvh, &fbx, &glb, &gltf, &collada};
     return all;
 }
 
@@ -38,25 +59,72 @@ const MotionFormat* formatForPath(const QString& path)
     return nullptr;
 }
 
-namespace {
-QString knownExtensions(bool writable = false)
+QStringList readableExtensions()
 {
     QStringList all;
     for (const MotionFormat* format : motionFormats())
-        if (!writable || format->canWrite())
+        if (format->canRead())
             all += format->extensions();
-    all.removeDuplicates(); // glTF, FBX and Collada are read by the Assimp format too
-    return all.join(QStringLiteral(", "));
+    all.removeDuplicates(); // a later format's claim on an extension is no second pattern
+    return all;
 }
-} // namespace
+
+QString readablePatterns()
+{
+    QStringList patterns;
+    for (const QString& extension : readableExtensions())
+        patterns << QStringLiteral("*.") + extension;
+    return patterns.join(QLatin1Char(' '));
+}
+
+QString readableFormatsFilter()
+{
+    return QStringLiteral("Motion files (%1)").arg(readablePatterns());
+}
+
+QStringList readableFormatFilters()
+{
+    QStringList filters{readableFormatsFilter()};
+    for (const MotionFormat* format : motionFormats())
+        if (format->canRead())
+            filters << format->nameFilter();
+    return filters;
+}
+
+std::vector<const MotionFormat*> writableFormats()
+{
+    std::vector<const MotionFormat*> writable;
+    for (const MotionFormat* format : motionFormats())
+        if (format->canWrite())
+            writable.push_back(format);
+    return writable;
+}
+
+QStringList writableFormatKeys()
+{
+    QStringList keys;
+    for (const MotionFormat* format : writableFormats())
+        keys << format->key();
+    return keys;
+}
+
+const MotionFormat* findWritableFormat(const QString& key)
+{
+    const QString wanted = key.toLower();
+    for (const MotionFormat* format : writableFormats())
+        if (format->key() == wanted)
+            return format;
+    return nullptr;
+}
 
 Result<LoadedClip> readMotionFile(const QString& path, ReadOptions options)
 {
     options.fileName = path;
     const MotionFormat* format = formatForPath(path);
     if (!format || !format->canRead()) {
-        return Error{path, 0, QStringLiteral("unknown motion file type \"%1\"; expected one of: %2")
-                                  .arg(QFileInfo(path).suffix(), knownExtensions())};
+        return Error{path, 0,
+                     QStringLiteral("unknown motion file type \"%1\"; expected one of: %2")
+                         .arg(QFileInfo(path).suffix(), readableExtensions().join(QStringLiteral(", ")))};
     }
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
@@ -73,8 +141,9 @@ Status writeMotionFile(const QString& path, const Clip& clip, const SaveFaults& 
 {
     const MotionFormat* format = formatForPath(path);
     if (!format || !format->canWrite()) {
-        return Error{path, 0, QStringLiteral("cannot write \"%1\" files; writable: %2")
-                                  .arg(QFileInfo(path).suffix(), knownExtensions(true))};
+        return Error{path, 0,
+                     QStringLiteral("cannot write \"%1\" files; writable: %2")
+                         .arg(QFileInfo(path).suffix(), writableFormatKeys().join(QStringLiteral(", ")))};
     }
     return saveAtomically(path, [&](QIODevice& file) { return format->write(file, clip, path); }, faults);
 }

@@ -42,20 +42,57 @@ class MotionFormat {
 public:
     virtual ~MotionFormat() = default;
 
-    virtual QString name() const = 0;            // "BVH"
-    virtual QStringList extensions() const = 0;  // lower case, no dot: {"bvh"}
+    // What a person calls it, in errors and file dialogs: "BVH", "glTF 2.0 binary".
+    virtual QString name() const = 0;
+    // One line for a list of formats to write to: what the file holds and who reads it,
+    // "glTF 2.0 binary (.glb) — game engines, the web". Plain text, not translated.
+    virtual QString description() const = 0;
+    // Lower case, no dot, not empty, the key first: {"bvh"}.
+    virtual QStringList extensions() const = 0;
     virtual bool canRead() const { return true; }
     virtual bool canWrite() const { return false; }
+
+    // The format's name on the command line (--format), in amplify's manifest and in saved
+    // settings, and the extension its files are written with: extensions().front(), "glb".
+    // No two formats share a key.
+    QString key() const;
+    // A file dialog's filter for this format alone: name() and every extension,
+    // "glTF 2.0 binary (*.glb)".
+    QString nameFilter() const;
 
     virtual Result<LoadedClip> read(QIODevice& device, const ReadOptions& options) const = 0;
     // Default: an error saying the format cannot be written.
     virtual Status write(QIODevice& device, const Clip& clip, const QString& fileName) const;
 };
 
-// All formats, BVH first.
+// Every format, in claim order: a path's extension belongs to the first format that lists it
+// (formatForPath()). Today no two formats list the same extension (tests/io/test_motionformat
+// holds it), and the order is BVH (our own reader and writer: Assimp reads BVH too, but a .bvh
+// never reaches it), then the formats read through Assimp with our own writers: FBX (.fbx),
+// glTF 2.0 binary (.glb), glTF 2.0 (.gltf), Collada (.dae). The order is also the order in
+// which the lists and filters below name them.
 const std::vector<const MotionFormat*>& motionFormats();
 // The format for a path's extension (case-insensitive), or nullptr.
 const MotionFormat* formatForPath(const QString& path);
+
+// Every extension a format reads, each once, in claim order: {"bvh", "fbx", "glb", "gltf", "dae"}.
+QStringList readableExtensions();
+// File dialog filters for reading. readableFormatsFilter() is every readable extension in one
+// filter, "Motion files (*.bvh *.fbx *.glb *.gltf *.dae)"; readableFormatFilters() is that, then
+// each readable format's nameFilter() in claim order ("BVH (*.bvh)", …, "Collada (*.dae)"), for
+// joining with ";;". readablePatterns() is the combined filter's patterns alone, for a filter that
+// also names other files: "*.bvh *.fbx *.glb *.gltf *.dae".
+QString readablePatterns();
+QString readableFormatsFilter();
+QStringList readableFormatFilters();
+
+// The formats that can write, in claim order (the Export dialog's list).
+std::vector<const MotionFormat*> writableFormats();
+// Their keys, in the same order: {"bvh", "fbx", "glb", "gltf", "dae"}.
+QStringList writableFormatKeys();
+// The writable format with this key (case-insensitive: "GLB" is "glb"), or nullptr for an
+// unknown key or a format that only reads.
+const MotionFormat* findWritableFormat(const QString& key);
 
 // Opens and reads a file with the format its extension names.
 Result<LoadedClip> readMotionFile(const QString& path, ReadOptions options = {});

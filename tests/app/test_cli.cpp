@@ -185,7 +185,7 @@ TEST(Cli, ErrorsGoToStderrWithANonZeroExitCode)
     const CliRun convertBad = cli({QStringLiteral("convert"), test::sharedMotion(QStringLiteral("mass_run.bvh")),
                                 dir.filePath(QStringLiteral("out.obj"))});
     EXPECT_EQ(convertBad.exitCode, 1);
-    EXPECT_TRUE(convertBad.err.contains("cannot write \"obj\" files; writable: bvh, gltf, glb, fbx, dae")) << convertBad.err.constData();
+    EXPECT_TRUE(convertBad.err.contains("cannot write \"obj\" files; writable: bvh, fbx, glb, gltf, dae")) << convertBad.err.constData();
     EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("out.obj"))));
 }
 
@@ -530,7 +530,7 @@ TEST(Cli, AmplifyRefusesBadArgumentsWithClearMessages)
     EXPECT_EQ(filter.err, "motionevo-cli: unknown filter \"beauty\"; expected balance, collision, skate or dispersion\n");
     const CliRun format = amplify(base + QStringList{QStringLiteral("--format"), QStringLiteral("obj")});
     EXPECT_EQ(format.exitCode, 1);
-    EXPECT_EQ(format.err, "motionevo-cli: unknown format \"obj\"; expected bvh, fbx, glb or dae\n");
+    EXPECT_EQ(format.err, "motionevo-cli: unknown format \"obj\"; expected one of: bvh, fbx, glb, gltf, dae\n");
     const CliRun timing = amplify(base + QStringList{QStringLiteral("--timing"), QStringLiteral("offset=lots")});
     EXPECT_EQ(timing.exitCode, 2);
     EXPECT_EQ(timing.err,

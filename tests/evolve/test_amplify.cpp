@@ -2,13 +2,16 @@
 // that re-evaluating the written files reproduces, determinism, sharding, library parents,
 // best-effort marking, timing variety, and the errors.
 
-#include "libevo/evolve/amplify.h"
 #include "libevo/deform/loop.h"
 #include "libevo/deform/starterspace.h"
+#include "libevo/evolve/amplify.h"
 #include "libevo/io/amplifyfolder.h"
+#include "libevo/io/motionformat.h"
 #include "libevo/io/sessionfile.h"
+#include "libevo/motion/bodyparts.h"
 #include "tests/support/testdata.h"
 
+#include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -479,7 +482,8 @@ TEST(Amplify, RefusesBadOptionsWithClearMessages)
     EXPECT_EQ(message(shard), QStringLiteral("the shard count must be at least 1, not 0"));
     EXPECT_EQ(message(options(10, 1, {QStringLiteral("balance"), QStringLiteral("beauty")})),
               QStringLiteral("unknown filter \"beauty\"; expected balance, collision, skate or dispersion"));
-    EXPECT_EQ(message(options(10, 1), QStringLiteral("obj")), QStringLiteral("unknown format \"obj\"; expected bvh, fbx, glb or dae"));
+    EXPECT_EQ(message(options(10, 1), QStringLiteral("obj")),
+              QStringLiteral("unknown format \"obj\"; expected one of: bvh, fbx, glb, gltf, dae"));
     EXPECT_EQ(message(options(0, 1)), QStringLiteral("the count must be 1 to 10000000, not 0"));
     AmplifyOptions timing = options(10, 1);
     timing.timing.maxOffset = 1.5;
@@ -487,6 +491,43 @@ TEST(Amplify, RefusesBadOptionsWithClearMessages)
     timing.timing = {0.0, 2.0, 1.0};
     EXPECT_EQ(message(timing), QStringLiteral("the speed range must be A:B with 0.1 ≤ A ≤ B ≤ 10, not 2:1"));
     EXPECT_TRUE(variantFiles(dir.path()).isEmpty()); // refused before any work
+}
+
+// Every format the registry writes amplifies (gltf too, which the old hand-written list left
+// out): the same seed breeds the same three variants in each, named by the format's key, the
+// manifest naming the format and each file's hash, every file reading back to the BVH run's
+// poses within the single-precision floats FBX, glTF and Collada store. A .gltf is whole (its
+// buffer embedded), so the folder holds the three files and the manifest, nothing beside them.
+TEST(Amplify, EveryWritableFormatWritesVariantsThatReadBack)
+{
+    const EvolutionSession session = sampleSession();
+    QTemporaryDir reference;
+    run(session, options(3, 5), reference.path());
+    for (const QString& key : writableFormatKeys()) {
+        SCOPED_TRACE(key.toStdString());
+        QTemporaryDir dir;
+        const AmplifyReport report = run(session, options(3, 5), dir.path(), key.toUpper());
+        ASSERT_EQ(report.variants.size(), 3u);
+        QStringList names;
+        for (int k = 1; k <= 3; ++k)
+            names << QStringLiteral("variant_%1.%2").arg(k).arg(key);
+        EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden, QDir::Name), QStringList{"manifest.json"} + names);
+        const QJsonObject m = manifest(dir.filePath(QStringLiteral("manifest.json")));
+        EXPECT_EQ(m[QStringLiteral("format")].toString(), key);
+        const QJsonArray variants = m[QStringLiteral("variants")].toArray();
+        ASSERT_EQ(variants.size(), 3);
+        for (int k = 0; k < 3; ++k) {
+            const QString path = dir.filePath(names[k]);
+            EXPECT_EQ(variants[k][QStringLiteral("file")].toString(), names[k]);
+            EXPECT_EQ(variants[k][QStringLiteral("sha256")].toString(),
+                      QString::fromLatin1(QCryptographicHash::hash(bytes(path), QCryptographicHash::Sha256).toHex()));
+            const LoadedClip expected = test::loadOrFail(reference.filePath(QStringLiteral("variant_%1.bvh").arg(k + 1)));
+            const LoadedClip back = test::loadOrFail(path);
+            EXPECT_EQ(back.clip.skeleton.jointCount(), expected.clip.skeleton.jointCount());
+            EXPECT_EQ(back.clip.motion.frameCount(), expected.clip.motion.frameCount());
+            EXPECT_LE(test::maxPositionDifference(expected.clip, back.clip), 1e-3 * bodyHeight(expected.clip.skeleton));
+        }
+    }
 }
 
 TEST(Amplify, ReportsProgressAndStopsWhenCancelled)

@@ -187,7 +187,7 @@ TEST(AssimpImportFiles, ReadsFromAnyDevice)
     QByteArray bytes = file.readAll();
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::ReadOnly);
-    auto result = AssimpFormat().read(buffer, ReadOptions{QStringLiteral("memory.fbx"), {}});
+    auto result = readThroughAssimp(buffer, ReadOptions{QStringLiteral("memory.fbx"), {}});
     ASSERT_TRUE(result.ok()) << qPrintable(result.error().toString());
     EXPECT_EQ(result->clip.skeleton.jointCount(), 31);
 }
@@ -197,7 +197,7 @@ TEST(AssimpImportFiles, OldAndBrokenFbxAreRefusedClearly)
     auto readBytes = [](QByteArray bytes) {
         QBuffer buffer(&bytes);
         buffer.open(QIODevice::ReadOnly);
-        return AssimpFormat().read(buffer, ReadOptions{QStringLiteral("old.fbx"), {}});
+        return readThroughAssimp(buffer, ReadOptions{QStringLiteral("old.fbx"), {}});
     };
     // Binary FBX 6.1 header: magic, 0x1A 0x00, version 6100 little-endian.
     QByteArray binary("Kaydara FBX Binary  \0\x1a\0", 23);

@@ -155,7 +155,7 @@ TEST(BvhMalformed, MissingFileAndUnknownExtensionAreClearErrors)
     auto unknown = readMotionFile(QStringLiteral("/tmp/walk.xyz"));
     ASSERT_FALSE(unknown.ok());
     EXPECT_EQ(unknown.error().toString(),
-              QStringLiteral("/tmp/walk.xyz: unknown motion file type \"xyz\"; expected one of: bvh, gltf, glb, fbx, dae"));
+              QStringLiteral("/tmp/walk.xyz: unknown motion file type \"xyz\"; expected one of: bvh, fbx, glb, gltf, dae"));
 }
 
 TEST(BvhMalformed, FuzzFindingsStayFixed)

@@ -3,8 +3,8 @@
 // the small record parser below: offsets, the 13-byte null record closing every nested list,
 // the footer, exact key times). Blender's view of the same files: test_fbx_interop.
 
-#include "libevo/io/fbxformat.h"
 #include "libevo/io/fbxwriter.h"
+#include "libevo/io/motionformat.h"
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/rotation.h"

@@ -42,7 +42,7 @@ Result<LoadedClip> importBytes(QByteArray bytes, const QString& name)
     device.open(QIODevice::ReadOnly);
     ReadOptions options;
     options.fileName = QStringLiteral("/nonexistent-fuzz-folder/") + name;
-    return AssimpFormat().read(device, options);
+    return readThroughAssimp(device, options);
 }
 
 // Motion::operator== also compares a frame count only one constructor sets; compare what

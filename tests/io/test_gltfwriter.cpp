@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 using namespace evo;
 
@@ -239,10 +240,11 @@ void expectReadsBack(const Clip& clip, const QString& path)
 
 TEST(GltfFormat, OwnsTheGltfExtensionsAndWrites)
 {
-    for (const char* path : {"a.gltf", "b.GLB"}) {
+    const std::pair<const char*, const char*> claims[] = {{"a.gltf", "glTF 2.0"}, {"b.GLB", "glTF 2.0 binary"}};
+    for (const auto& [path, name] : claims) {
         const MotionFormat* format = formatForPath(QString::fromLatin1(path));
         ASSERT_NE(format, nullptr);
-        EXPECT_EQ(format->name(), QStringLiteral("glTF"));
+        EXPECT_EQ(format->name(), QString::fromLatin1(name));
         EXPECT_TRUE(format->canWrite());
     }
 }

@@ -23,13 +23,13 @@ ReadOptions optionsFor(const QString& path, const QString& take = {})
     return options;
 }
 
-// AssimpFormat::read, which uses the helper when there is one.
+// readThroughAssimp, which uses the helper when there is one.
 Result<LoadedClip> readThroughFormat(const QByteArray& bytes, const ReadOptions& options)
 {
     QByteArray copy = bytes;
     QBuffer device(&copy);
     device.open(QIODevice::ReadOnly);
-    return AssimpFormat().read(device, options);
+    return readThroughAssimp(device, options);
 }
 
 void expectSameLoad(const LoadedClip& a, const LoadedClip& b)
