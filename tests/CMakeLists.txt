@@ -167,7 +167,7 @@ gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIR
 evo_add_gui_test(test_panels PLATFORM offscreen SOURCES ui/test_panels.cpp)
 # Every shortcut of the real main window unique, and the keys reaching it from the docks' fields (X).
 evo_add_gui_test(test_shortcuts PLATFORM xcb SOURCES ui/test_shortcuts.cpp)
-evo_add_gui_test(test_export PLATFORM offscreen SOURCES ui/test_export.cpp)
+evo_add_gui_test(test_export PLATFORM offscreen SOURCES ui/test_export.cpp ui/test_filefilters.cpp)
 
 # Faults and limits (issue 8): atomic saves under injected faults and kills. The helper runs
 # as a child process that the test SIGKILLs mid-save.

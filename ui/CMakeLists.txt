@@ -11,6 +11,7 @@ add_library(evo_ui STATIC
   exportjob.cpp exportjob.h
   fieldkeys.cpp fieldkeys.h
   figures.cpp figures.h
+  filefilters.cpp filefilters.h
   genepanel.cpp genepanel.h
   historypanels.cpp historypanels.h
   inspectorpanel.cpp inspectorpanel.h

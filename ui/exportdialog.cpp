@@ -1,5 +1,9 @@
 #include "ui/exportdialog.h"
 
+#include "ui/filefilters.h"
+
+#include "libevo/io/motionformat.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -84,11 +88,8 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     folderRow->addWidget(browse);
 
     mFormat = new QComboBox(this);
-    mFormat->addItem(tr("BVH — same skeleton and channels as the input"), QStringLiteral("bvh"));
-    mFormat->addItem(tr("FBX 7.4 binary — Maya, MotionBuilder, Blender, Unreal, Unity"), QStringLiteral("fbx"));
-    mFormat->addItem(tr("glTF 2.0 binary (.glb) — game engines, the web"), QStringLiteral("glb"));
-    mFormat->addItem(tr("glTF 2.0 (.gltf, one file)"), QStringLiteral("gltf"));
-    mFormat->addItem(tr("Collada 1.4 (.dae) — Blender, older tools"), QStringLiteral("dae"));
+    for (const MotionFormat* format : writableFormats())
+        mFormat->addItem(format->description(), format->key()); // the key is what "export/format" stores
     mFormat->setCurrentIndex(std::max(0, mFormat->findData(settings.value(QStringLiteral("export/format"), QStringLiteral("bvh")))));
 
     mProfile = new QComboBox(this);
@@ -146,7 +147,7 @@ ExportDialog::ExportDialog(int selected, int library, int generation, const QStr
     });
     connect(browseTarget, &QPushButton::clicked, this, [this] {
         const QString file = QFileDialog::getOpenFileName(this, tr("Skeleton to Write On"), QFileInfo(mTarget->text()).absolutePath(),
-                                                          tr("Motion files (*.bvh *.fbx *.glb *.gltf *.dae);;All files (*)"));
+                                                          skeletonFileFilters());
         if (!file.isEmpty())
             mTarget->setText(file);
     });

@@ -19,7 +19,7 @@ struct ExportRequest {
     enum class Source { Selection, Library, Generation };
     Source source = Source::Selection;
     QString folder;
-    QString extension = QStringLiteral("bvh"); // bvh, fbx, glb, gltf or dae
+    QString extension = QStringLiteral("bvh"); // a writable format's key (writableFormatKeys()), also the files' extension
     // Tokens: {project} (the project's file name without extension), {generation}, {index}
     // (the individual's place in its generation, or the entry's in the library), {name} (the
     // library entry's name; for individuals "g<generation>-<index>").

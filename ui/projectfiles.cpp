@@ -6,6 +6,7 @@
 
 #include "ui/channeltree.h"
 #include "ui/document.h"
+#include "ui/filefilters.h"
 #include "ui/populationview.h"
 #include "ui/statusline.h"
 #include "ui/takedialog.h"
@@ -27,8 +28,6 @@ namespace evo {
 
 namespace {
 constexpr int kMaxRecent = 8;
-const char* const kFilters = "MotionEvo projects and motions (*.motionevo *.bvh *.fbx *.glb *.gltf *.dae);;"
-                             "MotionEvo projects (*.motionevo);;Motion files (*.bvh *.fbx *.glb *.gltf *.dae);;All files (*)";
 } // namespace
 
 
@@ -43,7 +42,7 @@ void MainWindow::importMotion()
 {
     QSettings settings;
     const QString path = QFileDialog::getOpenFileName(this, tr("Import Motion"), settings.value(QStringLiteral("lastFolder")).toString(),
-                                                      tr("Motion files (*.bvh *.fbx *.glb *.gltf *.dae)"));
+                                                      motionFileFilters());
     if (path.isEmpty())
         return;
     QString take;
@@ -186,9 +185,9 @@ void MainWindow::chooseAndOpen(bool motionOnly)
     if (!maybeSave())
         return;
     QSettings settings;
-    const QString path = QFileDialog::getOpenFileName(
-        this, motionOnly ? tr("New Project from Motion") : tr("Open"), settings.value(QStringLiteral("lastFolder")).toString(),
-        motionOnly ? tr("Motion files (*.bvh *.fbx *.glb *.gltf *.dae)") : tr(kFilters));
+    const QString path = QFileDialog::getOpenFileName(this, motionOnly ? tr("New Project from Motion") : tr("Open"),
+                                                      settings.value(QStringLiteral("lastFolder")).toString(),
+                                                      motionOnly ? motionFileFilters() : openFileFilters());
     if (path.isEmpty())
         return;
     settings.setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());

@@ -1,9 +1,10 @@
 // Exporting from the population view: file names from the pattern, never replacing a file
 // without being told to, cancelling between files.
 
-#include "ui/exportjob.h"
+#include "libevo/io/motionformat.h"
 #include "libevo/motion/bodyroles.h"
 #include "tests/support/testdata.h"
+#include "ui/exportjob.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -201,6 +202,41 @@ TEST(Export, AnUnwritableFolderIsReported)
     EXPECT_EQ(outcome.written, 0);
     ASSERT_EQ(outcome.errors.size(), 1);
     EXPECT_TRUE(outcome.errors[0].endsWith(QStringLiteral(": cannot create the folder"))) << outcome.errors[0].toStdString();
+}
+
+// The Format list is the registry's writable formats, in its order, each shown by its
+// description with its key as the value "export/format" remembers; a key stored by an earlier
+// version ("gltf") is chosen again, an unknown one falls back to BVH.
+TEST(Export, TheFormatListIsTheRegistrysWritableFormats)
+{
+    QSettings().remove(QStringLiteral("export"));
+    const QStringList descriptions{QStringLiteral("BVH — same skeleton and channels as the input"),
+                                   QStringLiteral("FBX 7.4 binary — Maya, MotionBuilder, Blender, Unreal, Unity"),
+                                   QStringLiteral("glTF 2.0 binary (.glb) — game engines, the web"),
+                                   QStringLiteral("glTF 2.0 (.gltf, one file)"),
+                                   QStringLiteral("Collada 1.4 (.dae) — Blender, older tools")};
+    {
+        ExportDialog dialog(1, 0, 0, QStringLiteral("walk"));
+        auto* format = dialog.findChild<QComboBox*>();
+        ASSERT_NE(format, nullptr);
+        QStringList texts, keys;
+        for (int i = 0; i < format->count(); ++i) {
+            texts << format->itemText(i);
+            keys << format->itemData(i).toString();
+        }
+        EXPECT_EQ(texts, descriptions);
+        EXPECT_EQ(keys, writableFormatKeys());
+        EXPECT_EQ(dialog.request().extension, QStringLiteral("bvh"));
+    }
+    QSettings().setValue(QStringLiteral("export/format"), QStringLiteral("gltf"));
+    {
+        ExportDialog dialog(1, 0, 0, QStringLiteral("walk"));
+        EXPECT_EQ(dialog.request().extension, QStringLiteral("gltf"));
+        EXPECT_EQ(dialog.findChild<QComboBox*>()->currentText(), descriptions[3]);
+    }
+    QSettings().setValue(QStringLiteral("export/format"), QStringLiteral("obj"));
+    EXPECT_EQ(ExportDialog(1, 0, 0, QStringLiteral("walk")).request().extension, QStringLiteral("bvh"));
+    QSettings().remove(QStringLiteral("export"));
 }
 
 // The dialog's preview names the real first file of the chosen source, and the "Keep spaces"
