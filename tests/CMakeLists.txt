@@ -56,6 +56,10 @@ evo_add_test(test_deform SOURCES
   deform/test_loop.cpp
   deform/test_mirrorgene.cpp)
 evo_add_test(test_resources SOURCES resources/test_sample.cpp)
+# The format registry: claims, filters, writable keys, a round trip per writable format over
+# every shared clip (read back through the import helper, as the app reads).
+evo_add_test(test_formats SOURCES io/test_motionformat.cpp)
+add_dependencies(test_formats motionevo-import)
 evo_add_test(test_bvh_interop SOURCES io/test_bvh_interop.cpp LABELS interop)
 evo_add_test(test_gltf SOURCES io/test_gltfwriter.cpp)
 evo_add_test(test_gltf_interop SOURCES io/test_gltf_interop.cpp LABELS interop)
@@ -163,7 +167,7 @@ gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIR
 evo_add_gui_test(test_panels PLATFORM offscreen SOURCES ui/test_panels.cpp)
 # Every shortcut of the real main window unique, and the keys reaching it from the docks' fields (X).
 evo_add_gui_test(test_shortcuts PLATFORM xcb SOURCES ui/test_shortcuts.cpp)
-evo_add_gui_test(test_export PLATFORM offscreen SOURCES ui/test_export.cpp)
+evo_add_gui_test(test_export PLATFORM offscreen SOURCES ui/test_export.cpp ui/test_filefilters.cpp)
 
 # Faults and limits (issue 8): atomic saves under injected faults and kills. The helper runs
 # as a child process that the test SIGKILLs mid-save.
