@@ -10,21 +10,43 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(EVO_BUILD_TESTS "Build the test suite and benchmarks" ON)
+# EVO_BUILD_GUI=OFF is the headless build for farm nodes: libevo, motionevo-cli and the import
+# helper, with Qt Core, Concurrent and Gui (the contact sheet draws with QPainter) but no Qt
+# Widgets, Qt3D or OpenGL; `cpack` then makes the motionevo-cli package only.
+option(EVO_BUILD_GUI "Build the desktop app (Qt Widgets, Qt3D, OpenGL)" ON)
+if(EVO_BUILD_GUI)
+  option(EVO_BUILD_TESTS "Build the test suite and benchmarks" ON)
+else()
+  option(EVO_BUILD_TESTS "Build the test suite and benchmarks" OFF)
+  if(EVO_BUILD_TESTS)
+    message(FATAL_ERROR "The test suite tests the desktop app too: build it with EVO_BUILD_GUI=ON")
+  endif()
+endif()
 option(EVO_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" ON)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Gui Widgets)
+# Only what is built is asked for: ui/CMakeLists.txt adds Widgets, Qt3D and OpenGL.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Concurrent Gui)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp 5.2 REQUIRED)
 
 qt_standard_project_setup()
+# Programs link only the libraries they use: Qt Gui's link interface brings OpenGL (libGLX,
+# libOpenGL), which motionevo-cli never calls, and a farm node need not install.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_link_options(LINKER:--as-needed)
+endif()
 add_compile_definitions(MOTIONEVO_VERSION="${PROJECT_VERSION}")
 
 # Sources of libevo are listed once, so the fuzz targets can compile the same files
 # with sanitizer instrumentation.
 add_subdirectory(libevo)
-add_subdirectory(ui)
-add_subdirectory(resources)
+add_subdirectory(sketch)
+if(EVO_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(EVO_BUILD_GUI)
+  add_subdirectory(resources)
+endif()
 add_subdirectory(app)
 add_subdirectory(packaging)
 

@@ -1,9 +1,16 @@
-# app/: only main.cpp files and argument parsing.
-qt_add_executable(motionevo WIN32 motionevo/main.cpp)
-target_link_libraries(motionevo PRIVATE evo_ui)
+# app/: the entry points: argument parsing and dispatch only.
 
-qt_add_executable(motionevo-cli cli/main.cpp)
-target_link_libraries(motionevo-cli PRIVATE evo evo_sketch) # evo_sketch (Qt Gui): `sheet`
+# motionevo-cli: one file per group of commands (app/cli/command.h has the table).
+qt_add_executable(motionevo-cli
+  cli/main.cpp
+  cli/command.cpp cli/command.h
+  cli/common.cpp cli/common.h
+  cli/clipcommands.cpp
+  cli/projectcommands.cpp
+  cli/crowdcommands.cpp
+  cli/sheetcommand.cpp
+)
+target_link_libraries(motionevo-cli PRIVATE evo evo_sketch) # evo_sketch (Qt Gui): `sheet`, `loop --plot`
 # `bench` without a project times the bundled sample.
 qt_add_resources(motionevo-cli "cli_samples"
   PREFIX "/samples"
@@ -18,5 +25,15 @@ target_link_libraries(motionevo-import PRIVATE evo)
 set_source_files_properties("${PROJECT_SOURCE_DIR}/libevo/io/importhelper.cpp" TARGET_DIRECTORY evo
   PROPERTIES COMPILE_DEFINITIONS "EVO_IMPORT_HELPER_IN_BUILD=\"$<TARGET_FILE:motionevo-import>\"")
 
-install(TARGETS motionevo motionevo-cli RUNTIME DESTINATION bin)
-install(TARGETS motionevo-import RUNTIME DESTINATION libexec/motionevo)
+# Two packages (packaging/CMakeLists.txt): motionevo-cli has the command line and the import
+# helper, motionevo the desktop app.
+install(TARGETS motionevo-cli RUNTIME DESTINATION bin COMPONENT cli)
+install(TARGETS motionevo-import RUNTIME DESTINATION libexec/motionevo COMPONENT cli)
+
+if(EVO_BUILD_GUI)
+  qt_add_executable(motionevo WIN32 motionevo/main.cpp)
+  target_link_libraries(motionevo PRIVATE evo_ui)
+  install(TARGETS motionevo RUNTIME DESTINATION bin COMPONENT gui)
+endif()
+target_compile_options(motionevo-cli PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(motionevo-cli PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING QT_NO_FOREACH)

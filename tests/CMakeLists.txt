@@ -74,14 +74,30 @@ evo_add_test(test_cli SOURCES app/test_cli.cpp LIBS Qt6::Core Qt6::Gui LABELS cl
 target_compile_definitions(test_cli PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 add_dependencies(test_cli motionevo-cli)
 
-# No layer includes one above it (core ← motion ← curves/filters ← deform ← evolve ← io ← ui ← app),
-# and libevo stays free of Qt Gui, Widgets and Qt3D; the fixture with a violation must fail.
+# No layer includes one above it (core ← motion ← curves/filters ← deform ← evolve ← io ← sketch ←
+# ui ← app), libevo stays free of Qt Gui, Widgets and Qt3D, and sketch of Widgets, Qt3D and
+# OpenGL; the fixtures with violations must fail.
 add_test(NAME Layering.NoLayerIncludesOneAboveIt
          COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
 add_test(NAME Layering.AnUpwardIncludeIsCaught
          COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/violation -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
 set_tests_properties(Layering.AnUpwardIncludeIsCaught PROPERTIES
   PASS_REGULAR_EXPRESSION "libevo/motion/upward.h \\(motion\\) includes libevo/evolve/amplify.h \\(evolve\\)")
+add_test(NAME Layering.Qt3DInSketchIsCaught
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/violation -P "${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake")
+set_tests_properties(Layering.Qt3DInSketchIsCaught PROPERTIES
+  PASS_REGULAR_EXPRESSION "sketch/usesqt3d.h includes <Qt3DCore>: sketch is Qt Gui only")
+
+# The headless build (EVO_BUILD_GUI=OFF) configured and built for real beside this one (in
+# BUILD-headless, at the same depth, so ccache finds its objects): no Qt
+# Widgets, Qt3D or OpenGL asked for or linked, its CLI runs, and its package is motionevo-cli
+# alone (label package).
+add_test(NAME Headless.BuildsTheCliWithoutWidgetsQt3DOrOpenGL
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_BINARY_DIR}-headless
+                 -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -DSAMPLE=${PROJECT_SOURCE_DIR}/resources/samples/walk.bvh -DSHARED=${EVO_SHARED_MOTIONS}
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/packaging/headless_build.cmake")
+set_tests_properties(Headless.BuildsTheCliWithoutWidgetsQt3DOrOpenGL PROPERTIES LABELS package TIMEOUT 1200 RUN_SERIAL TRUE)
 
 # A real one-node Slurm cluster runs the farm script (label farm; skipped only without Slurm).
 add_test(NAME Farm.SlurmArrayMergesIntoTheSingleRun
@@ -153,10 +169,10 @@ gtest_discover_tests(test_evolutioncontroller DISCOVERY_TIMEOUT 60 PROPERTIES LA
 evo_add_gui_test(test_population PLATFORM xcb SOURCES ui/test_population.cpp)
 
 # The 2D pose sketches (QPainter on a QImage): offscreen, its own main() (a QGuiApplication).
-add_executable(test_posesketch ui/render/test_posesketch.cpp)
-target_link_libraries(test_posesketch PRIVATE evo_testsupport evo_ui GTest::gtest)
+add_executable(test_posesketch sketch/test_posesketch.cpp)
+target_link_libraries(test_posesketch PRIVATE evo_testsupport evo_sketch GTest::gtest)
 gtest_discover_tests(test_posesketch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
-add_executable(test_sheet ui/render/test_sheet.cpp)
+add_executable(test_sheet sketch/test_sheet.cpp)
 target_link_libraries(test_sheet PRIVATE evo_testsupport evo_sketch GTest::gtest)
 gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 # The population view's docks on a real session, without the 3D grid.

@@ -1,4 +1,5 @@
 # evo_ui: widgets and views. May use every Qt module; talks to libevo through its API.
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
 add_library(evo_ui STATIC
   channelcolours.cpp channelcolours.h
   channeltree.cpp channeltree.h
@@ -24,16 +25,6 @@ add_library(evo_ui STATIC
 target_include_directories(evo_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(evo_ui PUBLIC evo Qt6::Widgets Qt6::Concurrent)
 
-# evo_sketch: the character geometry and the QPainter pose drawings (Qt Gui only, no widgets, no
-# Qt3D), shared by the app and `motionevo-cli sheet`.
-add_library(evo_sketch STATIC
-  render/charactermesh.cpp render/charactermesh.h
-  render/posesketch.cpp render/posesketch.h
-  render/wrapchart.cpp render/wrapchart.h
-  render/sheet.cpp render/sheet.h
-)
-target_include_directories(evo_sketch PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(evo_sketch PUBLIC evo Qt6::Gui)
 target_link_libraries(evo_ui PUBLIC evo_sketch)
 
 # ui/render: the 3D character view (Qt3D behind the CharacterScene interface) and the population's

@@ -5,7 +5,7 @@
 
 #include "ui/document.h"
 #include "ui/exportdialog.h"
-#include "ui/render/sheet.h"
+#include "sketch/sheet.h"
 
 #include <QApplication>
 #include <QDir>

@@ -6,9 +6,9 @@
 #include "ui/populationview.h"
 
 #include "ui/document.h"
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 #include "ui/render/playback.h"
-#include "ui/render/posesketch.h"
+#include "sketch/posesketch.h"
 
 #include "libevo/evolve/filtertable.h"
 #include "libevo/filters/contacts.h"

@@ -4,7 +4,7 @@
 #include "ui/evolutionpanels.h"
 #include "ui/historypanels.h"
 #include "ui/inspectorpanel.h"
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 #include "ui/render/playback.h"
 
 #include "libevo/evolve/filtertable.h"

@@ -36,6 +36,16 @@ CliRun cli(const QStringList& args)
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(), p.readAllStandardError()};
 }
 
+// A usage error's stderr: the message, then the command's usage (its usage line first).
+::testing::AssertionResult usageError(const CliRun& run, const QByteArray& message, const QByteArray& command)
+{
+    const QByteArray expected = "motionevo-cli: " + message + "\nUsage: motionevo-cli " + command + ' ';
+    if (run.exitCode == 2 && run.err.startsWith(expected))
+        return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "exit " << run.exitCode << ", stderr:\n" << run.err.constData() << "\nexpected to start with:\n"
+                                         << expected.constData();
+}
+
 QJsonObject json(const QByteArray& bytes)
 {
     QJsonParseError error;
@@ -179,7 +189,7 @@ TEST(Cli, ErrorsGoToStderrWithANonZeroExitCode)
 
     const CliRun unknown = cli({QStringLiteral("frobnicate")});
     EXPECT_EQ(unknown.exitCode, 2);
-    EXPECT_TRUE(unknown.err.startsWith("motionevo-cli: unknown command\n"));
+    EXPECT_TRUE(unknown.err.startsWith("motionevo-cli: unknown command \"frobnicate\"\nUsage: motionevo-cli COMMAND")) << unknown.err.constData();
 
     // An extension no format writes.
     const CliRun convertBad = cli({QStringLiteral("convert"), test::sharedMotion(QStringLiteral("mass_run.bvh")),
@@ -249,7 +259,7 @@ TEST(Cli, InitGenesPhenotypeAndConvertAProject)
         << outOfRange.err.constData();
     const CliRun notNumber = cli({QStringLiteral("phenotype"), project, QStringLiteral("--genome"), QStringLiteral("1,x"),
                                   QStringLiteral("--out"), varied});
-    EXPECT_EQ(notNumber.err, "motionevo-cli: --genome: value 2 (\"x\") is not a number\n");
+    EXPECT_TRUE(usageError(notNumber, "--genome: value 2 (\"x\") is not a number", "phenotype"));
 
     // A project as IN converts its embedded clip.
     const QString back = dir.filePath(QStringLiteral("back.bvh"));
@@ -314,8 +324,7 @@ TEST(Cli, FiltersReportsBalanceCollisionAndSkatePerFrame)
     EXPECT_FALSE(json(strict.out)[QStringLiteral("balance_pass")].toBool());
     const CliRun bad = cli({QStringLiteral("filters"), QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh"),
                             QStringLiteral("--balance-tolerance"), QStringLiteral("lots")});
-    EXPECT_EQ(bad.exitCode, 2);
-    EXPECT_EQ(bad.err, "motionevo-cli: --balance-tolerance: \"lots\" is not a number\n");
+    EXPECT_TRUE(usageError(bad, "--balance-tolerance: \"lots\" is not a number", "filters"));
 }
 
 // Issue 12: judged against the input, a clip adds nothing over itself; another skeleton or
@@ -394,8 +403,7 @@ TEST(Cli, EvolveWritesEveryGenerationAndTheProjectWithItsHistory)
     EXPECT_EQ(first.readAll(), again0.readAll());
     const CliRun badSeed = cli({QStringLiteral("evolve"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"), QStringLiteral("--seed"),
                                 QStringLiteral("-1"), QStringLiteral("--out"), dir.filePath(QStringLiteral("y"))});
-    EXPECT_EQ(badSeed.exitCode, 2);
-    EXPECT_EQ(badSeed.err, "motionevo-cli: --seed: \"-1\" is not a whole number from 0 to 18446744073709551615\n");
+    EXPECT_TRUE(usageError(badSeed, "--seed: \"-1\" is not a whole number from 0 to 18446744073709551615", "evolve"));
     const CliRun unknown = cli({QStringLiteral("evolve"), QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo"), QStringLiteral("--filters"),
                                 QStringLiteral("beauty"), QStringLiteral("--out"), dir.filePath(QStringLiteral("x"))});
     EXPECT_EQ(unknown.exitCode, 1);
@@ -520,8 +528,7 @@ TEST(Cli, AmplifyRefusesBadArgumentsWithClearMessages)
     EXPECT_EQ(library.exitCode, 1);
     EXPECT_EQ(library.err, "motionevo-cli: the library is empty: there are no library motions to breed from\n");
     const CliRun shard = amplify(base + QStringList{QStringLiteral("--shard"), QStringLiteral("3/2")});
-    EXPECT_EQ(shard.exitCode, 2);
-    EXPECT_EQ(shard.err, "motionevo-cli: --shard: \"3/2\" is not i/n with 1 ≤ i ≤ n (shard i of n, e.g. 2/4)\n");
+    EXPECT_TRUE(usageError(shard, "--shard: \"3/2\" is not i/n with 1 ≤ i ≤ n (shard i of n, e.g. 2/4)", "amplify"));
     const CliRun garbled = amplify(base + QStringList{QStringLiteral("--shard"), QStringLiteral("two")});
     EXPECT_EQ(garbled.exitCode, 2);
     EXPECT_TRUE(garbled.err.startsWith("motionevo-cli: --shard: \"two\" is not i/n")) << garbled.err.constData();
@@ -532,15 +539,13 @@ TEST(Cli, AmplifyRefusesBadArgumentsWithClearMessages)
     EXPECT_EQ(format.exitCode, 1);
     EXPECT_EQ(format.err, "motionevo-cli: unknown format \"obj\"; expected bvh, fbx, glb or dae\n");
     const CliRun timing = amplify(base + QStringList{QStringLiteral("--timing"), QStringLiteral("offset=lots")});
-    EXPECT_EQ(timing.exitCode, 2);
-    EXPECT_EQ(timing.err,
-              "motionevo-cli: --timing: \"offset=lots\" is not offset=F,speed=A:B (F a fraction of the clip, A:B speed ratios)\n");
+    EXPECT_TRUE(usageError(timing, "--timing: \"offset=lots\" is not offset=F,speed=A:B (F a fraction of the clip, A:B speed ratios)",
+                           "amplify"));
     const CliRun speed = amplify(base + QStringList{QStringLiteral("--timing"), QStringLiteral("speed=3:2")});
     EXPECT_EQ(speed.exitCode, 1);
     EXPECT_EQ(speed.err, "motionevo-cli: the speed range must be A:B with 0.1 ≤ A ≤ B ≤ 10, not 3:2\n");
     const CliRun noCount = amplify({QStringLiteral("--out"), out});
-    EXPECT_EQ(noCount.exitCode, 2);
-    EXPECT_TRUE(noCount.err.startsWith("motionevo-cli: expected P.motionevo, --count N and --out DIR\n"));
+    EXPECT_TRUE(usageError(noCount, "expected P.motionevo, --count N and --out DIR", "amplify"));
     EXPECT_FALSE(QDir(out).exists() && !QDir(out).isEmpty()); // nothing written by any of them
 }
 
@@ -864,6 +869,58 @@ TEST(Cli, ProgressAsJsonAndExitCodes)
               2);
     EXPECT_EQ(cli({QStringLiteral("transmogrify")}).exitCode, 2);
     EXPECT_EQ(cli({QStringLiteral("--version")}).exitCode, 0);
+}
+
+// Each command takes its own options and refuses the others' with its usage (exit 2); its
+// --help (and `help COMMAND`) prints that usage on stdout; the overview lists every command.
+TEST(Cli, EachCommandTakesOnlyItsOwnOptions)
+{
+    QTemporaryDir dir;
+    const QString walk = QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh"), project = QStringLiteral(EVO_SAMPLE_DIR "/walk.motionevo");
+    const CliRun count = cli({QStringLiteral("info"), walk, QStringLiteral("--count"), QStringLiteral("3")});
+    EXPECT_TRUE(usageError(count, "Unknown option 'count'.", "info"));
+    EXPECT_TRUE(count.err.contains("\n  -t, --take <take>")) << count.err.constData(); // info's own option is listed
+    EXPECT_FALSE(count.err.contains("--count")) << count.err.constData();
+    EXPECT_TRUE(count.out.isEmpty());
+    // Another command's option, each way round; nothing is written.
+    const QString out = dir.filePath(QStringLiteral("x.bvh"));
+    EXPECT_TRUE(usageError(cli({QStringLiteral("convert"), walk, out, QStringLiteral("--seed"), QStringLiteral("2")}),
+                           "Unknown option 'seed'.", "convert"));
+    EXPECT_TRUE(usageError(cli({QStringLiteral("amplify"), project, QStringLiteral("--count"), QStringLiteral("3"), QStringLiteral("--take"),
+                                QStringLiteral("0"), QStringLiteral("--out"), dir.filePath(QStringLiteral("crowd"))}),
+                           "Unknown option 'take'.", "amplify"));
+    EXPECT_TRUE(usageError(cli({QStringLiteral("genes"), project, QStringLiteral("--json")}), "Unknown option 'json'.", "genes"));
+    EXPECT_TRUE(usageError(cli({QStringLiteral("merge"), dir.path(), QStringLiteral("--format"), QStringLiteral("fbx")}),
+                           "Unknown option 'format'.", "merge"));
+    EXPECT_FALSE(QFile::exists(out));
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("crowd"))));
+    // A value for an option that takes none, and a missing value.
+    EXPECT_TRUE(usageError(cli({QStringLiteral("info"), walk, QStringLiteral("--take")}), "Missing value after '--take'.", "info"));
+
+    // --help and `help COMMAND`: the same usage, on stdout, exit 0.
+    const CliRun help = cli({QStringLiteral("amplify"), QStringLiteral("--help")});
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_TRUE(help.out.startsWith("Usage: motionevo-cli amplify P.motionevo --count N --out DIR")) << help.out.constData();
+    for (const char* option : {"--count <N>", "--shard <i/n>", "--progress <text|json>", "--profile <engine>", "--foot-lock <on|off>"})
+        EXPECT_TRUE(help.out.contains(option)) << option;
+    EXPECT_FALSE(help.out.contains("--take")) << help.out.constData();
+    EXPECT_EQ(cli({QStringLiteral("help"), QStringLiteral("amplify")}).out, help.out);
+    EXPECT_EQ(cli({QStringLiteral("help"), QStringLiteral("nothing")}).exitCode, 2);
+
+    // The overview names every command once, in the table's order, and the exit codes.
+    const CliRun overview = cli({QStringLiteral("--help")});
+    EXPECT_EQ(overview.exitCode, 0);
+    qsizetype at = 0;
+    for (const char* command : {"info", "positions", "body", "convert", "loop", "mirror", "retarget", "init", "genes", "phenotype",
+                                "filters", "evolve", "amplify", "merge", "bench", "sheet"}) {
+        const qsizetype next = overview.out.indexOf("\n  " + QByteArray(command) + ' ', at);
+        EXPECT_GT(next, at - 1) << command << " missing or out of order";
+        at = std::max(at, next);
+    }
+    EXPECT_TRUE(overview.out.contains("Exit codes: 0 done, 1 an input or run error (the message says which), 2 a usage error."));
+    const CliRun none = cli({});
+    EXPECT_EQ(none.exitCode, 2);
+    EXPECT_TRUE(none.err.startsWith("motionevo-cli: no command given\nUsage: motionevo-cli COMMAND")) << none.err.constData();
 }
 
 TEST(Cli, LoopClosesAMocapWalkAndAmplifyOffsetsOnlyLoops)

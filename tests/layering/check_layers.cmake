@@ -1,7 +1,8 @@
 # Fails when a source file includes a layer above its own (cmake -DSOURCE_DIR=… -P this file):
-#   core ← motion ← curves, filters ← deform ← evolve ← io ← ui ← app
-# (curves and filters share a level and do not include each other), and when libevo includes Qt
-# Widgets, Qt Gui or Qt3D (the engine is Qt Core, Concurrent, Eigen and Assimp only).
+#   core ← motion ← curves, filters ← deform ← evolve ← io ← sketch ← ui ← app
+# (curves and filters share a level and do not include each other), when libevo includes Qt
+# Widgets, Qt Gui or Qt3D (the engine is Qt Core, Concurrent, Eigen and Assimp only), and when
+# sketch includes Qt Widgets, Qt3D or OpenGL (it is Qt Gui only, for the headless build).
 cmake_minimum_required(VERSION 3.20)
 set(rank_core 0)
 set(rank_motion 1)
@@ -10,13 +11,14 @@ set(rank_filters 2)
 set(rank_deform 3)
 set(rank_evolve 4)
 set(rank_io 5)
-set(rank_ui 6)
-set(rank_app 7)
+set(rank_sketch 6)
+set(rank_ui 7)
+set(rank_app 8)
 
 function(layer_of path out)
   if(path MATCHES "^libevo/([a-z]+)/")
     set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
-  elseif(path MATCHES "^(ui|app)/")
+  elseif(path MATCHES "^(sketch|ui|app)/")
     set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
   else()
     set(${out} "" PARENT_SCOPE)
@@ -25,6 +27,7 @@ endfunction()
 
 file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}"
      "${SOURCE_DIR}/libevo/*.h" "${SOURCE_DIR}/libevo/*.cpp"
+     "${SOURCE_DIR}/sketch/*.h" "${SOURCE_DIR}/sketch/*.cpp"
      "${SOURCE_DIR}/ui/*.h" "${SOURCE_DIR}/ui/*.cpp"
      "${SOURCE_DIR}/app/*.h" "${SOURCE_DIR}/app/*.cpp")
 set(violations 0)
@@ -32,7 +35,7 @@ set(checked 0)
 foreach(file IN LISTS files)
   layer_of("${file}" mine)
   if(NOT DEFINED rank_${mine})
-    message(SEND_ERROR "${file}: not in a known layer (libevo/<core|motion|curves|filters|deform|evolve|io>, ui, app)")
+    message(SEND_ERROR "${file}: not in a known layer (libevo/<core|motion|curves|filters|deform|evolve|io>, sketch, ui, app)")
     math(EXPR violations "${violations} + 1")
     continue()
   endif()
@@ -50,6 +53,9 @@ foreach(file IN LISTS files)
       endif()
     elseif(file MATCHES "^libevo/" AND line MATCHES "^#include <(QtWidgets|QtGui|Qt3D[A-Za-z]*|QWidget|QGuiApplication|QImage|QPainter|QOpenGL[A-Za-z]*)[/>]")
       message(SEND_ERROR "${file} includes <${CMAKE_MATCH_1}>: libevo is Qt Core, Concurrent, Eigen and Assimp only")
+      math(EXPR violations "${violations} + 1")
+    elseif(file MATCHES "^sketch/" AND line MATCHES "^#include <(QtWidgets|QtOpenGL[A-Za-z]*|Qt3D[A-Za-z]*|QWidget|QApplication|QOpenGL[A-Za-z]*|GL/[a-z]+\\.h)[/>]?")
+      message(SEND_ERROR "${file} includes <${CMAKE_MATCH_1}>: sketch is Qt Gui only (the headless build has no Widgets, Qt3D or OpenGL)")
       math(EXPR violations "${violations} + 1")
     endif()
   endforeach()

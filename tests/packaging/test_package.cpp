@@ -1,6 +1,7 @@
-// The Debian package as a user's machine gets it: `cpack -G DEB` from this build, then its
-// control fields, its files, and the desktop entry, AppStream metadata and MIME type checked
-// by the tools the desktop itself uses. Label `package`.
+// The Debian packages as a user's machine gets them: `cpack -G DEB` from this build makes
+// motionevo (the app) and motionevo-cli (the command line, for farm nodes); then their control
+// fields, their files, and the desktop entry, AppStream metadata and MIME type checked by the
+// tools the desktop itself uses. Label `package`.
 
 #include <QDir>
 #include <QFile>
@@ -34,55 +35,100 @@ ProcessRun run(const QString& program, const QStringList& args, const QString& w
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAll())};
 }
 
-// The package, built once (ctest runs every test in a process of its own, and cpack takes a
-// while): its path and where it was unpacked.
+// The two packages, built once (ctest runs every test in a process of its own, and cpack takes
+// a while): their paths, and one folder both were unpacked into, as a machine that installed
+// motionevo (and so motionevo-cli) has them.
 struct Built {
     QTemporaryDir dir;
-    QString deb, root, log;
+    QString app, cli, root, log;
 };
 
-const Built& package()
+const Built& packages()
 {
     static Built* built = [] {
         auto* b = new Built;
         const ProcessRun cpack = run(QStringLiteral("cpack"), {QStringLiteral("-G"), QStringLiteral("DEB"), QStringLiteral("-B"), b->dir.path()},
                                      QStringLiteral(EVO_BUILD_DIR));
         b->log = cpack.out;
-        const QStringList debs = QDir(b->dir.path()).entryList({QStringLiteral("*.deb")});
-        if (cpack.exitCode == 0 && debs.size() == 1) {
-            b->deb = QDir(b->dir.path()).filePath(debs.front());
-            b->root = QDir(b->dir.path()).filePath(QStringLiteral("root"));
-            run(QStringLiteral("dpkg-deb"), {QStringLiteral("-x"), b->deb, b->root});
+        const QDir dir(b->dir.path());
+        if (cpack.exitCode == 0 && dir.entryList({QStringLiteral("*.deb")}).size() == 2) {
+            b->app = dir.filePath(QStringLiteral("motionevo_0.1.0_amd64.deb"));
+            b->cli = dir.filePath(QStringLiteral("motionevo-cli_0.1.0_amd64.deb"));
+            b->root = dir.filePath(QStringLiteral("root"));
+            for (const QString& deb : {b->app, b->cli})
+                run(QStringLiteral("dpkg-deb"), {QStringLiteral("-x"), deb, b->root});
         }
         return b;
     }();
     return *built;
 }
 
-QString field(const char* name)
+QString field(const QString& deb, const char* name)
 {
-    return run(QStringLiteral("dpkg-deb"), {QStringLiteral("-f"), package().deb, QString::fromLatin1(name)}).out.trimmed();
+    return run(QStringLiteral("dpkg-deb"), {QStringLiteral("-f"), deb, QString::fromLatin1(name)}).out.trimmed();
+}
+
+// The files a package installs, sorted, without the leading "./" and without folders.
+QStringList contents(const QString& deb)
+{
+    QStringList files;
+    for (const QString& line : run(QStringLiteral("dpkg-deb"), {QStringLiteral("-c"), deb}).out.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+        if (!line.startsWith(QLatin1Char('d')))
+            files << line.section(QLatin1String(" ./"), 1).section(QLatin1String(" -> "), 0, 0);
+    files.sort();
+    return files;
+}
+
+bool dependsOn(const QString& depends, const QString& package)
+{
+    return depends.contains(QRegularExpression(QStringLiteral("(^|, )%1( \\(|,|$)").arg(QRegularExpression::escape(package))));
 }
 
 QString installed(const QString& path)
 {
-    return QDir(package().root).filePath(path);
+    return QDir(packages().root).filePath(path);
 }
-
 
 void checkControlFieldsAndComputedDependencies()
 {
-    EXPECT_EQ(field("Package"), QStringLiteral("motionevo"));
-    EXPECT_EQ(field("Version"), QStringLiteral("0.1.0"));
-    EXPECT_EQ(field("Architecture"), QStringLiteral("amd64"));
-    EXPECT_EQ(field("Section"), QStringLiteral("graphics"));
-    // Computed by dpkg-shlibdeps from the binaries: the Qt 6 and Qt3D libraries and Assimp.
-    const QString depends = field("Depends");
+    const QString app = packages().app, cli = packages().cli;
+    EXPECT_EQ(field(app, "Package"), QStringLiteral("motionevo"));
+    EXPECT_EQ(field(cli, "Package"), QStringLiteral("motionevo-cli"));
+    for (const QString& deb : {app, cli}) {
+        EXPECT_EQ(field(deb, "Version"), QStringLiteral("0.1.0"));
+        EXPECT_EQ(field(deb, "Architecture"), QStringLiteral("amd64"));
+        EXPECT_EQ(field(deb, "Section"), QStringLiteral("graphics"));
+    }
+    EXPECT_TRUE(field(cli, "Description").startsWith(QStringLiteral("MotionEvo's command line, for scripts and render farms\n")))
+        << field(cli, "Description").toStdString();
+    // Computed by dpkg-shlibdeps from each package's binaries. The app: the Qt 6 and Qt3D
+    // libraries, and the command line package of the same version (its import helper).
+    const QString appDepends = field(app, "Depends");
     for (const char* package : {"libqt6core6", "libqt6gui6", "libqt6widgets6", "libqt6concurrent6", "libqt63dcore6",
                                 "libqt63drender6", "libqt63dextras6", "libassimp5", "libstdc++6"})
-        EXPECT_TRUE(depends.contains(QRegularExpression(QStringLiteral("(^|, )%1( \\(|,|$)").arg(QRegularExpression::escape(QString::fromLatin1(package))))))
-            << package << " missing from: " << depends.toStdString();
-    EXPECT_EQ(field("Recommends"), QStringLiteral("libgl1-mesa-dri"));
+        EXPECT_TRUE(dependsOn(appDepends, QString::fromLatin1(package))) << package << " missing from: " << appDepends.toStdString();
+    EXPECT_TRUE(appDepends.contains(QStringLiteral("motionevo-cli (= 0.1.0)"))) << appDepends.toStdString();
+    EXPECT_EQ(field(app, "Recommends"), QStringLiteral("libgl1-mesa-dri"));
+    // The command line: Qt Core, Concurrent and Gui and Assimp, nothing of the desktop.
+    const QString cliDepends = field(cli, "Depends");
+    for (const char* package : {"libqt6core6", "libqt6gui6", "libqt6concurrent6", "libassimp5", "libstdc++6"})
+        EXPECT_TRUE(dependsOn(cliDepends, QString::fromLatin1(package))) << package << " missing from: " << cliDepends.toStdString();
+    for (const char* desktop : {"libqt6widgets6", "libqt63dcore6", "libqt63drender6", "libqt6opengl6", "libqt6openglwidgets6", "motionevo"})
+        EXPECT_FALSE(dependsOn(cliDepends, QString::fromLatin1(desktop))) << desktop << " in: " << cliDepends.toStdString();
+    EXPECT_EQ(field(cli, "Recommends"), QString());
+}
+
+void checkWhatEachPackageHolds()
+{
+    const QStringList cli = contents(packages().cli), app = contents(packages().app);
+    EXPECT_EQ(cli, (QStringList{QStringLiteral("usr/bin/motionevo-cli"), QStringLiteral("usr/libexec/motionevo/motionevo-import"),
+                                QStringLiteral("usr/share/doc/motionevo-cli/README.md"),
+                                QStringLiteral("usr/share/motionevo/samples/walk.bvh"),
+                                QStringLiteral("usr/share/motionevo/samples/walk.motionevo")}))
+        << cli.join(QLatin1Char(' ')).toStdString();
+    EXPECT_TRUE(app.contains(QStringLiteral("usr/bin/motionevo")));
+    for (const QString& file : cli)
+        EXPECT_FALSE(app.contains(file)) << file.toStdString() << " is in both packages";
 }
 
 void checkProgramsSampleAndDesktopFiles()
@@ -94,7 +140,8 @@ void checkProgramsSampleAndDesktopFiles()
     for (const char* file : {"usr/share/applications/org.motionevo.motionevo.desktop",
                              "usr/share/metainfo/org.motionevo.motionevo.metainfo.xml", "usr/share/mime/packages/motionevo.xml",
                              "usr/share/icons/hicolor/scalable/apps/motionevo.svg", "usr/share/motionevo/samples/walk.motionevo",
-                             "usr/share/motionevo/samples/walk.bvh", "usr/share/doc/motionevo/README.md"})
+                             "usr/share/motionevo/samples/walk.bvh", "usr/share/doc/motionevo/README.md",
+                             "usr/share/doc/motionevo-cli/README.md"})
         EXPECT_TRUE(QFileInfo(installed(QString::fromLatin1(file))).isFile()) << file;
     for (int size : {16, 24, 32, 48, 64, 128, 256}) {
         const QImage icon(installed(QStringLiteral("usr/share/icons/hicolor/%1x%1/apps/motionevo.png").arg(size)));
@@ -146,10 +193,14 @@ void checkMimeType()
 
 TEST(Package, DebianPackageInstallsAndIntegratesWithTheDesktop)
 {
-    ASSERT_FALSE(package().deb.isEmpty()) << "cpack made no package:\n" << package().log.toStdString();
+    ASSERT_FALSE(packages().app.isEmpty()) << "cpack made not the two packages:\n" << packages().log.toStdString();
     {
         SCOPED_TRACE("control fields and computed dependencies");
         checkControlFieldsAndComputedDependencies();
+    }
+    {
+        SCOPED_TRACE("what each package holds");
+        checkWhatEachPackageHolds();
     }
     {
         SCOPED_TRACE("the programs, the sample and the desktop files");

@@ -1,6 +1,6 @@
 #include "ui/render/qt3dcharacterscene.h"
 
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 
 #include "libevo/motion/bodyparts.h"
 

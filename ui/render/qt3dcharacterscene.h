@@ -1,7 +1,7 @@
 #pragma once
 
 #include "ui/render/characterscene.h"
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 
 #include <QByteArray>
 #include <QPointF>

@@ -3,7 +3,7 @@
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "libevo/motion/skeleton.h"
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 #include "ui/render/tilelayout.h"
 
 #include <Eigen/Core>

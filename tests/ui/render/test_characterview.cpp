@@ -10,7 +10,7 @@
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
 #include "tests/ui/render/scenetest.h"
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 #include "ui/render/playback.h"
 #include "ui/render/qt3dcharacterscene.h"
 

@@ -9,7 +9,7 @@
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 #include "ui/render/tileview.h"
 #include "ui/timelinebar.h"
 

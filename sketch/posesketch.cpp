@@ -1,7 +1,7 @@
-#include "ui/render/posesketch.h"
+#include "sketch/posesketch.h"
 
 #include "libevo/motion/bodyparts.h"
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 
 #include <Eigen/Eigenvalues>
 #include <QFont>

@@ -1,4 +1,4 @@
-#include "ui/render/wrapchart.h"
+#include "sketch/wrapchart.h"
 
 #include <QPainter>
 #include <QPainterPath>

@@ -1,6 +1,6 @@
 // Contact sheets from files, folders and projects (offscreen: no display needed).
 
-#include "ui/render/sheet.h"
+#include "sketch/sheet.h"
 #include "tests/support/testdata.h"
 
 #include "libevo/io/projectfile.h"

@@ -7,7 +7,7 @@
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
 #include "tests/support/testdata.h"
-#include "ui/render/posesketch.h"
+#include "sketch/posesketch.h"
 
 #include <Eigen/Geometry>
 #include <QDir>

@@ -1,4 +1,4 @@
-#include "ui/render/charactermesh.h"
+#include "sketch/charactermesh.h"
 
 #include "libevo/motion/bodyparts.h"
 

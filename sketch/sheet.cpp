@@ -1,6 +1,6 @@
-#include "ui/render/sheet.h"
+#include "sketch/sheet.h"
 
-#include "ui/render/posesketch.h"
+#include "sketch/posesketch.h"
 
 #include "libevo/io/motionformat.h"
 #include "libevo/io/projectfile.h"
