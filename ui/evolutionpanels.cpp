@@ -168,7 +168,7 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent)
         box->setToolTip(tip);
         return box;
     };
-    const auto label = [this](FilterId id) { return tr(filterDescriptor(id).label); };
+    const auto label = [](FilterId id) { return tr(filterDescriptor(id).label); };
     const auto unit = [](FilterId id) { return QString::fromUtf8(filterDescriptor(id).unit); };
     mBalance = group(label(FilterId::Balance), tr("Breed again any child that would fall over: its weight must stay over its feet "
                                                   "about as well as in the input clip"));

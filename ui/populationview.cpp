@@ -796,8 +796,8 @@ QString PopulationView::describe(int individual) const
     const FilterScores& s = ind.scores;
     // Scores are what the child adds over the input, with units, against the tolerance, and
     // where it is worst.
-    auto line = [this](const QString& name, bool enabled, bool applicable, const QString& note, double score,
-                       const QString& unit, double tolerance, bool pass, int frame, const QString& pair = {}) {
+    auto line = [](const QString& name, bool enabled, bool applicable, const QString& note, double score,
+                   const QString& unit, double tolerance, bool pass, int frame, const QString& pair = {}) {
         if (!applicable)
             return tr("%1: not applicable — %2").arg(name, note);
         if (!enabled)

@@ -156,14 +156,15 @@ Result<ProfilePlan> planProfile(const Clip& input, const ExportProfile& profile)
 
 QJsonObject profilePlanJson(const ProfilePlan& plan)
 {
-    QJsonObject o{{"name", plan.profile.name},
-                  {"units", plan.profile.metresPerUnit == 1.0 ? QStringLiteral("m") : plan.profile.metresPerUnit == 0.01
-                                                                   ? QStringLiteral("cm")
-                                                                   : QString::number(plan.profile.metresPerUnit)},
-                  {"up", plan.profile.axes.up.name()},
-                  {"forward", plan.profile.axes.forward.name()},
-                  {"rootMotion", rootMotionName(plan.profile.rootMotion)},
-                  {"heightMetres", plan.size.heightMetres}};
+    QJsonObject o{{QStringLiteral("name"), plan.profile.name},
+                  {QStringLiteral("units"),
+                   plan.profile.metresPerUnit == 1.0        ? QStringLiteral("m")
+                       : plan.profile.metresPerUnit == 0.01 ? QStringLiteral("cm")
+                                                            : QString::number(plan.profile.metresPerUnit)},
+                  {QStringLiteral("up"), plan.profile.axes.up.name()},
+                  {QStringLiteral("forward"), plan.profile.axes.forward.name()},
+                  {QStringLiteral("rootMotion"), rootMotionName(plan.profile.rootMotion)},
+                  {QStringLiteral("heightMetres"), plan.size.heightMetres}};
     if (!plan.size.note.isEmpty())
         o[QStringLiteral("note")] = plan.size.note;
     return o;

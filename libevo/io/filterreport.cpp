@@ -94,7 +94,7 @@ QJsonArray frameTerms(const std::vector<double>& perFrame)
 {
     QJsonArray out;
     for (const FrameTerm& t : worstFrames(perFrame, kReportedWorst))
-        out.append(QJsonObject{{"frame", t.frame}, {"value", t.value}});
+        out.append(QJsonObject{{QStringLiteral("frame"), t.frame}, {QStringLiteral("value"), t.value}});
     return out;
 }
 // The keys a reader needs to trust the figures, as JSON members without the braces.
@@ -114,15 +114,15 @@ QByteArray judgementMembers(const FilterReport& r)
     }
     QJsonArray pairs;
     for (int i = 0; i < std::min(int(r.worstPairNames.size()), kReportedWorst); ++i)
-        pairs.append(QJsonObject{{"pair", r.worstPairNames[i]}, {"volume", j.collision.worstPairVolume[size_t(i)]}});
-    const QJsonObject o{
-        {"judged", r.againstReference ? QStringLiteral("reference") : QStringLiteral("absolute")},
-        {"applicable", applicable},
-        {"notes", notes},
-        {"units", units},
-        {"worst_frames", worst},
-        {"worst_pairs", pairs},
-        {"added", added}};
+        pairs.append(
+            QJsonObject{{QStringLiteral("pair"), r.worstPairNames[i]}, {QStringLiteral("volume"), j.collision.worstPairVolume[size_t(i)]}});
+    const QJsonObject o{{QStringLiteral("judged"), r.againstReference ? QStringLiteral("reference") : QStringLiteral("absolute")},
+                        {QStringLiteral("applicable"), applicable},
+                        {QStringLiteral("notes"), notes},
+                        {QStringLiteral("units"), units},
+                        {QStringLiteral("worst_frames"), worst},
+                        {QStringLiteral("worst_pairs"), pairs},
+                        {QStringLiteral("added"), added}};
     QByteArray text = QJsonDocument(o).toJson(QJsonDocument::Compact);
     return text.mid(1, text.size() - 2);
 }

@@ -74,11 +74,17 @@ Status runScriptedEvolution(const Project& project, const QString& projectName, 
         for (int p : selected)
             parents.append(p);
         const VarietyFigures variety = measureVariety(project.input, motions);
-        const QJsonObject varietyJson{{"median", variety.median}, {"most", variety.most},
-                                      {"spread16", variety.groupSpread}, {"distinct3", variety.distinct}};
-        report(QJsonDocument(QJsonObject{{"generation", gen.id}, {"ms", ms}, {"rejected", gen.rejected},
-                                         {"best_effort", bestEffort}, {"dispersed", gen.dispersed}, {"parents", parents},
-                                         {"variety", varietyJson}})
+        const QJsonObject varietyJson{{QStringLiteral("median"), variety.median},
+                                      {QStringLiteral("most"), variety.most},
+                                      {QStringLiteral("spread16"), variety.groupSpread},
+                                      {QStringLiteral("distinct3"), variety.distinct}};
+        report(QJsonDocument(QJsonObject{{QStringLiteral("generation"), gen.id},
+                                         {QStringLiteral("ms"), ms},
+                                         {QStringLiteral("rejected"), gen.rejected},
+                                         {QStringLiteral("best_effort"), bestEffort},
+                                         {QStringLiteral("dispersed"), gen.dispersed},
+                                         {QStringLiteral("parents"), parents},
+                                         {QStringLiteral("variety"), varietyJson}})
                    .toJson(QJsonDocument::Compact));
     }
     Project result = project;

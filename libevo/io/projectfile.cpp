@@ -33,7 +33,7 @@ constexpr int kMaxHarmonics = 16;
 // The input clip: its name, its BVH text and, when the file it came from said, its units.
 QJsonObject clipJson(const Clip& clip)
 {
-    QJsonObject o{{"name", clip.name}, {"bvh", QString::fromUtf8(writeBvh(clip))}};
+    QJsonObject o{{QStringLiteral("name"), clip.name}, {QStringLiteral("bvh"), QString::fromUtf8(writeBvh(clip))}};
     if (clip.metresPerUnit > 0.0)
         o[QStringLiteral("metresPerUnit")] = clip.metresPerUnit;
     return o;
@@ -51,26 +51,27 @@ QJsonObject deformerJson(const LatticeDeformer& d)
 {
     QJsonArray channels;
     for (const LatticeChannel& c : d.channels)
-        channels.append(QJsonObject{{"channel", c.ref.label()}, {"min", c.minValue}, {"max", c.maxValue}});
-    return {{"kind", "lattice"},
-            {"name", d.name},
-            {"channels", channels},
-            {"startFrame", d.startFrame},
-            {"endFrame", d.endFrame},
-            {"columns", d.columns},
-            {"rows", d.rows},
-            {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
+        channels.append(QJsonObject{
+            {QStringLiteral("channel"), c.ref.label()}, {QStringLiteral("min"), c.minValue}, {QStringLiteral("max"), c.maxValue}});
+    return {{QStringLiteral("kind"), QStringLiteral("lattice")},
+            {QStringLiteral("name"), d.name},
+            {QStringLiteral("channels"), channels},
+            {QStringLiteral("startFrame"), d.startFrame},
+            {QStringLiteral("endFrame"), d.endFrame},
+            {QStringLiteral("columns"), d.columns},
+            {QStringLiteral("rows"), d.rows},
+            {QStringLiteral("attributes"), attributesJson(d.attributeNames(), d.attributes)}};
 }
 
 QJsonObject deformerJson(const ScaleOffsetDeformer& d)
 {
     QJsonArray channels;
     for (const ScaleOffsetChannel& c : d.channels)
-        channels.append(QJsonObject{{"channel", c.ref.label()}, {"pivot", c.pivot}});
-    return {{"kind", "scaleOffset"},
-            {"name", d.name},
-            {"channels", channels},
-            {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
+        channels.append(QJsonObject{{QStringLiteral("channel"), c.ref.label()}, {QStringLiteral("pivot"), c.pivot}});
+    return {{QStringLiteral("kind"), QStringLiteral("scaleOffset")},
+            {QStringLiteral("name"), d.name},
+            {QStringLiteral("channels"), channels},
+            {QStringLiteral("attributes"), attributesJson(d.attributeNames(), d.attributes)}};
 }
 
 QJsonObject deformerJson(const DisplacementDeformer& d)
@@ -80,45 +81,49 @@ QJsonObject deformerJson(const DisplacementDeformer& d)
         channels.append(c.label());
     QJsonArray pins;
     for (const Pin& p : d.pins)
-        pins.append(QJsonObject{{"channel", p.ref.label()}, {"frame", p.frame}, {"value", p.value}});
-    return {{"kind", "displacement"},
-            {"name", d.name},
-            {"channels", channels},
-            {"harmonics", d.harmonics},
-            {"maskedJoints", QJsonArray::fromStringList(d.maskedJoints)},
-            {"pins", pins},
-            {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
+        pins.append(QJsonObject{
+            {QStringLiteral("channel"), p.ref.label()}, {QStringLiteral("frame"), p.frame}, {QStringLiteral("value"), p.value}});
+    return {{QStringLiteral("kind"), QStringLiteral("displacement")},
+            {QStringLiteral("name"), d.name},
+            {QStringLiteral("channels"), channels},
+            {QStringLiteral("harmonics"), d.harmonics},
+            {QStringLiteral("maskedJoints"), QJsonArray::fromStringList(d.maskedJoints)},
+            {QStringLiteral("pins"), pins},
+            {QStringLiteral("attributes"), attributesJson(d.attributeNames(), d.attributes)}};
 }
 
 QJsonObject deformerJson(const TempoDeformer& d)
 {
-    return {{"kind", "tempo"}, {"name", d.name}, {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
+    return {{QStringLiteral("kind"), QStringLiteral("tempo")},
+            {QStringLiteral("name"), d.name},
+            {QStringLiteral("attributes"), attributesJson(d.attributeNames(), d.attributes)}};
 }
 
 QJsonObject deformerJson(const MirrorDeformer& d)
 {
-    return {{"kind", "mirror"}, {"name", d.name}, {"attributes", attributesJson(d.attributeNames(), d.attributes)}};
+    return {{QStringLiteral("kind"), QStringLiteral("mirror")},
+            {QStringLiteral("name"), d.name},
+            {QStringLiteral("attributes"), attributesJson(d.attributeNames(), d.attributes)}};
 }
 
 // "unit", "factor" and "links" are optional keys (absent: no unit, factor 1, no links), so
 // files without them keep their meaning and files with them need no new version.
 QJsonObject geneJson(const Gene& g)
 {
-    QJsonObject o{{"name", g.name},
-                  {"deformer", g.deformer},
-                  {"attribute", g.attribute},
-                  {"min", g.minimum},
-                  {"max", g.maximum},
-                  {"default", g.defaultValue}};
+    QJsonObject o{{QStringLiteral("name"), g.name},           {QStringLiteral("deformer"), g.deformer},
+                  {QStringLiteral("attribute"), g.attribute}, {QStringLiteral("min"), g.minimum},
+                  {QStringLiteral("max"), g.maximum},         {QStringLiteral("default"), g.defaultValue}};
     if (!g.unit.isEmpty())
-        o["unit"] = g.unit;
+        o[QStringLiteral("unit")] = g.unit;
     if (g.factor != 1.0)
-        o["factor"] = g.factor;
+        o[QStringLiteral("factor")] = g.factor;
     if (!g.links.empty()) {
         QJsonArray links;
         for (const GeneLink& l : g.links)
-            links.append(QJsonObject{{"deformer", l.deformer}, {"attribute", l.attribute}, {"factor", l.factor}});
-        o["links"] = links;
+            links.append(QJsonObject{{QStringLiteral("deformer"), l.deformer},
+                                     {QStringLiteral("attribute"), l.attribute},
+                                     {QStringLiteral("factor"), l.factor}});
+        o[QStringLiteral("links")] = links;
     }
     return o;
 }
@@ -179,22 +184,22 @@ LatticeDeformer readLattice(ProjectReader& in, const QJsonObject& o, const QStri
 {
     LatticeDeformer d;
     d.name = std::move(name);
-    const QJsonArray channels = in.array(o["channels"], member(path, "channels"));
+    const QJsonArray channels = in.array(o[QStringLiteral("channels")], member(path, "channels"));
     for (qsizetype i = 0; i < channels.size() && !in.failed(); ++i) {
         const QString at = element(member(path, "channels"), i);
         const QJsonObject c = in.object(channels[i], at);
         LatticeChannel channel;
-        channel.ref = in.channel(c["channel"], member(at, "channel"));
-        channel.minValue = in.number(c["min"], member(at, "min"));
-        channel.maxValue = in.number(c["max"], member(at, "max"));
+        channel.ref = in.channel(c[QStringLiteral("channel")], member(at, "channel"));
+        channel.minValue = in.number(c[QStringLiteral("min")], member(at, "min"));
+        channel.maxValue = in.number(c[QStringLiteral("max")], member(at, "max"));
         d.channels.push_back(channel);
     }
-    d.startFrame = in.number(o["startFrame"], member(path, "startFrame"));
-    d.endFrame = in.number(o["endFrame"], member(path, "endFrame"));
-    d.columns = in.integer(o["columns"], member(path, "columns"), 2, kMaxLatticeSize);
-    d.rows = in.integer(o["rows"], member(path, "rows"), 2, kMaxLatticeSize);
+    d.startFrame = in.number(o[QStringLiteral("startFrame")], member(path, "startFrame"));
+    d.endFrame = in.number(o[QStringLiteral("endFrame")], member(path, "endFrame"));
+    d.columns = in.integer(o[QStringLiteral("columns")], member(path, "columns"), 2, kMaxLatticeSize);
+    d.rows = in.integer(o[QStringLiteral("rows")], member(path, "rows"), 2, kMaxLatticeSize);
     if (!in.failed())
-        in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
+        in.attributes(o[QStringLiteral("attributes")], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
     return d;
 }
 
@@ -202,17 +207,17 @@ ScaleOffsetDeformer readScaleOffset(ProjectReader& in, const QJsonObject& o, con
 {
     ScaleOffsetDeformer d;
     d.name = std::move(name);
-    const QJsonArray channels = in.array(o["channels"], member(path, "channels"));
+    const QJsonArray channels = in.array(o[QStringLiteral("channels")], member(path, "channels"));
     for (qsizetype i = 0; i < channels.size() && !in.failed(); ++i) {
         const QString at = element(member(path, "channels"), i);
         const QJsonObject c = in.object(channels[i], at);
         ScaleOffsetChannel channel;
-        channel.ref = in.channel(c["channel"], member(at, "channel"));
-        channel.pivot = in.number(c["pivot"], member(at, "pivot"));
+        channel.ref = in.channel(c[QStringLiteral("channel")], member(at, "channel"));
+        channel.pivot = in.number(c[QStringLiteral("pivot")], member(at, "pivot"));
         d.channels.push_back(channel);
     }
     if (!in.failed())
-        in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
+        in.attributes(o[QStringLiteral("attributes")], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
     return d;
 }
 
@@ -220,33 +225,33 @@ DisplacementDeformer readDisplacement(ProjectReader& in, const QJsonObject& o, c
 {
     DisplacementDeformer d;
     d.name = std::move(name);
-    const QJsonArray channels = in.array(o["channels"], member(path, "channels"));
+    const QJsonArray channels = in.array(o[QStringLiteral("channels")], member(path, "channels"));
     for (qsizetype i = 0; i < channels.size() && !in.failed(); ++i)
         d.channels.push_back(in.channel(channels[i], element(member(path, "channels"), i)));
-    d.harmonics = in.integer(o["harmonics"], member(path, "harmonics"), 0, kMaxHarmonics);
-    const QJsonArray masked = in.array(o["maskedJoints"], member(path, "maskedJoints"));
+    d.harmonics = in.integer(o[QStringLiteral("harmonics")], member(path, "harmonics"), 0, kMaxHarmonics);
+    const QJsonArray masked = in.array(o[QStringLiteral("maskedJoints")], member(path, "maskedJoints"));
     for (qsizetype i = 0; i < masked.size() && !in.failed(); ++i)
         d.maskedJoints.append(in.string(masked[i], element(member(path, "maskedJoints"), i)));
-    const QJsonArray pins = in.array(o["pins"], member(path, "pins"));
+    const QJsonArray pins = in.array(o[QStringLiteral("pins")], member(path, "pins"));
     for (qsizetype i = 0; i < pins.size() && !in.failed(); ++i) {
         const QString at = element(member(path, "pins"), i);
         const QJsonObject p = in.object(pins[i], at);
         Pin pin;
-        pin.ref = in.channel(p["channel"], member(at, "channel"));
-        pin.frame = in.integer(p["frame"], member(at, "frame"));
-        pin.value = in.number(p["value"], member(at, "value"));
+        pin.ref = in.channel(p[QStringLiteral("channel")], member(at, "channel"));
+        pin.frame = in.integer(p[QStringLiteral("frame")], member(at, "frame"));
+        pin.value = in.number(p[QStringLiteral("value")], member(at, "value"));
         d.pins.push_back(pin);
     }
     if (!in.failed())
-        in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
+        in.attributes(o[QStringLiteral("attributes")], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
     return d;
 }
 
 std::optional<Deformer> readDeformer(ProjectReader& in, const QJsonValue& v, const QString& path)
 {
     const QJsonObject o = in.object(v, path);
-    const QString kind = in.string(o["kind"], member(path, "kind"));
-    const QString name = in.string(o["name"], member(path, "name"));
+    const QString kind = in.string(o[QStringLiteral("kind")], member(path, "kind"));
+    const QString name = in.string(o[QStringLiteral("name")], member(path, "name"));
     if (in.failed())
         return std::nullopt;
     if (kind == QLatin1StringView("lattice"))
@@ -257,12 +262,12 @@ std::optional<Deformer> readDeformer(ProjectReader& in, const QJsonValue& v, con
         return readDisplacement(in, o, path, name);
     if (kind == QLatin1StringView("tempo")) {
         TempoDeformer d = TempoDeformer::create(name);
-        in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
+        in.attributes(o[QStringLiteral("attributes")], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
         return d;
     }
     if (kind == QLatin1StringView("mirror")) {
         MirrorDeformer d = MirrorDeformer::create(name);
-        in.attributes(o["attributes"], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
+        in.attributes(o[QStringLiteral("attributes")], member(path, "attributes"), d.name, d.attributeNames(), d.attributes);
         return d;
     }
     in.fail(member(path, "kind"),
@@ -274,14 +279,14 @@ Gene readGene(ProjectReader& in, const QJsonValue& v, const QString& path, const
 {
     Gene g;
     const QJsonObject o = in.object(v, path);
-    g.name = in.string(o["name"], member(path, "name"));
+    g.name = in.string(o[QStringLiteral("name")], member(path, "name"));
     if (deformers.empty() && !in.failed()) {
         in.fail(member(path, "deformer"), QStringLiteral("the search space has no deformers"));
         return g;
     }
     auto binding = [&](const QJsonObject& b, const QString& at, int& deformer, QString& attribute) {
-        deformer = in.integer(b["deformer"], member(at, "deformer"), 0, int(deformers.size()) - 1);
-        attribute = in.string(b["attribute"], member(at, "attribute"));
+        deformer = in.integer(b[QStringLiteral("deformer")], member(at, "deformer"), 0, int(deformers.size()) - 1);
+        attribute = in.string(b[QStringLiteral("attribute")], member(at, "attribute"));
         if (!in.failed()) {
             const Deformer& d = deformers[size_t(deformer)];
             if (!attributeNames(d).contains(attribute)) {
@@ -291,21 +296,21 @@ Gene readGene(ProjectReader& in, const QJsonValue& v, const QString& path, const
         }
     };
     binding(o, path, g.deformer, g.attribute);
-    g.minimum = in.number(o["min"], member(path, "min"));
-    g.maximum = in.number(o["max"], member(path, "max"));
-    g.defaultValue = in.number(o["default"], member(path, "default"));
+    g.minimum = in.number(o[QStringLiteral("min")], member(path, "min"));
+    g.maximum = in.number(o[QStringLiteral("max")], member(path, "max"));
+    g.defaultValue = in.number(o[QStringLiteral("default")], member(path, "default"));
     if (o.contains(QLatin1String("unit")))
-        g.unit = in.string(o["unit"], member(path, "unit"));
+        g.unit = in.string(o[QStringLiteral("unit")], member(path, "unit"));
     if (o.contains(QLatin1String("factor")))
-        g.factor = in.number(o["factor"], member(path, "factor"));
+        g.factor = in.number(o[QStringLiteral("factor")], member(path, "factor"));
     if (o.contains(QLatin1String("links"))) {
-        const QJsonArray links = in.array(o["links"], member(path, "links"));
+        const QJsonArray links = in.array(o[QStringLiteral("links")], member(path, "links"));
         for (qsizetype i = 0; i < links.size() && !in.failed(); ++i) {
             const QString at = element(member(path, "links"), i);
             const QJsonObject l = in.object(links[i], at);
             GeneLink link;
             binding(l, at, link.deformer, link.attribute);
-            link.factor = in.number(l["factor"], member(at, "factor"));
+            link.factor = in.number(l[QStringLiteral("factor")], member(at, "factor"));
             g.links.push_back(link);
         }
     }
@@ -334,13 +339,13 @@ QByteArray writeProject(const Project& project)
                                         ? project.unreadEvolution
                                         : writeEvolution(project.evolution, project.input);
     const QJsonObject root{
-        {"format", kFormat},
-        {"version", kProjectVersion},
-        {"clip", clipJson(project.input)},
-        {"searchSpace", QJsonObject{{"deformers", deformers}, {"genes", genes}}},
-        {"settings", evolution.settings},
-        {"history", evolution.history},
-        {"library", evolution.library},
+        {QStringLiteral("format"), kFormat},
+        {QStringLiteral("version"), kProjectVersion},
+        {QStringLiteral("clip"), clipJson(project.input)},
+        {QStringLiteral("searchSpace"), QJsonObject{{QStringLiteral("deformers"), deformers}, {QStringLiteral("genes"), genes}}},
+        {QStringLiteral("settings"), evolution.settings},
+        {QStringLiteral("history"), evolution.history},
+        {QStringLiteral("library"), evolution.library},
     };
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
@@ -354,13 +359,13 @@ Result<Project> readProject(const QByteArray& text, const QString& fileName)
                      QStringLiteral("invalid JSON: %1").arg(parseError.errorString())};
     }
     const QJsonObject root = document.object();
-    if (!document.isObject() || root.value("format") != QJsonValue(kFormat)) {
+    if (!document.isObject() || root.value(QStringLiteral("format")) != QJsonValue(kFormat)) {
         return Error{fileName, 0,
                      QStringLiteral("not a MotionEvo project (expected \"format\": \"%1\")").arg(kFormat)};
     }
 
     ProjectReader in(fileName);
-    const int version = in.integer(root["version"], QStringLiteral("version"));
+    const int version = in.integer(root[QStringLiteral("version")], QStringLiteral("version"));
     if (in.failed())
         return in.error();
     if (version > kProjectVersion) {
@@ -379,9 +384,9 @@ Result<Project> readProject(const QByteArray& text, const QString& fileName)
 
     Project project;
     project.version = version;
-    const QJsonObject clip = in.object(root["clip"], QStringLiteral("clip"));
-    const QString clipName = in.string(clip["name"], QStringLiteral("clip.name"));
-    const QString bvh = in.string(clip["bvh"], QStringLiteral("clip.bvh"));
+    const QJsonObject clip = in.object(root[QStringLiteral("clip")], QStringLiteral("clip"));
+    const QString clipName = in.string(clip[QStringLiteral("name")], QStringLiteral("clip.name"));
+    const QString bvh = in.string(clip[QStringLiteral("bvh")], QStringLiteral("clip.bvh"));
     if (in.failed())
         return in.error();
     Result<LoadedClip> loaded = readBvh(bvh.toUtf8(), fileName);
@@ -393,28 +398,28 @@ Result<Project> readProject(const QByteArray& text, const QString& fileName)
     project.input = std::move(loaded).value().clip;
     project.input.name = clipName;
     if (clip.contains(QLatin1String("metresPerUnit"))) {
-        const double metres = in.number(clip["metresPerUnit"], QStringLiteral("clip.metresPerUnit"));
+        const double metres = in.number(clip[QStringLiteral("metresPerUnit")], QStringLiteral("clip.metresPerUnit"));
         if (!in.failed() && !(metres > 0.0 && std::isfinite(metres)))
             return Error{fileName, 0, QStringLiteral("clip.metresPerUnit: %1 is not a positive length").arg(metres)};
         project.input.metresPerUnit = metres;
     }
 
-    const QJsonObject space = in.object(root["searchSpace"], QStringLiteral("searchSpace"));
+    const QJsonObject space = in.object(root[QStringLiteral("searchSpace")], QStringLiteral("searchSpace"));
     const QString deformersPath = QStringLiteral("searchSpace.deformers");
-    const QJsonArray deformers = in.array(space["deformers"], deformersPath);
+    const QJsonArray deformers = in.array(space[QStringLiteral("deformers")], deformersPath);
     for (qsizetype i = 0; i < deformers.size() && !in.failed(); ++i) {
         if (std::optional<Deformer> d = readDeformer(in, deformers[i], element(deformersPath, i)))
             project.space.deformers.push_back(std::move(*d));
     }
     const QString genesPath = QStringLiteral("searchSpace.genes");
-    const QJsonArray genes = in.array(space["genes"], genesPath);
+    const QJsonArray genes = in.array(space[QStringLiteral("genes")], genesPath);
     for (qsizetype i = 0; i < genes.size() && !in.failed(); ++i)
         project.space.genes.push_back(readGene(in, genes[i], element(genesPath, i), project.space.deformers));
 
     EvolutionJson evolution;
-    evolution.settings = in.optionalObject(root["settings"], QStringLiteral("settings"));
-    evolution.history = in.optionalObject(root["history"], QStringLiteral("history"));
-    evolution.library = in.optionalObject(root["library"], QStringLiteral("library"));
+    evolution.settings = in.optionalObject(root[QStringLiteral("settings")], QStringLiteral("settings"));
+    evolution.history = in.optionalObject(root[QStringLiteral("history")], QStringLiteral("history"));
+    evolution.library = in.optionalObject(root[QStringLiteral("library")], QStringLiteral("library"));
     if (in.failed())
         return in.error();
 

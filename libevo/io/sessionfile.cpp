@@ -18,8 +18,11 @@ QJsonValue finiteOrNull(double v)
 
 QJsonObject gaJson(const GaSettings& g)
 {
-    QJsonObject o{{"populationSize", g.populationSize}, {"crossoverProbability", g.crossoverProbability},
-                  {"mutationProbability", g.mutationProbability}, {"mutationAmount", g.mutationAmount}, {"elitism", g.elitism}};
+    QJsonObject o{{QStringLiteral("populationSize"), g.populationSize},
+                  {QStringLiteral("crossoverProbability"), g.crossoverProbability},
+                  {QStringLiteral("mutationProbability"), g.mutationProbability},
+                  {QStringLiteral("mutationAmount"), g.mutationAmount},
+                  {QStringLiteral("elitism"), g.elitism}};
     if (!g.frozenJoints.isEmpty()) // only when set, so files without frozen joints stay as they were
         o[QStringLiteral("frozenJoints")] = QJsonArray::fromStringList(g.frozenJoints);
     return o;
@@ -30,21 +33,36 @@ QJsonObject filtersJson(const FilterSettings& f)
     QJsonArray joints;
     for (int j : f.dispersion.joints)
         joints.append(j);
-    return {{"balance", QJsonObject{{"enabled", f.balance.enabled}, {"tolerance", finiteOrNull(f.balance.tolerance)},
-                                    {"supportScale", f.balance.supportScale}, {"contactHeight", f.balance.contactHeight},
-                                    {"contactSpeed", f.balance.contactSpeed}, {"upAxis", f.balance.upAxis},
-                                    {"gravity", f.balance.gravity}, {"groundLevel", finiteOrNull(f.balance.groundLevel)},
-                                    {"footWidth", f.balance.footWidth}, {"smoothingTime", f.balance.smoothingTime},
-                                    {"maxSoleOffset", finiteOrNull(f.balance.maxSoleOffset)}}},
-            {"collision", QJsonObject{{"enabled", f.collision.enabled}, {"tolerance", finiteOrNull(f.collision.tolerance)}}},
-            {"skate", QJsonObject{{"enabled", f.skate.enabled}, {"tolerance", finiteOrNull(f.skate.tolerance)},
-                                  {"contactHeight", f.skate.contactHeight}, {"contactSpeed", f.skate.contactSpeed},
-                                  {"upAxis", f.skate.upAxis}, {"groundLevel", finiteOrNull(f.skate.groundLevel)},
-                                  {"maxSoleOffset", finiteOrNull(f.skate.maxSoleOffset)}}},
-            {"dispersion", QJsonObject{{"enabled", f.dispersion.enabled}, {"level", f.dispersion.level},
-                                       {"maxReplacements", f.dispersion.maxReplacements}, {"joints", joints}}},
-            {"maxTries", f.maxTries},
-            {"footLock", f.footLock}};
+    return {
+        {QStringLiteral("balance"),
+         QJsonObject{{QStringLiteral("enabled"), f.balance.enabled},
+                     {QStringLiteral("tolerance"), finiteOrNull(f.balance.tolerance)},
+                     {QStringLiteral("supportScale"), f.balance.supportScale},
+                     {QStringLiteral("contactHeight"), f.balance.contactHeight},
+                     {QStringLiteral("contactSpeed"), f.balance.contactSpeed},
+                     {QStringLiteral("upAxis"), f.balance.upAxis},
+                     {QStringLiteral("gravity"), f.balance.gravity},
+                     {QStringLiteral("groundLevel"), finiteOrNull(f.balance.groundLevel)},
+                     {QStringLiteral("footWidth"), f.balance.footWidth},
+                     {QStringLiteral("smoothingTime"), f.balance.smoothingTime},
+                     {QStringLiteral("maxSoleOffset"), finiteOrNull(f.balance.maxSoleOffset)}}},
+        {QStringLiteral("collision"),
+         QJsonObject{{QStringLiteral("enabled"), f.collision.enabled}, {QStringLiteral("tolerance"), finiteOrNull(f.collision.tolerance)}}},
+        {QStringLiteral("skate"),
+         QJsonObject{{QStringLiteral("enabled"), f.skate.enabled},
+                     {QStringLiteral("tolerance"), finiteOrNull(f.skate.tolerance)},
+                     {QStringLiteral("contactHeight"), f.skate.contactHeight},
+                     {QStringLiteral("contactSpeed"), f.skate.contactSpeed},
+                     {QStringLiteral("upAxis"), f.skate.upAxis},
+                     {QStringLiteral("groundLevel"), finiteOrNull(f.skate.groundLevel)},
+                     {QStringLiteral("maxSoleOffset"), finiteOrNull(f.skate.maxSoleOffset)}}},
+        {QStringLiteral("dispersion"),
+         QJsonObject{{QStringLiteral("enabled"), f.dispersion.enabled},
+                     {QStringLiteral("level"), f.dispersion.level},
+                     {QStringLiteral("maxReplacements"), f.dispersion.maxReplacements},
+                     {QStringLiteral("joints"), joints}}},
+        {QStringLiteral("maxTries"), f.maxTries},
+        {QStringLiteral("footLock"), f.footLock}};
 }
 
 QJsonObject scoresJson(const FilterScores& s)
@@ -186,37 +204,49 @@ EvolutionJson writeEvolution(const EvolutionState& state, const Clip& input)
         for (const Generation& g : state.generations) {
             QJsonArray parents;
             for (const Parent& p : g.parents)
-                parents.append(QJsonObject{{"source", p.source}, {"genome", numbersJson(p.genome)}});
+                parents.append(QJsonObject{{QStringLiteral("source"), p.source}, {QStringLiteral("genome"), numbersJson(p.genome)}});
             QJsonArray individuals;
             for (const Individual& i : g.individuals) {
                 QJsonArray from;
                 for (int p : i.parents)
                     from.append(p);
-                individuals.append(QJsonObject{{"genome", numbersJson(i.genome)}, {"parents", from}, {"tries", i.tries},
-                                               {"bestEffort", i.bestEffort}, {"elite", i.elite}, {"scores", scoresJson(i.scores)}});
+                individuals.append(QJsonObject{{QStringLiteral("genome"), numbersJson(i.genome)},
+                                               {QStringLiteral("parents"), from},
+                                               {QStringLiteral("tries"), i.tries},
+                                               {QStringLiteral("bestEffort"), i.bestEffort},
+                                               {QStringLiteral("elite"), i.elite},
+                                               {QStringLiteral("scores"), scoresJson(i.scores)}});
             }
-            gens.append(QJsonObject{{"id", g.id}, {"parentGeneration", g.parentGeneration}, {"rngState", g.rngState},
-                                    {"ga", gaJson(g.ga)}, {"filters", filtersJson(g.filters)}, {"parents", parents},
-                                    {"individuals", individuals}, {"rejected", g.rejected}, {"dispersed", g.dispersed}});
+            gens.append(QJsonObject{{QStringLiteral("id"), g.id},
+                                    {QStringLiteral("parentGeneration"), g.parentGeneration},
+                                    {QStringLiteral("rngState"), g.rngState},
+                                    {QStringLiteral("ga"), gaJson(g.ga)},
+                                    {QStringLiteral("filters"), filtersJson(g.filters)},
+                                    {QStringLiteral("parents"), parents},
+                                    {QStringLiteral("individuals"), individuals},
+                                    {QStringLiteral("rejected"), g.rejected},
+                                    {QStringLiteral("dispersed"), g.dispersed}});
         }
-        out.history = QJsonObject{{"current", state.current}, {"generations", gens}};
+        out.history = QJsonObject{{QStringLiteral("current"), state.current}, {QStringLiteral("generations"), gens}};
     }
     if (state.settings || !state.library.empty()) {
         QJsonArray entries;
         for (const LibraryEntry& e : state.library) {
-            QJsonObject o{{"name", e.name}, {"tags", QJsonArray::fromStringList(e.tags)},
-                          {"genome", numbersJson(e.genome)}, {"values", numbersJson(e.motion.values())}};
+            QJsonObject o{{QStringLiteral("name"), e.name},
+                          {QStringLiteral("tags"), QJsonArray::fromStringList(e.tags)},
+                          {QStringLiteral("genome"), numbersJson(e.genome)},
+                          {QStringLiteral("values"), numbersJson(e.motion.values())}};
             // Optional: only a motion whose tempo differs from the clip's (a tempo gene) has its own.
             if (e.motion.frameTime() != input.motion.frameTime())
-                o["frameTime"] = e.motion.frameTime();
+                o[QStringLiteral("frameTime")] = e.motion.frameTime();
             if (e.generation >= 0) { // optional: entries saved before origins were kept have none
-                o["generation"] = e.generation;
-                o["individual"] = e.individual;
-                o["scores"] = scoresJson(e.scores);
+                o[QStringLiteral("generation")] = e.generation;
+                o[QStringLiteral("individual")] = e.individual;
+                o[QStringLiteral("scores")] = scoresJson(e.scores);
             }
             entries.append(o);
         }
-        out.library = QJsonObject{{"entries", entries}};
+        out.library = QJsonObject{{QStringLiteral("entries"), entries}};
     }
     return out;
 }

@@ -219,12 +219,17 @@ TEST(Cli, InitGenesPhenotypeAndConvertAProject)
         return 0;
     };
     const int swing = indexOf("leftUpperArm.swing"), pitch = indexOf("rightUpperArm.pitch");
-    EXPECT_EQ(list[swing].toObject(), (QJsonObject{{"name", "leftUpperArm.swing"}, {"target", "leftUpperArm.scale"},
-                                                   {"min", 40}, {"max", 220}, {"default", 100}, {"unit", "%"}}));
+    EXPECT_EQ(list[swing].toObject(),
+              (QJsonObject{{QStringLiteral("name"), QStringLiteral("leftUpperArm.swing")},
+                           {QStringLiteral("target"), QStringLiteral("leftUpperArm.scale")},
+                           {QStringLiteral("min"), 40},
+                           {QStringLiteral("max"), 220},
+                           {QStringLiteral("default"), 100},
+                           {QStringLiteral("unit"), QStringLiteral("%")}}));
     EXPECT_EQ(list[pitch].toObject()[QStringLiteral("unit")].toString(), QStringLiteral("°"));
     const QJsonObject bend = list[indexOf("leftThigh.bend")].toObject();
     EXPECT_EQ(bend[QStringLiteral("target")].toString(), QStringLiteral("leftThigh.p2_0"));
-    EXPECT_EQ(bend[QStringLiteral("also")].toArray(), (QJsonArray{"leftThigh.p2_1"}));
+    EXPECT_EQ(bend[QStringLiteral("also")].toArray(), (QJsonArray{QStringLiteral("leftThigh.p2_1")}));
     EXPECT_EQ(list[indexOf("tempo")].toObject()[QStringLiteral("unit")].toString(), QStringLiteral("%"));
     EXPECT_EQ(list[indexOf("timing.t2")].toObject()[QStringLiteral("unit")].toString(), QStringLiteral("frames"));
 
@@ -298,8 +303,11 @@ TEST(Cli, FiltersReportsBalanceCollisionAndSkatePerFrame)
     EXPECT_TRUE(o[QStringLiteral("collision_pass")].toBool());
     EXPECT_EQ(o[QStringLiteral("collision_volume")].toDouble(), 0.0);
     EXPECT_EQ(o[QStringLiteral("units")].toObject(),
-              (QJsonObject{{"balance", "cm"}, {"collision", "cm3"}, {"skate", "cm/s"}}));
-    EXPECT_EQ(o[QStringLiteral("applicable")].toObject(), (QJsonObject{{"balance", true}, {"collision", true}, {"skate", true}}));
+              (QJsonObject{{QStringLiteral("balance"), QStringLiteral("cm")},
+                           {QStringLiteral("collision"), QStringLiteral("cm3")},
+                           {QStringLiteral("skate"), QStringLiteral("cm/s")}}));
+    EXPECT_EQ(o[QStringLiteral("applicable")].toObject(),
+              (QJsonObject{{QStringLiteral("balance"), true}, {QStringLiteral("collision"), true}, {QStringLiteral("skate"), true}}));
     EXPECT_TRUE(o[QStringLiteral("notes")].toObject().isEmpty());
     EXPECT_EQ(o[QStringLiteral("tolerances")].toObject()[QStringLiteral("balance")].toDouble(), 3.0);
     const QJsonArray worst = o[QStringLiteral("worst_frames")].toObject()[QStringLiteral("balance")].toArray();

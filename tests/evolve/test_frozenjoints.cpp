@@ -70,7 +70,9 @@ TEST(Reproduction, FrozenGenesOfTheSampleAreExactlyTheFrozenLattices)
     // A frozen joint never changes: the leftArm lattice also deforms LeftForeArm, so the elbow
     // alone freezes all of it (it used to freeze nothing and let the lattice move the elbow).
     EXPECT_EQ(frozenGenes(space, {QStringLiteral("LeftForeArm")}), flags(14, {0, 1, 2}));
-    EXPECT_EQ(frozenGenes(space, kLeftArm + QStringList{"LeftUpLeg", "LeftLeg", "LeftFoot"}), flags(14, {0, 1, 2, 6, 7}));
+    EXPECT_EQ(
+        frozenGenes(space, kLeftArm + QStringList{QStringLiteral("LeftUpLeg"), QStringLiteral("LeftLeg"), QStringLiteral("LeftFoot")}),
+        flags(14, {0, 1, 2, 6, 7}));
     // Names that match no channel (Hips is deformed by no lattice here) freeze nothing more.
     EXPECT_EQ(frozenGenes(space, {QStringLiteral("Hips"), QStringLiteral("Spine"), QStringLiteral("Chest")}),
               flags(14, {10, 11}));

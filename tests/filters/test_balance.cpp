@@ -280,7 +280,7 @@ TEST(Contacts, SampleWalkStancePhases)
 
 TEST(Contacts, CmuWalkAlternatesStancePhases)
 {
-    const Clip clip = test::loadOrFail(test::sharedMotion("cmu_02_01_walk.bvh")).clip;
+    const Clip clip = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh"))).clip;
     const double dt = clip.motion.frameTime();
     const GroundContacts c = detectContacts(clip.skeleton, computePoses(clip, true), dt, defaults(clip).contactSettings());
     const std::vector<bool> left = footDown(c, Side::Left), right = footDown(c, Side::Right);
@@ -495,7 +495,7 @@ TEST(Contacts, MakeHumanStandsAlongZ)
 {
     // MakeHuman's rest pose and motion stand along +Z; the zombie walk's root is at z = 9.3
     // (decimetres) and its feet on z = 0.
-    const Clip clip = test::loadOrFail(test::sharedMotion("makehuman_zombieWalk1.bvh")).clip;
+    const Clip clip = test::loadOrFail(test::sharedMotion(QStringLiteral("makehuman_zombieWalk1.bvh"))).clip;
     const BalanceSettings settings = defaults(clip);
     EXPECT_EQ(settings.upAxis, 2);
     EXPECT_NEAR(settings.gravity, 9.81 * bodyHeight(clip.skeleton) / 1.75, 1e-9); // ~ 92 dm/s^2

@@ -218,7 +218,8 @@ TEST(CharacterSize, TheBlenderFbxsCentimetresMakeAGiantSoItIsAPersonOf175Metres)
 
 TEST(ExportProfile, NamesAndRootMotionParse)
 {
-    EXPECT_EQ(exportProfileNames(), (QStringList{"blender", "unity", "unreal", "maya"}));
+    EXPECT_EQ(exportProfileNames(),
+              (QStringList{QStringLiteral("blender"), QStringLiteral("unity"), QStringLiteral("unreal"), QStringLiteral("maya")}));
     EXPECT_EQ(findExportProfile(u"Unreal")->metresPerUnit, 0.01);
     EXPECT_EQ(findExportProfile(u"unreal")->rootMotion, RootMotion::RootBone);
     EXPECT_EQ(findExportProfile(u"blender")->axes, (ClipAxes{{2, 1}, {1, -1}}));

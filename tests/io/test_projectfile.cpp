@@ -127,12 +127,13 @@ Project walkProject()
     };
     // Settings of a shape no version reads as an evolution (kept as they are, see
     // Project::unreadEvolution), as the version 1 fixture was written with.
-    project.unreadEvolution.settings = QJsonObject{{"population", 12},
-                                                   {"filters", QJsonArray{"balance", "collision"}},
-                                                   {"seed", 42},
-                                                   {"mutation", QJsonObject{{"rate", 0.15}, {"sigma", 0.3333333333333333}}}};
-    project.unreadEvolution.history = QJsonObject{{"generations", QJsonArray{}}};
-    project.unreadEvolution.library = QJsonObject{{"kept", QJsonArray{QJsonValue(QJsonArray{0.25, -1.5, 3.0, 0.0})}}};
+    project.unreadEvolution.settings = QJsonObject{
+        {QStringLiteral("population"), 12},
+        {QStringLiteral("filters"), QJsonArray{QStringLiteral("balance"), QStringLiteral("collision")}},
+        {QStringLiteral("seed"), 42},
+        {QStringLiteral("mutation"), QJsonObject{{QStringLiteral("rate"), 0.15}, {QStringLiteral("sigma"), 0.3333333333333333}}}};
+    project.unreadEvolution.history = QJsonObject{{QStringLiteral("generations"), QJsonArray{}}};
+    project.unreadEvolution.library = QJsonObject{{QStringLiteral("kept"), QJsonArray{QJsonValue(QJsonArray{0.25, -1.5, 3.0, 0.0})}}};
     return project;
 }
 
@@ -216,26 +217,32 @@ TEST(ProjectFile, RoundTripIsExact)
 TEST(ProjectFile, LayoutIsReadable)
 {
     const QJsonObject root = QJsonDocument::fromJson(writeProject(walkProject())).object();
-    EXPECT_EQ(root["format"].toString(), QStringLiteral("motionevo-project"));
-    EXPECT_EQ(root["version"].toInt(), 2);
-    EXPECT_TRUE(root["clip"]["bvh"].toString().startsWith(QStringLiteral("HIERARCHY\n")));
-    const QJsonObject lattice = root["searchSpace"]["deformers"][0].toObject();
-    EXPECT_EQ(lattice["kind"].toString(), QStringLiteral("lattice"));
-    EXPECT_EQ(lattice["channels"][1]["channel"].toString(), QStringLiteral("LeftForeArm.Yrotation"));
-    EXPECT_EQ(lattice["columns"].toInt(), 5);
-    EXPECT_EQ(lattice["attributes"].toObject().size(), 15);
-    EXPECT_EQ(lattice["attributes"]["offset"].toDouble(), 0.1234567890123);
-    EXPECT_EQ(lattice["attributes"]["t1"].toDouble(), 0.0);
-    const QJsonObject displacement = root["searchSpace"]["deformers"][2].toObject();
-    EXPECT_EQ(displacement["kind"].toString(), QStringLiteral("displacement"));
-    EXPECT_EQ(displacement["channels"][2].toString(), QStringLiteral("Neck.Zrotation"));
-    EXPECT_EQ(displacement["maskedJoints"], QJsonValue(QJsonArray{"Neck"}));
-    EXPECT_EQ(displacement["pins"][0].toObject(),
-              (QJsonObject{{"channel", "Spine.Zrotation"}, {"frame", 16}, {"value", 1.5}}));
-    EXPECT_EQ(displacement["attributes"]["Spine.Zrotation.a1"].toDouble(), 2.5);
-    EXPECT_EQ(root["searchSpace"]["genes"][3].toObject(),
-              (QJsonObject{{"name", "sway"}, {"deformer", 2}, {"attribute", "Spine.Zrotation.a1"},
-                           {"min", -10.0}, {"max", 10.0}, {"default", 2.5}}));
+    EXPECT_EQ(root[QStringLiteral("format")].toString(), QStringLiteral("motionevo-project"));
+    EXPECT_EQ(root[QStringLiteral("version")].toInt(), 2);
+    EXPECT_TRUE(root[QStringLiteral("clip")][QStringLiteral("bvh")].toString().startsWith(QStringLiteral("HIERARCHY\n")));
+    const QJsonObject lattice = root[QStringLiteral("searchSpace")][QStringLiteral("deformers")][0].toObject();
+    EXPECT_EQ(lattice[QStringLiteral("kind")].toString(), QStringLiteral("lattice"));
+    EXPECT_EQ(lattice[QStringLiteral("channels")][1][QStringLiteral("channel")].toString(), QStringLiteral("LeftForeArm.Yrotation"));
+    EXPECT_EQ(lattice[QStringLiteral("columns")].toInt(), 5);
+    EXPECT_EQ(lattice[QStringLiteral("attributes")].toObject().size(), 15);
+    EXPECT_EQ(lattice[QStringLiteral("attributes")][QStringLiteral("offset")].toDouble(), 0.1234567890123);
+    EXPECT_EQ(lattice[QStringLiteral("attributes")][QStringLiteral("t1")].toDouble(), 0.0);
+    const QJsonObject displacement = root[QStringLiteral("searchSpace")][QStringLiteral("deformers")][2].toObject();
+    EXPECT_EQ(displacement[QStringLiteral("kind")].toString(), QStringLiteral("displacement"));
+    EXPECT_EQ(displacement[QStringLiteral("channels")][2].toString(), QStringLiteral("Neck.Zrotation"));
+    EXPECT_EQ(displacement[QStringLiteral("maskedJoints")], QJsonValue(QJsonArray{QStringLiteral("Neck")}));
+    EXPECT_EQ(displacement[QStringLiteral("pins")][0].toObject(),
+              (QJsonObject{{QStringLiteral("channel"), QStringLiteral("Spine.Zrotation")},
+                           {QStringLiteral("frame"), 16},
+                           {QStringLiteral("value"), 1.5}}));
+    EXPECT_EQ(displacement[QStringLiteral("attributes")][QStringLiteral("Spine.Zrotation.a1")].toDouble(), 2.5);
+    EXPECT_EQ(root[QStringLiteral("searchSpace")][QStringLiteral("genes")][3].toObject(),
+              (QJsonObject{{QStringLiteral("name"), QStringLiteral("sway")},
+                           {QStringLiteral("deformer"), 2},
+                           {QStringLiteral("attribute"), QStringLiteral("Spine.Zrotation.a1")},
+                           {QStringLiteral("min"), -10.0},
+                           {QStringLiteral("max"), 10.0},
+                           {QStringLiteral("default"), 2.5}}));
 }
 
 // Units, factors, links and the tempo deformer are optional keys: written only when they
@@ -252,15 +259,20 @@ TEST(ProjectFile, GeneUnitsLinksAndTempoRoundTrip)
     ASSERT_TRUE(validateSearchSpace(project.space, project.input).ok());
     const QByteArray text = writeProject(project);
     const QJsonObject root = QJsonDocument::fromJson(text).object();
-    EXPECT_EQ(root["version"].toInt(), kProjectVersion); // optional keys: no version of their own
-    EXPECT_EQ(root["searchSpace"]["deformers"][tempo].toObject(),
-              (QJsonObject{{"kind", "tempo"}, {"name", "tempo"}, {"attributes", QJsonObject{{"tempo", 1.0}}}}));
-    const QJsonArray genes = root["searchSpace"]["genes"].toArray();
+    EXPECT_EQ(root[QStringLiteral("version")].toInt(), kProjectVersion); // optional keys: no version of their own
+    EXPECT_EQ(root[QStringLiteral("searchSpace")][QStringLiteral("deformers")][tempo].toObject(),
+              (QJsonObject{{QStringLiteral("kind"), QStringLiteral("tempo")},
+                           {QStringLiteral("name"), QStringLiteral("tempo")},
+                           {QStringLiteral("attributes"), QJsonObject{{QStringLiteral("tempo"), 1.0}}}}));
+    const QJsonArray genes = root[QStringLiteral("searchSpace")][QStringLiteral("genes")].toArray();
     EXPECT_FALSE(genes[0].toObject().contains(QStringLiteral("unit"))); // old genes are written as before
     EXPECT_FALSE(genes[0].toObject().contains(QStringLiteral("factor")));
-    EXPECT_EQ(genes[4]["unit"].toString(), QStringLiteral("°"));
-    EXPECT_EQ(genes[4]["factor"].toDouble(), 0.0123);
-    EXPECT_EQ(genes[4]["links"][1].toObject(), (QJsonObject{{"deformer", 0}, {"attribute", "p2_2"}, {"factor", -0.0456}}));
+    EXPECT_EQ(genes[4][QStringLiteral("unit")].toString(), QStringLiteral("°"));
+    EXPECT_EQ(genes[4][QStringLiteral("factor")].toDouble(), 0.0123);
+    EXPECT_EQ(genes[4][QStringLiteral("links")][1].toObject(),
+              (QJsonObject{{QStringLiteral("deformer"), 0},
+                           {QStringLiteral("attribute"), QStringLiteral("p2_2")},
+                           {QStringLiteral("factor"), -0.0456}}));
     auto back = readProject(text, QStringLiteral("walk.motionevo"));
     ASSERT_TRUE(back) << qPrintable(back.error().toString());
     EXPECT_TRUE(back->space == project.space);
@@ -303,9 +315,10 @@ TEST(ProjectFile, SettingsHistoryLibraryKeptAndOptional)
     auto back = readProject(writeProject(project), QStringLiteral("x.motionevo"));
     ASSERT_TRUE(back) << qPrintable(back.error().toString());
     // Objects no version reads as an evolution are kept as they are (Project::unreadEvolution).
-    EXPECT_EQ(std::as_const(back->unreadEvolution.settings)["mutation"]["sigma"].toDouble(), 0.3333333333333333);
-    EXPECT_EQ(std::as_const(back->unreadEvolution.settings)["filters"][1].toString(), QStringLiteral("collision"));
-    EXPECT_EQ(std::as_const(back->unreadEvolution.library)["kept"][0][1].toDouble(), -1.5);
+    EXPECT_EQ(std::as_const(back->unreadEvolution.settings)[QStringLiteral("mutation")][QStringLiteral("sigma")].toDouble(),
+              0.3333333333333333);
+    EXPECT_EQ(std::as_const(back->unreadEvolution.settings)[QStringLiteral("filters")][1].toString(), QStringLiteral("collision"));
+    EXPECT_EQ(std::as_const(back->unreadEvolution.library)[QStringLiteral("kept")][0][1].toDouble(), -1.5);
 
     QJsonObject root = QJsonDocument::fromJson(writeProject(project)).object();
     root.remove(QStringLiteral("settings"));
@@ -363,7 +376,7 @@ TEST(ProjectFile, V1FixtureLoads)
     EXPECT_EQ(p.space.genes[3].deformer, 2);
     // Its early settings are no evolution state: kept as they are, with the reason.
     EXPECT_TRUE(p.evolution.empty());
-    EXPECT_EQ(p.unreadEvolution.settings["population"].toInt(), 12);
+    EXPECT_EQ(p.unreadEvolution.settings[QStringLiteral("population")].toInt(), 12);
     EXPECT_EQ(p.evolutionProblem, QStringLiteral("settings.ga: missing; expected an object"));
 }
 
@@ -458,87 +471,94 @@ std::vector<BadCase> badCases()
         return base;
     };
     const QList<QVariant> gene0{QStringLiteral("searchSpace"), QStringLiteral("genes"), 0};
-    const QByteArray brokenBvh =
-        with({QStringLiteral("clip"), QStringLiteral("bvh")},
-             fixtureJson().value(QStringLiteral("clip"))["bvh"].toString().replace(QStringLiteral("Zrotation Xrotation Yrotation\n"),
-                                                             QStringLiteral("Zrotation Xrot Yrotation\n")));
+    const QByteArray brokenBvh = with({QStringLiteral("clip"), QStringLiteral("bvh")},
+                                      fixtureJson().value(QStringLiteral("clip"))[QStringLiteral("bvh")].toString().replace(
+                                          QStringLiteral("Zrotation Xrotation Yrotation\n"), QStringLiteral("Zrotation Xrot Yrotation\n")));
     return {
         {"first half of the fixture", fixture.left(fixture.size() / 2),
          QStringLiteral("bad.motionevo:3: invalid JSON: unterminated string")},
         {"a trailing comma", "{\n  \"format\": \"motionevo-project\",\n  \"version\": 1,\n}\n",
          QStringLiteral("bad.motionevo:4: invalid JSON: object is missing after a comma")},
         {"empty file", "", QStringLiteral("bad.motionevo:1: invalid JSON: illegal value")},
-        {"an array", "[]", p + "not a MotionEvo project (expected \"format\": \"motionevo-project\")"},
+        {"an array", "[]", p + QStringLiteral("not a MotionEvo project (expected \"format\": \"motionevo-project\")")},
         {"another format", R"({"format": "other"})",
-         p + "not a MotionEvo project (expected \"format\": \"motionevo-project\")"},
+         p + QStringLiteral("not a MotionEvo project (expected \"format\": \"motionevo-project\")")},
         {"no format", without({QStringLiteral("format")}),
-         p + "not a MotionEvo project (expected \"format\": \"motionevo-project\")"},
+         p + QStringLiteral("not a MotionEvo project (expected \"format\": \"motionevo-project\")")},
         {"newer version", with({QStringLiteral("version")}, 3),
-         p + "made by a newer MotionEvo (project version 3); this build reads project versions 1 to 2"},
+         p + QStringLiteral("made by a newer MotionEvo (project version 3); this build reads project versions 1 to 2")},
         {"version 0", with({QStringLiteral("version")}, 0),
-         p + "version: 0 is not a project version; this build reads project versions 1 to 2"},
+         p + QStringLiteral("version: 0 is not a project version; this build reads project versions 1 to 2")},
         {"version -1", with({QStringLiteral("version")}, -1),
-         p + "version: -1 is not a project version; this build reads project versions 1 to 2"},
-        {"version as text", with({QStringLiteral("version")}, "1"), p + "version: expected an integer, found a string"},
-        {"fractional version", with({QStringLiteral("version")}, 1.5), p + "version: expected an integer, found 1.5"},
+         p + QStringLiteral("version: -1 is not a project version; this build reads project versions 1 to 2")},
+        {"version as text", with({QStringLiteral("version")}, QStringLiteral("1")),
+         p + QStringLiteral("version: expected an integer, found a string")},
+        {"fractional version", with({QStringLiteral("version")}, 1.5), p + QStringLiteral("version: expected an integer, found 1.5")},
         {"huge version", with({QStringLiteral("version")}, 1e300),
-         p + "version: expected an integer from -2147483648 to 2147483647, found 1e+300"},
-        {"no version", without({QStringLiteral("version")}), p + "version: missing; expected an integer"},
-        {"no clip", without({QStringLiteral("clip")}), p + "clip: missing; expected an object"},
+         p + QStringLiteral("version: expected an integer from -2147483648 to 2147483647, found 1e+300")},
+        {"no version", without({QStringLiteral("version")}), p + QStringLiteral("version: missing; expected an integer")},
+        {"no clip", without({QStringLiteral("clip")}), p + QStringLiteral("clip: missing; expected an object")},
         {"clip bvh a number", with({QStringLiteral("clip"), QStringLiteral("bvh")}, 7),
-         p + "clip.bvh: expected a string, found 7"},
+         p + QStringLiteral("clip.bvh: expected a string, found 7")},
         {"broken embedded BVH", brokenBvh,
-         p + "embedded clip: BVH line 5: expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
-             "Yrotation or Zrotation), found \"Xrot\""},
-        {"no searchSpace", without({QStringLiteral("searchSpace")}), p + "searchSpace: missing; expected an object"},
+         p
+             + QStringLiteral("embedded clip: BVH line 5: expected a channel name (Xposition, Yposition, Zposition, Xrotation, "
+                              "Yrotation or "
+                              "Zrotation), found "
+                              "\"Xrot\"")},
+        {"no searchSpace", without({QStringLiteral("searchSpace")}), p + QStringLiteral("searchSpace: missing; expected an object")},
         {"deformers an object", with({QStringLiteral("searchSpace"), QStringLiteral("deformers")}, QJsonObject{}),
-         p + "searchSpace.deformers: expected an array, found an object"},
-        {"columns as text", with(in(lattice, {QStringLiteral("columns")}), "x"),
-         p + "searchSpace.deformers[0].columns: expected an integer, found a string"},
+         p + QStringLiteral("searchSpace.deformers: expected an array, found an object")},
+        {"columns as text", with(in(lattice, {QStringLiteral("columns")}), QStringLiteral("x")),
+         p + QStringLiteral("searchSpace.deformers[0].columns: expected an integer, found a string")},
         {"1000 columns", with(in(lattice, {QStringLiteral("columns")}), 1000),
-         p + "searchSpace.deformers[0].columns: expected an integer from 2 to 64, found 1000"},
+         p + QStringLiteral("searchSpace.deformers[0].columns: expected an integer from 2 to 64, found 1000")},
         {"negative columns", with(in(lattice, {QStringLiteral("columns")}), -3),
-         p + "searchSpace.deformers[0].columns: expected an integer from 2 to 64, found -3"},
+         p + QStringLiteral("searchSpace.deformers[0].columns: expected an integer from 2 to 64, found -3")},
         {"one row", with(in(lattice, {QStringLiteral("rows")}), 1),
-         p + "searchSpace.deformers[0].rows: expected an integer from 2 to 64, found 1"},
-        {"17 harmonics",
-         with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 2, QStringLiteral("harmonics")}, 17),
-         p + "searchSpace.deformers[2].harmonics: expected an integer from 0 to 16, found 17"},
+         p + QStringLiteral("searchSpace.deformers[0].rows: expected an integer from 2 to 64, found 1")},
+        {"17 harmonics", with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 2, QStringLiteral("harmonics")}, 17),
+         p + QStringLiteral("searchSpace.deformers[2].harmonics: expected an integer from 0 to 16, found 17")},
         {"no endFrame", without(in(lattice, {QStringLiteral("endFrame")})),
-         p + "searchSpace.deformers[0].endFrame: missing; expected a number"},
-        {"unknown kind", with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 1, QStringLiteral("kind")}, "twist"),
-         p + "searchSpace.deformers[1].kind: unknown deformer kind \"twist\"; expected lattice, scaleOffset, displacement, "
-             "tempo or mirror"},
+         p + QStringLiteral("searchSpace.deformers[0].endFrame: missing; expected a number")},
+        {"unknown kind",
+         with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 1, QStringLiteral("kind")}, QStringLiteral("twist")),
+         p
+             + QStringLiteral("searchSpace.deformers[1].kind: unknown deformer kind \"twist\"; expected lattice, scaleOffset, "
+                              "displacement, "
+                              "tempo or mirror")},
         {"bad channel label",
-         with(in(lattice, {QStringLiteral("channels"), 1, QStringLiteral("channel")}), "LeftForeArm.Xrot"),
-         p + "searchSpace.deformers[0].channels[1].channel: \"LeftForeArm.Xrot\" is not a channel label; "
-             "expected \"Joint.Xrotation\" or similar"},
+         with(in(lattice, {QStringLiteral("channels"), 1, QStringLiteral("channel")}), QStringLiteral("LeftForeArm.Xrot")),
+         p
+             + QStringLiteral("searchSpace.deformers[0].channels[1].channel: \"LeftForeArm.Xrot\" is not a channel label; "
+                              "expected "
+                              "\"Joint.Xrotation\" or "
+                              "similar")},
         {"channel label without a joint",
-         with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 2, QStringLiteral("channels"), 0}, "Zrotation"),
-         p + "searchSpace.deformers[2].channels[0]: \"Zrotation\" is not a channel label; "
-             "expected \"Joint.Xrotation\" or similar"},
+         with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 2, QStringLiteral("channels"), 0}, QStringLiteral("Zrotation")),
+         p
+             + QStringLiteral("searchSpace.deformers[2].channels[0]: \"Zrotation\" is not a channel label; "
+                              "expected \"Joint.Xrotation\" or similar")},
         {"unknown attribute", with(in(lattice, {QStringLiteral("attributes"), QStringLiteral("squash")}), 1.0),
-         p + "searchSpace.deformers[0].attributes: deformer \"arms\" has no attribute \"squash\""},
+         p + QStringLiteral("searchSpace.deformers[0].attributes: deformer \"arms\" has no attribute \"squash\"")},
         {"missing attribute", without(in(lattice, {QStringLiteral("attributes"), QStringLiteral("t1")})),
-         p + "searchSpace.deformers[0].attributes: attribute \"t1\" of deformer \"arms\" is missing"},
-        {"attribute as text", with(in(lattice, {QStringLiteral("attributes"), QStringLiteral("scale")}), "big"),
-         p + "searchSpace.deformers[0].attributes.scale: expected a number, found a string"},
+         p + QStringLiteral("searchSpace.deformers[0].attributes: attribute \"t1\" of deformer \"arms\" is missing")},
+        {"attribute as text", with(in(lattice, {QStringLiteral("attributes"), QStringLiteral("scale")}), QStringLiteral("big")),
+         p + QStringLiteral("searchSpace.deformers[0].attributes.scale: expected a number, found a string")},
         {"a pin on a fractional frame",
-         with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 2, QStringLiteral("pins"), 0,
-               QStringLiteral("frame")},
-              16.5),
-         p + "searchSpace.deformers[2].pins[0].frame: expected an integer, found 16.5"},
-        {"gene on an unknown attribute", with(in(gene0, {QStringLiteral("attribute")}), "squash"),
-         p + "searchSpace.genes[0].attribute: deformer 0 (\"arms\") has no attribute \"squash\""},
+         with({QStringLiteral("searchSpace"), QStringLiteral("deformers"), 2, QStringLiteral("pins"), 0, QStringLiteral("frame")}, 16.5),
+         p + QStringLiteral("searchSpace.deformers[2].pins[0].frame: expected an integer, found 16.5")},
+        {"gene on an unknown attribute", with(in(gene0, {QStringLiteral("attribute")}), QStringLiteral("squash")),
+         p + QStringLiteral("searchSpace.genes[0].attribute: deformer 0 (\"arms\") has no attribute \"squash\"")},
         {"gene on deformer 7", with(in(gene0, {QStringLiteral("deformer")}), 7),
-         p + "searchSpace.genes[0].deformer: expected an integer from 0 to 2, found 7"},
+         p + QStringLiteral("searchSpace.genes[0].deformer: expected an integer from 0 to 2, found 7")},
         {"gene without default", without(in(gene0, {QStringLiteral("default")})),
-         p + "searchSpace.genes[0].default: missing; expected a number"},
+         p + QStringLiteral("searchSpace.genes[0].default: missing; expected a number")},
         {"settings an array", with({QStringLiteral("settings")}, QJsonArray{}),
-         p + "settings: expected an object, found an array"},
-        {"lattice on a missing joint", with(in(lattice, {QStringLiteral("channels"), 0, QStringLiteral("channel")}),
-                                            "Tail.Xrotation"),
-         p + "search space: deformer 0 (\"arms\"): the skeleton has no joint \"Tail\""},
+         p + QStringLiteral("settings: expected an object, found an array")},
+        {"lattice on a missing joint",
+         with(in(lattice, {QStringLiteral("channels"), 0, QStringLiteral("channel")}), QStringLiteral("Tail.Xrotation")),
+         p + QStringLiteral("search space: deformer 0 (\"arms\"): the skeleton has no joint \"Tail\"")},
     };
 }
 
@@ -565,16 +585,17 @@ TEST(ProjectFile, GeneDefaultOutsideRangeIsASearchSpaceError)
 TEST(ProjectFile, EveryWrongTypeNamesItsPath)
 {
     const QJsonObject root = fixtureJson();
-    const QJsonValue others[] = {QJsonValue(QJsonValue::Null), QJsonValue(true), QJsonValue(3.5),
-                                 QJsonValue(QStringLiteral("x")), QJsonValue(QJsonArray{1}),
-                                 QJsonValue(QJsonObject{{"a", 1}})};
+    const QJsonValue others[] = {
+        QJsonValue(QJsonValue::Null),    QJsonValue(true),          QJsonValue(3.5),
+        QJsonValue(QStringLiteral("x")), QJsonValue(QJsonArray{1}), QJsonValue(QJsonObject{{QStringLiteral("a"), 1}})};
     int checked = 0;
     std::function<void(const QJsonValue&, const QString&, const QList<QVariant>&)> visit =
         [&](const QJsonValue& value, const QString& path, const QList<QVariant>& keys) {
             // "format" has its own message; inside settings, history and library anything goes.
             const QString top = keys.isEmpty() ? QString() : keys[0].toString();
             if (top == QStringLiteral("format")
-                || (keys.size() > 1 && QStringList{"settings", "history", "library"}.contains(top)))
+                || (keys.size() > 1
+                    && QStringList{QStringLiteral("settings"), QStringLiteral("history"), QStringLiteral("library")}.contains(top)))
                 return;
             if (!keys.isEmpty()) {
                 for (const QJsonValue& other : others) {

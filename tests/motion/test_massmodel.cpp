@@ -137,7 +137,7 @@ INSTANTIATE_TEST_SUITE_P(Conventions, JointNames, testing::ValuesIn(kNames),
 TEST(BodyParts, PelvisFoundByStructure)
 {
     // MakeHuman's "Root" is where the spine and the legs meet: LowerTrunk by structure.
-    const LoadedClip c = test::loadOrFail(test::sharedMotion("makehuman_walk1.bvh"));
+    const LoadedClip c = test::loadOrFail(test::sharedMotion(QStringLiteral("makehuman_walk1.bvh")));
     const std::vector<JointPart> parts = bodyParts(c.clip.skeleton);
     EXPECT_EQ(bodyPartName(parts[0].part), "LowerTrunk");
     const BodyLandmarks marks = bodyLandmarks(c.clip.skeleton, parts);
@@ -202,9 +202,8 @@ TEST_P(ShippedMassModels, FractionsSumToOne)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, ShippedMassModels,
-                         testing::ValuesIn([] {
-                             QStringList files = test::sharedMotions({"bvh", "fbx", "glb"});
+INSTANTIATE_TEST_SUITE_P(Files, ShippedMassModels, testing::ValuesIn([] {
+                             QStringList files = test::sharedMotions({QStringLiteral("bvh"), QStringLiteral("fbx"), QStringLiteral("glb")});
                              files.prepend(QStringLiteral(EVO_SAMPLE_DIR "/walk.bvh"));
                              return std::vector<QString>(files.begin(), files.end());
                          }()),
@@ -218,7 +217,7 @@ INSTANTIATE_TEST_SUITE_P(Files, ShippedMassModels,
 
 TEST(MassModel, CmuWalkGetsDeLevasSegments)
 {
-    const LoadedClip loaded = test::loadOrFail(test::sharedMotion("cmu_02_01_walk.bvh"));
+    const LoadedClip loaded = test::loadOrFail(test::sharedMotion(QStringLiteral("cmu_02_01_walk.bvh")));
     const Skeleton& s = loaded.clip.skeleton;
     const MassModel m = massModel(s);
     EXPECT_TRUE(m.anthropometric);
@@ -227,8 +226,8 @@ TEST(MassModel, CmuWalkGetsDeLevasSegments)
         const QString prefix = side == Side::Left ? QStringLiteral("Left") : QStringLiteral("Right");
         const Segment* thigh = find(m, s, BodyPart::Thigh, side);
         ASSERT_TRUE(thigh);
-        EXPECT_EQ(s.joint(thigh->joint).name, prefix + "UpLeg");
-        EXPECT_EQ(s.joint(thigh->child).name, prefix + "Leg");
+        EXPECT_EQ(s.joint(thigh->joint).name, prefix + QStringLiteral("UpLeg"));
+        EXPECT_EQ(s.joint(thigh->child).name, prefix + QStringLiteral("Leg"));
         EXPECT_NEAR(thigh->mass, 0.1416, 1e-12); // all 14 segments found: no rescaling
         EXPECT_NEAR(thigh->comFraction, 0.4095, 1e-12);
         const Segment* shank = find(m, s, BodyPart::Shank, side);
@@ -237,12 +236,12 @@ TEST(MassModel, CmuWalkGetsDeLevasSegments)
         EXPECT_NEAR(shank->comFraction, 0.4459, 1e-12);
         const Segment* upperArm = find(m, s, BodyPart::UpperArm, side);
         ASSERT_TRUE(upperArm);
-        EXPECT_EQ(s.joint(upperArm->joint).name, prefix + "Arm");
+        EXPECT_EQ(s.joint(upperArm->joint).name, prefix + QStringLiteral("Arm"));
         EXPECT_NEAR(upperArm->comFraction, 0.5772, 1e-12);
         // The hand runs from the wrist to the index knuckle (FingerBase has zero length).
         const Segment* hand = find(m, s, BodyPart::Hand, side);
         ASSERT_TRUE(hand);
-        EXPECT_EQ(s.joint(hand->child).name, prefix + "HandIndex1");
+        EXPECT_EQ(s.joint(hand->child).name, prefix + QStringLiteral("HandIndex1"));
         EXPECT_NEAR(hand->comFraction, 0.79, 1e-12);
     }
     const Segment* head = find(m, s, BodyPart::Head, Side::None);
@@ -328,7 +327,7 @@ TEST(MassModel, HeadWithoutTopEndSiteIsExtrapolated)
 {
     // MASS: Character1_Head's End Site has no length, so the head's centre lies past the head
     // joint along the neck: comFraction > 1 on Neck -> Head.
-    const LoadedClip loaded = test::loadOrFail(test::sharedMotion("mass_walk.bvh"));
+    const LoadedClip loaded = test::loadOrFail(test::sharedMotion(QStringLiteral("mass_walk.bvh")));
     const Skeleton& s = loaded.clip.skeleton;
     const MassModel m = massModel(s);
     const Segment* head = find(m, s, BodyPart::Head, Side::None);

@@ -34,7 +34,7 @@ int main(int argc, char* argv[])
         std::fprintf(stderr, "usage: evo_loadhelper FILE\n");
         return 2;
     }
-    QJsonObject out{{"baselinePeakKb", peakKb()}};
+    QJsonObject out{{QStringLiteral("baselinePeakKb"), peakKb()}};
     auto print = [&out] {
         std::printf("%s\n", QJsonDocument(out).toJson(QJsonDocument::Compact).constData());
         return 0;
@@ -42,35 +42,36 @@ int main(int argc, char* argv[])
     QElapsedTimer timer;
     timer.start();
     evo::Result<evo::LoadedClip> loaded = evo::readMotionFile(QString::fromLocal8Bit(argv[1]));
-    out["loadMs"] = timer.elapsed();
-    out["loadPeakKb"] = peakKb();
-    out["ok"] = loaded.ok();
+    out[QStringLiteral("loadMs")] = timer.elapsed();
+    out[QStringLiteral("loadPeakKb")] = peakKb();
+    out[QStringLiteral("ok")] = loaded.ok();
     if (!loaded) {
-        out["error"] = loaded.error().toString();
+        out[QStringLiteral("error")] = loaded.error().toString();
         return print();
     }
     const evo::Clip& clip = loaded->clip;
-    out["frames"] = clip.motion.frameCount();
-    out["joints"] = clip.skeleton.jointCount();
-    out["channels"] = clip.motion.channelCount();
-    out["decodedBytes"] = qint64(clip.motion.frameCount()) * clip.motion.channelCount() * qint64(sizeof(double));
+    out[QStringLiteral("frames")] = clip.motion.frameCount();
+    out[QStringLiteral("joints")] = clip.skeleton.jointCount();
+    out[QStringLiteral("channels")] = clip.motion.channelCount();
+    out[QStringLiteral("decodedBytes")] = qint64(clip.motion.frameCount()) * clip.motion.channelCount() * qint64(sizeof(double));
 
     timer.restart();
     evo::Result<evo::SearchSpace> space = evo::starterSearchSpace(clip);
     if (space) {
         const std::vector<double> genome = space->defaultGenome();
         evo::Result<evo::Motion> motion = evo::applySearchSpace(space.value(), genome, clip);
-        out["phenotypeOk"] = motion.ok();
-        out["genes"] = int(genome.size());
+        out[QStringLiteral("phenotypeOk")] = motion.ok();
+        out[QStringLiteral("genes")] = int(genome.size());
     }
-    out["phenotypeMs"] = timer.elapsed();
-    out["phenotypePeakKb"] = peakKb();
+    out[QStringLiteral("phenotypeMs")] = timer.elapsed();
+    out[QStringLiteral("phenotypePeakKb")] = peakKb();
 
     timer.restart();
     const evo::Poses poses = evo::computePoses(clip, true);
-    out["posesMs"] = timer.elapsed();
-    out["posesPeakKb"] = peakKb();
-    out["posesBytes"] = qint64(poses.positions.size() * sizeof(Eigen::Vector3d) + poses.rotations.size() * sizeof(Eigen::Matrix3d)
-                               + poses.endSites.size() * sizeof(Eigen::Vector3d));
+    out[QStringLiteral("posesMs")] = timer.elapsed();
+    out[QStringLiteral("posesPeakKb")] = peakKb();
+    out[QStringLiteral("posesBytes")] =
+        qint64(poses.positions.size() * sizeof(Eigen::Vector3d) + poses.rotations.size() * sizeof(Eigen::Matrix3d)
+               + poses.endSites.size() * sizeof(Eigen::Vector3d));
     return print();
 }
