@@ -35,6 +35,16 @@ qt_standard_project_setup()
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   add_link_options(LINKER:--as-needed)
 endif()
+# Every target: the warnings (tests/run makes them errors with EVO_WERROR=ON), and Qt's strict
+# string rules: no implicit const char* ↔ QString or QString → QUrl conversions, no Q_FOREACH.
+option(EVO_WERROR "Treat compiler warnings as errors" OFF)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wpedantic)
+  if(EVO_WERROR)
+    add_compile_options(-Werror)
+  endif()
+endif()
+add_compile_definitions(QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING QT_NO_FOREACH)
 add_compile_definitions(MOTIONEVO_VERSION="${PROJECT_VERSION}")
 
 # Sources of libevo are listed once, so the fuzz targets can compile the same files

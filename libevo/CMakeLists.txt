@@ -79,8 +79,6 @@ target_include_directories(evo PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(evo
   PUBLIC Qt6::Core Eigen3::Eigen
   PRIVATE Qt6::Concurrent assimp::assimp)
-target_compile_options(evo PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 
 # The dependency rule (DESIGN.md §4): the engine never links GUI modules.
 # Checked on the evaluated link interface at generate time, so adding e.g.

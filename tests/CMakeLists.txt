@@ -1,4 +1,8 @@
 find_package(GTest REQUIRED)
+# Tests brace-initialise value types (Gene, ReadOptions, BodyFrame …) by their leading fields and
+# leave the rest to their default member initializers; clang 14's -Wmissing-field-initializers
+# (in -Wextra) flags exactly that, so in test code it alone is off.
+set(EVO_TEST_WARNINGS $<$<CXX_COMPILER_ID:GNU,Clang>:-Wno-missing-field-initializers>)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
@@ -25,6 +29,7 @@ function(evo_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE evo_testsupport GTest::gtest_main ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE ${EVO_TEST_WARNINGS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
@@ -127,15 +132,35 @@ evo_add_test(test_evolve SOURCES evolve/test_reproduction.cpp evolve/test_disper
   evolve/test_frozenjoints.cpp evolve/test_variety.cpp evolve/test_footlock.cpp evolve/test_retargetfeet.cpp)
 evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp io/test_amplifymerge.cpp io/test_amplifystream.cpp)
 
-find_package(Qt6 REQUIRED COMPONENTS Test)
-# evo_add_gui_test(NAME PLATFORM offscreen|xcb SOURCES... [LIBS ...] [LABELS ...]): a widget or
-# view test with the shared main (support/guimain.cpp: a QApplication named after the test),
-# label gui; offscreen for widgets, xcb for views that draw (the suite runs under Xvfb).
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+# evo_add_gui_test(NAME PLATFORM offscreen|xcb SOURCES... [APP widgets|gui|core] [LIBS ...]
+#                  [LABELS ...] [ORGANIZATION O] [APPLICATION A] [PRIVATE_XDG]): a widget, view or
+# drawing test with the shared main (support/guimain.cpp: APP is the kind of application,
+# widgets by default; ORGANIZATION and APPLICATION name its settings, MotionEvoTests and the
+# test by default; PRIVATE_XDG gives it private XDG folders), label gui; offscreen for widgets
+# and pictures, xcb for views that draw (the suite runs under Xvfb). Links evo_ui unless APP is
+# gui (drawings: evo_sketch).
 function(evo_add_gui_test name)
-  cmake_parse_arguments(ARG "" "PLATFORM" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES} support/guimain.cpp)
-  target_link_libraries(${name} PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest ${ARG_LIBS})
-  target_compile_definitions(${name} PRIVATE EVO_GUI_PLATFORM="${ARG_PLATFORM}" EVO_GUI_TEST_NAME="${name}")
+  cmake_parse_arguments(ARG "PRIVATE_XDG" "PLATFORM;APP;ORGANIZATION;APPLICATION" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT ARG_APP)
+    set(ARG_APP widgets)
+  endif()
+  if(NOT ARG_ORGANIZATION)
+    set(ARG_ORGANIZATION MotionEvoTests)
+  endif()
+  if(NOT ARG_APPLICATION)
+    set(ARG_APPLICATION ${name})
+  endif()
+  set(ui evo_ui)
+  if(ARG_APP STREQUAL "gui")
+    set(ui evo_sketch)
+  endif()
+  add_executable(${name} ${ARG_SOURCES} support/guimain.cpp support/guimain.h)
+  target_link_libraries(${name} PRIVATE evo_testsupport ${ui} Qt6::Widgets Qt6::Test GTest::gtest ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE ${EVO_TEST_WARNINGS})
+  target_compile_definitions(${name} PRIVATE EVO_GUI_PLATFORM="${ARG_PLATFORM}" EVO_GUI_APP="${ARG_APP}"
+                             EVO_GUI_ORGANIZATION="${ARG_ORGANIZATION}" EVO_GUI_APPLICATION="${ARG_APPLICATION}"
+                             $<$<BOOL:${ARG_PRIVATE_XDG}>:EVO_GUI_PRIVATE_XDG>)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;${ARG_LABELS}" ENVIRONMENT QT_QPA_PLATFORM=${ARG_PLATFORM})
 endfunction()
 
@@ -145,19 +170,11 @@ target_compile_definitions(test_editor PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOU
 # The graph editor: channel colours, the curve view's axes, picking and lattices (offscreen).
 evo_add_gui_test(test_grapheditor PLATFORM offscreen SOURCES ui/test_grapheditor.cpp)
 
-# The 3D character view, and the editor preview's camera. Their main() (a QApplication) is in
-# scenetest.cpp, so no gtest_main; Qt3D needs X (xcb).
-find_package(Qt6 REQUIRED COMPONENTS Test)
-add_executable(test_render ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
-target_link_libraries(test_render PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
-add_executable(test_previewcamera ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
-target_link_libraries(test_previewcamera PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_previewcamera DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
-# The population's tile grid (OpenGL) and the timeline bar: its own main() too, drawn under X.
-add_executable(test_tileview ui/render/test_tileview.cpp)
-target_link_libraries(test_tileview PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
-gtest_discover_tests(test_tileview DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
+# The 3D character view and the editor preview's camera (Qt3D needs X: xcb), sharing
+# scenetest.cpp; the population's tile grid (OpenGL) and the timeline bar, drawn under X.
+evo_add_gui_test(test_render PLATFORM xcb SOURCES ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
+evo_add_gui_test(test_previewcamera PLATFORM xcb SOURCES ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
+evo_add_gui_test(test_tileview PLATFORM xcb SOURCES ui/render/test_tileview.cpp)
 
 # The editor's layout: dock widths, the channel tree's place, the toolbar, the status line.
 evo_add_gui_test(test_layout PLATFORM offscreen SOURCES ui/test_layout.cpp)
@@ -166,19 +183,14 @@ evo_add_gui_test(test_layout PLATFORM offscreen SOURCES ui/test_layout.cpp)
 evo_add_gui_test(test_outliner PLATFORM offscreen SOURCES ui/test_outliner.cpp)
 evo_add_gui_test(test_binddialog PLATFORM offscreen SOURCES ui/test_binddialog.cpp)
 
-add_executable(test_evolutioncontroller ui/test_evolutioncontroller.cpp)
-target_link_libraries(test_evolutioncontroller PRIVATE evo_testsupport evo_ui GTest::gtest Qt6::Test)
-gtest_discover_tests(test_evolutioncontroller DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# The evolution controller (no widgets: a QCoreApplication for its jobs and signals).
+evo_add_gui_test(test_evolutioncontroller PLATFORM offscreen APP core SOURCES ui/test_evolutioncontroller.cpp)
 
 evo_add_gui_test(test_population PLATFORM xcb SOURCES ui/test_population.cpp)
 
-# The 2D pose sketches (QPainter on a QImage): offscreen, its own main() (a QGuiApplication).
-add_executable(test_posesketch sketch/test_posesketch.cpp)
-target_link_libraries(test_posesketch PRIVATE evo_testsupport evo_sketch GTest::gtest)
-gtest_discover_tests(test_posesketch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
-add_executable(test_sheet sketch/test_sheet.cpp)
-target_link_libraries(test_sheet PRIVATE evo_testsupport evo_sketch GTest::gtest)
-gtest_discover_tests(test_sheet DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# The 2D pose sketches and contact sheets (QPainter on a QImage; a QGuiApplication, offscreen).
+evo_add_gui_test(test_posesketch PLATFORM offscreen APP gui SOURCES sketch/test_posesketch.cpp)
+evo_add_gui_test(test_sheet PLATFORM offscreen APP gui SOURCES sketch/test_sheet.cpp)
 # The population view's docks on a real session, without the 3D grid.
 evo_add_gui_test(test_panels PLATFORM offscreen SOURCES ui/test_panels.cpp)
 # Every shortcut of the real main window unique, and the keys reaching it from the docks' fields (X).
@@ -193,12 +205,11 @@ evo_add_test(test_atomicsave SOURCES io/test_atomicsave.cpp LABELS faults)
 target_compile_definitions(test_atomicsave PRIVATE EVO_SAVEHELPER_PATH="$<TARGET_FILE:evo_savehelper>")
 add_dependencies(test_atomicsave evo_savehelper)
 
-# Autosave recovery: starts the real motionevo under X, SIGKILLs it, recovers in-process.
-add_executable(test_recovery ui/test_recovery.cpp)
-target_link_libraries(test_recovery PRIVATE evo_testsupport evo_ui Qt6::Test GTest::gtest)
+# Autosave recovery: starts the real motionevo under X, SIGKILLs it, recovers in-process (named
+# as the app, so both use the same autosavePath(); private XDG folders, inherited by the app).
+evo_add_gui_test(test_recovery PLATFORM xcb ORGANIZATION MotionEvo APPLICATION MotionEvo PRIVATE_XDG SOURCES ui/test_recovery.cpp)
 target_compile_definitions(test_recovery PRIVATE EVO_APP_PATH="$<TARGET_FILE:motionevo>")
 add_dependencies(test_recovery motionevo)
-gtest_discover_tests(test_recovery DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui ENVIRONMENT QT_QPA_PLATFORM=xcb)
 
 # Limits: big generated inputs read, deformed and posed in a child process that reports its
 # peak memory.

@@ -7,6 +7,7 @@
 #include "libevo/evolve/footlock.h"
 #include "libevo/io/bodyreport.h"
 #include "libevo/io/jsonreport.h"
+#include "libevo/io/motionformat.h"
 #include "libevo/io/retargetmap.h"
 #include "libevo/motion/mirror.h"
 #include "sketch/wrapchart.h"
@@ -196,9 +197,10 @@ std::vector<Command> clipCommands()
                     QStringLiteral("IN OUT [--take T] [--profile blender|unity|unreal|maya [--root-motion keep|in-place|root-bone]\n"
                                    "          [--height M]]"),
                     QStringLiteral("write IN (a motion file or a project's clip) as OUT, in the format\n"
-                                   "its extension names; --profile: in that engine's units, up and\n"
-                                   "forward axes and root motion, sized by the file's units, else a\n"
-                                   "person 1.75 m tall (--height M sets it)"),
+                                   "its extension names (.%1); --profile: in that engine's units, up\n"
+                                   "and forward axes and root motion, sized by the file's units, else\n"
+                                   "a person 1.75 m tall (--height M sets it)")
+                        .arg(evo::writableFormatKeys().join(QStringLiteral(", ."))),
                     convertOptions, convert});
     list.push_back({QStringLiteral("loop"), QStringLiteral("IN --out OUT [--take T] [--json] [--plot WRAP.png]"),
                     QStringLiteral("the best cycle of IN (at least 0.8 s, the body travels, each foot\n"

@@ -6,6 +6,7 @@
 #include "libevo/evolve/benchmark.h"
 #include "libevo/io/amplifyfolder.h"
 #include "libevo/io/amplifymerge.h"
+#include "libevo/io/motionformat.h"
 #include "libevo/io/pipeline.h"
 #include "libevo/io/sessionfile.h"
 
@@ -276,6 +277,7 @@ std::vector<Command> crowdCommands()
 {
     const QString lockHelp = QStringLiteral("Hold the feet (ankles and toes) over the input's contacts before the filters judge: on or off");
     const QCommandLineOption out = outOption(QStringLiteral("The folder to write into."));
+    const QStringList formats = evo::writableFormatKeys();
     std::vector<Command> list;
     list.push_back({QStringLiteral("evolve"),
                     QStringLiteral("P.motionevo --out DIR [--generations N] [--population P] [--select K] [--filters a,b]\n"
@@ -292,7 +294,8 @@ std::vector<Command> crowdCommands()
         footLockOption(lockHelp + QStringLiteral(" (default: the project's setting, on for new projects).")),
         {QStringLiteral("count"), QStringLiteral("Variants to breed."), QStringLiteral("N")},
         {QStringLiteral("from-library"), QStringLiteral("Breed from the library motions.")},
-        {QStringLiteral("format"), QStringLiteral("Output format: bvh, fbx, glb or dae."), QStringLiteral("format"), QStringLiteral("bvh")},
+        {QStringLiteral("format"), QStringLiteral("Output format: %1.").arg(formats.join(QStringLiteral(", "))), QStringLiteral("format"),
+         QStringLiteral("bvh")},
         {QStringLiteral("shard"), QStringLiteral("Write only shard i of n (1-based)."), QStringLiteral("i/n")},
         {QStringLiteral("timing"), QStringLiteral("Per-variant start offset and speed ratio."), QStringLiteral("offset=F,speed=A:B")},
         {QStringLiteral("target"), QStringLiteral("Write every variant on this motion file's skeleton (retargeted)."), QStringLiteral("TARGET")},
@@ -301,10 +304,11 @@ std::vector<Command> crowdCommands()
          QStringLiteral("text|json"), QStringLiteral("text")}};
     amplifyOptions += profileOptions();
     list.push_back({QStringLiteral("amplify"),
-                    QStringLiteral("P.motionevo --count N --out DIR [--from-library] [--filters a,b] [--format bvh|fbx|glb|dae]\n"
+                    QStringLiteral("P.motionevo --count N --out DIR [--from-library] [--filters a,b] [--format %1]\n"
                                    "          [--seed S] [--shard i/n] [--timing offset=F,speed=A:B] [--profile P [--root-motion R]\n"
                                    "          [--height M]] [--target TARGET [--map MAP.json]] [--foot-lock on|off]\n"
-                                   "          [--progress text|json]"),
+                                   "          [--progress text|json]")
+                        .arg(formats.join(QLatin1Char('|'))),
                     QStringLiteral("breed N variants around the library motions (or the current\n"
                                    "generation) into DIR with a manifest.json; the feet are held as the\n"
                                    "project says, the manifest gives each variant's \"contacts\" spans"),

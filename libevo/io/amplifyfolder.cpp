@@ -103,7 +103,7 @@ namespace {
 // {"offset", "speed", "frames"}, with "wrap" and "loops" when the loop was checked.
 QJsonObject timingJson(const AmplifiedVariant& v)
 {
-    QJsonObject o{{"offset", v.offset}, {"speed", v.speed}, {"frames", v.frames}};
+    QJsonObject o{{QStringLiteral("offset"), v.offset}, {QStringLiteral("speed"), v.speed}, {QStringLiteral("frames"), v.frames}};
     if (v.wrap >= 0.0) {
         o[QStringLiteral("wrap")] = v.wrap;
         o[QStringLiteral("loops")] = v.loops;
@@ -118,15 +118,16 @@ namespace {
 // One entry of the manifest's "variants"; `hash` is left out when empty.
 QJsonObject variantJson(const AmplifyReport& report, const AmplifiedVariant& v, const QString& format, const QByteArray& hash)
 {
-    QJsonObject scores{{"pass", v.scores.pass()}, {"tries", v.tries}, {"bestEffort", v.bestEffort}};
+    QJsonObject scores{
+        {QStringLiteral("pass"), v.scores.pass()}, {QStringLiteral("tries"), v.tries}, {QStringLiteral("bestEffort"), v.bestEffort}};
     for (const FilterDescriptor& d : filterTable())
         scores[QLatin1String(d.key)] = d.score(v.scores);
-    QJsonObject variant{{"file", variantFileName(v.index, report.count, format)},
-                        {"genome", numbersJson(v.genome)},
-                        {"parents", sources(report.parents, v.parents)},
-                        {"seed", QString::number(v.seed)},
-                        {"scores", scores},
-                        {"timing", timingJson(v)}};
+    QJsonObject variant{{QStringLiteral("file"), variantFileName(v.index, report.count, format)},
+                        {QStringLiteral("genome"), numbersJson(v.genome)},
+                        {QStringLiteral("parents"), sources(report.parents, v.parents)},
+                        {QStringLiteral("seed"), QString::number(v.seed)},
+                        {QStringLiteral("scores"), scores},
+                        {QStringLiteral("timing"), timingJson(v)}};
     if (!v.contacts.empty())
         variant[QStringLiteral("contacts")] = contactsJson(v.contacts);
     if (!hash.isEmpty())
@@ -148,26 +149,27 @@ QJsonObject manifestHead(const AmplifyReport& report, const AmplifyOptions& opti
             notes[QLatin1String(d.key)] = d.note(report.applicable);
         units[QLatin1String(d.key)] = QLatin1String(d.asciiUnit);
     }
-    QJsonObject o{{"project", output.projectName},
-                  {"applicable", applicable},
-                  {"notes", notes},
-                  {"units", units},
-                  {"count", report.count},
-                  {"seed", QString::number(options.seed)},
-                  {"format", output.format.toLower()},
-                  {"block", kAmplifyBlock},
-                  {"filters", QJsonArray::fromStringList(enabledNames(report.filters))},
-                  {"footLock", report.filters.footLock},
-                  {"timing", QJsonObject{{"maxOffset", options.timing.maxOffset},
-                                         {"minSpeed", options.timing.minSpeed},
-                                         {"maxSpeed", options.timing.maxSpeed}}},
-                  {"parents", parents}};
+    QJsonObject o{{QStringLiteral("project"), output.projectName},
+                  {QStringLiteral("applicable"), applicable},
+                  {QStringLiteral("notes"), notes},
+                  {QStringLiteral("units"), units},
+                  {QStringLiteral("count"), report.count},
+                  {QStringLiteral("seed"), QString::number(options.seed)},
+                  {QStringLiteral("format"), output.format.toLower()},
+                  {QStringLiteral("block"), kAmplifyBlock},
+                  {QStringLiteral("filters"), QJsonArray::fromStringList(enabledNames(report.filters))},
+                  {QStringLiteral("footLock"), report.filters.footLock},
+                  {QStringLiteral("timing"),
+                   QJsonObject{{QStringLiteral("maxOffset"), options.timing.maxOffset},
+                               {QStringLiteral("minSpeed"), options.timing.minSpeed},
+                               {QStringLiteral("maxSpeed"), options.timing.maxSpeed}}},
+                  {QStringLiteral("parents"), parents}};
     if (plan)
         o[QStringLiteral("profile")] = profilePlanJson(*plan);
     if (retargeter && output.target)
-        o[QStringLiteral("target")] = QJsonObject{{"skeleton", output.targetName},
-                                                  {"joints", output.target->skeleton.jointCount()},
-                                                  {"legRatio", retargeter->legRatio()}};
+        o[QStringLiteral("target")] = QJsonObject{{QStringLiteral("skeleton"), output.targetName},
+                                                  {QStringLiteral("joints"), output.target->skeleton.jointCount()},
+                                                  {QStringLiteral("legRatio"), retargeter->legRatio()}};
     if (options.shardCount > 1)
         o[QStringLiteral("shard")] = QStringLiteral("%1/%2").arg(options.shardIndex).arg(options.shardCount);
     return o;

@@ -53,7 +53,7 @@ SearchSpace richSpace(const Clip& clip)
     space.deformers.emplace_back(partial);
     for (const char* a : {"t1", "t2", "t3", "shift", "p2_1", "p1_0", "scale"}) {
         const double value = partial.attributes[size_t(partial.attributeNames().indexOf(QLatin1String(a)))];
-        const bool time = a[0] == 't' || a[0] == 's' && a[1] == 'h';
+        const bool time = a[0] == 't' || (a[0] == 's' && a[1] == 'h');
         space.genes.push_back({QStringLiteral("part.%1").arg(QLatin1String(a)), p, QLatin1String(a),
                                value - (time ? 4.0 : 0.5), value + (time ? 4.0 : 0.5), value});
     }

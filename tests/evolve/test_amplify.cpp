@@ -123,9 +123,13 @@ TEST(Amplify, ManifestScoresAreThoseOfTheWrittenFiles)
     EXPECT_EQ(m[QStringLiteral("parents")].toArray(), QJsonArray{QStringLiteral("default")}); // no generation yet
     EXPECT_EQ(m[QStringLiteral("filters")].toArray(),
               (QJsonArray{QStringLiteral("balance"), QStringLiteral("collision"), QStringLiteral("skate")}));
-    EXPECT_EQ(m[QStringLiteral("applicable")].toObject(), (QJsonObject{{"balance", true}, {"collision", true}, {"skate", true}}));
+    EXPECT_EQ(m[QStringLiteral("applicable")].toObject(),
+              (QJsonObject{{QStringLiteral("balance"), true}, {QStringLiteral("collision"), true}, {QStringLiteral("skate"), true}}));
     EXPECT_TRUE(m[QStringLiteral("notes")].toObject().isEmpty());
-    EXPECT_EQ(m[QStringLiteral("units")].toObject(), (QJsonObject{{"balance", "cm"}, {"collision", "cm3"}, {"skate", "cm/s"}}));
+    EXPECT_EQ(m[QStringLiteral("units")].toObject(),
+              (QJsonObject{{QStringLiteral("balance"), QStringLiteral("cm")},
+                           {QStringLiteral("collision"), QStringLiteral("cm3")},
+                           {QStringLiteral("skate"), QStringLiteral("cm/s")}}));
     const QJsonArray variants = m[QStringLiteral("variants")].toArray();
     ASSERT_EQ(variants.size(), 30);
 
@@ -512,7 +516,7 @@ TEST(Amplify, EveryWritableFormatWritesVariantsThatReadBack)
         QStringList names;
         for (int k = 1; k <= 3; ++k)
             names << QStringLiteral("variant_%1.%2").arg(k).arg(key);
-        EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden, QDir::Name), QStringList{"manifest.json"} + names);
+        EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden, QDir::Name), QStringList{QStringLiteral("manifest.json")} + names);
         const QJsonObject m = manifest(dir.filePath(QStringLiteral("manifest.json")));
         EXPECT_EQ(m[QStringLiteral("format")].toString(), key);
         const QJsonArray variants = m[QStringLiteral("variants")].toArray();

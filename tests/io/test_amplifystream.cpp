@@ -55,13 +55,14 @@ QByteArray whole(QJsonObject head, const std::vector<QJsonObject>& elements)
 // doubles that need all their digits, 64-bit integers, nulls, deep nesting.
 QJsonObject awkward(int k)
 {
-    return QJsonObject{{"file", QStringLiteral("variant_%1.bvh").arg(k)},
-                       {"empty", QJsonObject()},
-                       {"none", QJsonArray()},
-                       {"text", QStringLiteral("quote \" backslash \\ newline \n tab \t é ✓ \x01")},
-                       {"numbers", QJsonArray{0.1, -0.0, 1e300, 5e-324, 1.0 / 3.0, qint64(1) << 53, -k}},
-                       {"deep", QJsonObject{{"a", QJsonArray{QJsonArray{QJsonObject{{"b", QJsonValue::Null}}}}}}},
-                       {"flags", QJsonArray{true, false}}};
+    return QJsonObject{{QStringLiteral("file"), QStringLiteral("variant_%1.bvh").arg(k)},
+                       {QStringLiteral("empty"), QJsonObject()},
+                       {QStringLiteral("none"), QJsonArray()},
+                       {QStringLiteral("text"), QStringLiteral("quote \" backslash \\ newline \n tab \t é ✓ \x01")},
+                       {QStringLiteral("numbers"), QJsonArray{0.1, -0.0, 1e300, 5e-324, 1.0 / 3.0, qint64(1) << 53, -k}},
+                       {QStringLiteral("deep"),
+                        QJsonObject{{QStringLiteral("a"), QJsonArray{QJsonArray{QJsonObject{{QStringLiteral("b"), QJsonValue::Null}}}}}}},
+                       {QStringLiteral("flags"), QJsonArray{true, false}}};
 }
 
 Result<QByteArray> readBack(const QByteArray& text, std::vector<QJsonObject>& elements)
@@ -89,7 +90,10 @@ EvolutionSession sampleSession()
 TEST(AmplifyStream, WriterGivesQJsonDocumentsBytes)
 {
     // Keys before and after "variants" (Qt sorts them), no elements, one, many.
-    const QJsonObject head{{"aardvark", 1}, {"zebra", QJsonObject{{"variants", QJsonArray{1}}}}, {"text", "v\n"}, {"empty", QJsonArray()}};
+    const QJsonObject head{{QStringLiteral("aardvark"), 1},
+                           {QStringLiteral("zebra"), QJsonObject{{QStringLiteral("variants"), QJsonArray{1}}}},
+                           {QStringLiteral("text"), QStringLiteral("v\n")},
+                           {QStringLiteral("empty"), QJsonArray()}};
     for (int n : {0, 1, 3, 40}) {
         std::vector<QJsonObject> elements;
         for (int k = 0; k < n; ++k)
@@ -102,7 +106,8 @@ TEST(AmplifyStream, WriterGivesQJsonDocumentsBytes)
 
 TEST(AmplifyStream, ReaderGivesBackTheElementsAndTheRest)
 {
-    const QJsonObject head{{"aardvark", "[{\"variants\": ["}, {"zebra", QJsonObject{{"variants", QJsonArray{1, 2}}}}};
+    const QJsonObject head{{QStringLiteral("aardvark"), QStringLiteral("[{\"variants\": [")},
+                           {QStringLiteral("zebra"), QJsonObject{{QStringLiteral("variants"), QJsonArray{1, 2}}}}};
     std::vector<QJsonObject> elements;
     for (int k = 0; k < 30; ++k)
         elements.push_back(awkward(k));
@@ -111,7 +116,7 @@ TEST(AmplifyStream, ReaderGivesBackTheElementsAndTheRest)
     elements.push_back(big);
     for (const QByteArray& text :
          {whole(head, elements),
-          QJsonDocument(QJsonObject{{"variants", QJsonArray{elements[0], elements[1]}}}).toJson(QJsonDocument::Compact)}) {
+          QJsonDocument(QJsonObject{{QStringLiteral("variants"), QJsonArray{elements[0], elements[1]}}}).toJson(QJsonDocument::Compact)}) {
         std::vector<QJsonObject> read;
         auto rest = readBack(text, read);
         ASSERT_TRUE(rest.ok()) << qPrintable(rest.error().toString());
@@ -126,7 +131,7 @@ TEST(AmplifyStream, ReaderGivesBackTheElementsAndTheRest)
 
 TEST(AmplifyStream, ReaderRefusesBrokenText)
 {
-    const QByteArray good = whole(QJsonObject{{"a", 1}}, {awkward(0), awkward(1)});
+    const QByteArray good = whole(QJsonObject{{QStringLiteral("a"), 1}}, {awkward(0), awkward(1)});
     for (const QByteArray& text : {good.left(good.size() / 2), good.left(good.indexOf("},") + 1), // cut inside, after an element
                                    QByteArray(R"({"variants": [{"a": 1} {"b": 2}]})"),            // no comma
                                    QByteArray(R"({"variants": [{"a": 1},]})"),                    // a comma too many

@@ -55,17 +55,19 @@ void appendFixed(std::string& out, double v)
 // Peak growth of the child over its start, in bytes.
 qint64 growth(const QJsonObject& o, const char* peak)
 {
-    return (o[QLatin1String(peak)].toInteger() - o["baselinePeakKb"].toInteger()) * 1024;
+    return (o[QLatin1String(peak)].toInteger() - o[QStringLiteral("baselinePeakKb")].toInteger()) * 1024;
 }
 
 void printFigures(const char* what, qint64 fileBytes, const QJsonObject& o)
 {
     std::printf("[ figures  ] %s: file %.1f MB, %lld frames x %lld joints (%lld channels), decoded %.1f MB; "
                 "read %lld ms (peak +%.0f MB), phenotype %lld ms (peak +%.0f MB), FK %lld ms, poses %.0f MB (peak +%.0f MB)\n",
-                what, double(fileBytes) / kMB, o["frames"].toInteger(), o["joints"].toInteger(), o["channels"].toInteger(),
-                double(o["decodedBytes"].toInteger()) / kMB, o["loadMs"].toInteger(), double(growth(o, "loadPeakKb")) / kMB,
-                o["phenotypeMs"].toInteger(), double(growth(o, "phenotypePeakKb")) / kMB, o["posesMs"].toInteger(),
-                double(o["posesBytes"].toInteger()) / kMB, double(growth(o, "posesPeakKb")) / kMB);
+                what, double(fileBytes) / kMB, o[QStringLiteral("frames")].toInteger(), o[QStringLiteral("joints")].toInteger(),
+                o[QStringLiteral("channels")].toInteger(), double(o[QStringLiteral("decodedBytes")].toInteger()) / kMB,
+                o[QStringLiteral("loadMs")].toInteger(), double(growth(o, "loadPeakKb")) / kMB,
+                o[QStringLiteral("phenotypeMs")].toInteger(), double(growth(o, "phenotypePeakKb")) / kMB,
+                o[QStringLiteral("posesMs")].toInteger(), double(o[QStringLiteral("posesBytes")].toInteger()) / kMB,
+                double(growth(o, "posesPeakKb")) / kMB);
 }
 
 // The bounds, from the figures (100 MB BVH: read +197 MB, phenotype +406 MB, FK +595 MB):
@@ -74,10 +76,10 @@ void printFigures(const char* what, qint64 fileBytes, const QJsonObject& o)
 // result); FK its poses on top of the clip. Each with room to spare.
 void expectBoundedMemory(qint64 fileBytes, const QJsonObject& o)
 {
-    const qint64 decoded = o["decodedBytes"].toInteger();
+    const qint64 decoded = o[QStringLiteral("decodedBytes")].toInteger();
     EXPECT_LE(growth(o, "loadPeakKb"), fileBytes + 2 * decoded + 100 * kMB);
     EXPECT_LE(growth(o, "phenotypePeakKb"), fileBytes + 4 * decoded + 150 * kMB);
-    EXPECT_LE(growth(o, "posesPeakKb"), fileBytes + 4 * decoded + o["posesBytes"].toInteger() + 150 * kMB);
+    EXPECT_LE(growth(o, "posesPeakKb"), fileBytes + 4 * decoded + o[QStringLiteral("posesBytes")].toInteger() + 150 * kMB);
 }
 
 TEST(Limits, AHundredMegabyteBvhOfAHundredThousandFramesLoadsWithBoundedMemory)
@@ -119,15 +121,15 @@ TEST(Limits, AHundredMegabyteBvhOfAHundredThousandFramesLoadsWithBoundedMemory)
     ASSERT_GE(fileBytes, 100 * kMB);
 
     const QJsonObject o = runHelper(path);
-    ASSERT_TRUE(o["ok"].toBool()) << qPrintable(o["error"].toString());
-    EXPECT_EQ(o["frames"].toInt(), frames);
-    EXPECT_EQ(o["channels"].toInt(), channels);
-    EXPECT_TRUE(o["phenotypeOk"].toBool());
+    ASSERT_TRUE(o[QStringLiteral("ok")].toBool()) << qPrintable(o[QStringLiteral("error")].toString());
+    EXPECT_EQ(o[QStringLiteral("frames")].toInt(), frames);
+    EXPECT_EQ(o[QStringLiteral("channels")].toInt(), channels);
+    EXPECT_TRUE(o[QStringLiteral("phenotypeOk")].toBool());
     printFigures("100 MB BVH", fileBytes, o);
     expectBoundedMemory(fileBytes, o);
     // Time: generous bounds for a loaded 2-core machine; the figures above are what counts.
-    EXPECT_LT(o["loadMs"].toInteger(), 60000);
-    EXPECT_LT(o["posesMs"].toInteger(), 60000);
+    EXPECT_LT(o[QStringLiteral("loadMs")].toInteger(), 60000);
+    EXPECT_LT(o[QStringLiteral("posesMs")].toInteger(), 60000);
 }
 
 TEST(Limits, AFiveHundredJointSkeletonLoadsWithBoundedMemory)
@@ -166,10 +168,10 @@ TEST(Limits, AFiveHundredJointSkeletonLoadsWithBoundedMemory)
     out.close();
 
     const QJsonObject o = runHelper(path);
-    ASSERT_TRUE(o["ok"].toBool()) << qPrintable(o["error"].toString());
-    EXPECT_EQ(o["joints"].toInt(), 500);
-    EXPECT_EQ(o["channels"].toInt(), channels);
-    EXPECT_TRUE(o["phenotypeOk"].toBool());
+    ASSERT_TRUE(o[QStringLiteral("ok")].toBool()) << qPrintable(o[QStringLiteral("error")].toString());
+    EXPECT_EQ(o[QStringLiteral("joints")].toInt(), 500);
+    EXPECT_EQ(o[QStringLiteral("channels")].toInt(), channels);
+    EXPECT_TRUE(o[QStringLiteral("phenotypeOk")].toBool());
     printFigures("500-joint BVH", bvh.size(), o);
     expectBoundedMemory(bvh.size(), o);
 }

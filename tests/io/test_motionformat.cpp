@@ -72,7 +72,9 @@ TEST(MotionFormatRegistry, EveryExtensionBelongsToExactlyOneFormat)
             EXPECT_EQ(formatForPath(QStringLiteral("WALK.") + extension.toUpper()), format);
         }
     }
-    EXPECT_EQ(readableExtensions(), (QStringList{"bvh", "fbx", "glb", "gltf", "dae"}));
+    EXPECT_EQ(
+        readableExtensions(),
+        (QStringList{QStringLiteral("bvh"), QStringLiteral("fbx"), QStringLiteral("glb"), QStringLiteral("gltf"), QStringLiteral("dae")}));
     for (const char* unknown : {"walk.obj", "walk", "walk.bvh.txt", "bvh", ".fbx.bak"})
         EXPECT_EQ(formatForPath(QString::fromLatin1(unknown)), nullptr) << unknown;
 }
@@ -101,14 +103,17 @@ TEST(MotionFormatRegistry, FiltersNameEveryReadableFormat)
     EXPECT_EQ(readablePatterns(), QStringLiteral("*.bvh *.fbx *.glb *.gltf *.dae"));
     EXPECT_EQ(readableFormatsFilter(), QStringLiteral("Motion files (*.bvh *.fbx *.glb *.gltf *.dae)"));
     EXPECT_EQ(readableFormatFilters(),
-              (QStringList{"Motion files (*.bvh *.fbx *.glb *.gltf *.dae)", "BVH (*.bvh)", "FBX (*.fbx)", "glTF 2.0 binary (*.glb)",
-                           "glTF 2.0 (*.gltf)", "Collada (*.dae)"}));
+              (QStringList{QStringLiteral("Motion files (*.bvh *.fbx *.glb *.gltf *.dae)"), QStringLiteral("BVH (*.bvh)"),
+                           QStringLiteral("FBX (*.fbx)"), QStringLiteral("glTF 2.0 binary (*.glb)"), QStringLiteral("glTF 2.0 (*.gltf)"),
+                           QStringLiteral("Collada (*.dae)")}));
     EXPECT_EQ(formatForPath(QStringLiteral("a.glb"))->nameFilter(), QStringLiteral("glTF 2.0 binary (*.glb)"));
 }
 
 TEST(MotionFormatRegistry, WritableFormatsAreFoundByTheirKey)
 {
-    EXPECT_EQ(writableFormatKeys(), (QStringList{"bvh", "fbx", "glb", "gltf", "dae"}));
+    EXPECT_EQ(
+        writableFormatKeys(),
+        (QStringList{QStringLiteral("bvh"), QStringLiteral("fbx"), QStringLiteral("glb"), QStringLiteral("gltf"), QStringLiteral("dae")}));
     const auto writable = writableFormats();
     ASSERT_EQ(writable.size(), 5u);
     for (const MotionFormat* format : writable) {

@@ -703,7 +703,7 @@ TEST(ProjectFile, FailedWriteKeepsThePreviousFile)
     const QByteArray before = readAll(path);
 
     Project big = walkProject();
-    big.unreadEvolution.library[QStringLiteral("padding")] = QString(QByteArray(200000, 'x'));
+    big.unreadEvolution.library[QStringLiteral("padding")] = QString(200000, QLatin1Char('x'));
     ASSERT_GT(writeProject(big).size(), before.size() + 100000);
 
     rlimit old{};

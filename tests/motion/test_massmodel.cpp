@@ -139,13 +139,13 @@ TEST(BodyParts, PelvisFoundByStructure)
     // MakeHuman's "Root" is where the spine and the legs meet: LowerTrunk by structure.
     const LoadedClip c = test::loadOrFail(test::sharedMotion(QStringLiteral("makehuman_walk1.bvh")));
     const std::vector<JointPart> parts = bodyParts(c.clip.skeleton);
-    EXPECT_EQ(bodyPartName(parts[0].part), "LowerTrunk");
+    EXPECT_EQ(bodyPartName(parts[0].part), QStringLiteral("LowerTrunk"));
     const BodyLandmarks marks = bodyLandmarks(c.clip.skeleton, parts);
     EXPECT_EQ(marks.pelvis, 0);
-    EXPECT_EQ(c.clip.skeleton.joint(marks.legs[0].upper).name, "UpLeg_L");
-    EXPECT_EQ(c.clip.skeleton.joint(marks.legs[1].tip).name, "Toe_R");
-    EXPECT_EQ(c.clip.skeleton.joint(marks.neckBase).name, "Neck");
-    EXPECT_EQ(c.clip.skeleton.joint(marks.head).name, "Head");
+    EXPECT_EQ(c.clip.skeleton.joint(marks.legs[0].upper).name, QStringLiteral("UpLeg_L"));
+    EXPECT_EQ(c.clip.skeleton.joint(marks.legs[1].tip).name, QStringLiteral("Toe_R"));
+    EXPECT_EQ(c.clip.skeleton.joint(marks.neckBase).name, QStringLiteral("Neck"));
+    EXPECT_EQ(c.clip.skeleton.joint(marks.head).name, QStringLiteral("Head"));
 }
 
 struct UpCase {
@@ -332,8 +332,8 @@ TEST(MassModel, HeadWithoutTopEndSiteIsExtrapolated)
     const MassModel m = massModel(s);
     const Segment* head = find(m, s, BodyPart::Head, Side::None);
     ASSERT_TRUE(head);
-    EXPECT_EQ(s.joint(head->joint).name, "Character1_Neck");
-    EXPECT_EQ(s.joint(head->child).name, "Character1_Head");
+    EXPECT_EQ(s.joint(head->joint).name, QStringLiteral("Character1_Neck"));
+    EXPECT_EQ(s.joint(head->child).name, QStringLiteral("Character1_Head"));
     // The head joint at 40 % of C7-to-vertex: the centre at 0.4998 / 0.40 of the neck bone.
     EXPECT_NEAR(head->comFraction, (1.0 - 0.5002) / 0.40, 1e-12);
 }

@@ -521,11 +521,3 @@ TEST(ContactSheet, ThreeEntriesInTwoColumnsAreTwoByTwoCells)
     EXPECT_TRUE(contactSheet({}, cell, 2).isNull());
     EXPECT_EQ(contactSheet(entries, QSize(40, 30), 0).size(), QSize(40, 90)); // columns < 1: one
 }
-
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QGuiApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

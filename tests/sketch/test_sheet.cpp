@@ -109,11 +109,3 @@ TEST(Sheet, NothingToDrawIsAnError)
     EXPECT_EQ(missing.error().message, QStringLiteral("no such file or folder"));
     EXPECT_TRUE(drawSheet({}).isNull());
 }
-
-int main(int argc, char** argv)
-{
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QGuiApplication app(argc, argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    return RUN_ALL_TESTS();
-}

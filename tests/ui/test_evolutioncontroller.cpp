@@ -250,10 +250,3 @@ INSTANTIATE_TEST_SUITE_P(Shared, EveryClip, ::testing::ValuesIn(sharedFiles()), 
             c = '_';
     return name;
 });
-
-int main(int argc, char** argv)
-{
-    ::testing::InitGoogleTest(&argc, argv);
-    QCoreApplication app(argc, argv);
-    return RUN_ALL_TESTS();
-}

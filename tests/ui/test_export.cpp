@@ -82,7 +82,7 @@ TEST(Export, ExistingFilesAreKeptUnlessOverwriting)
     EXPECT_TRUE(plan.existing.isEmpty());
     ExportOutcome first = runExport(plan, false);
     EXPECT_EQ(first.written, 2);
-    EXPECT_TRUE(first.errors.isEmpty()) << first.errors.join('\n').toStdString();
+    EXPECT_TRUE(first.errors.isEmpty()) << first.errors.join(QLatin1Char('\n')).toStdString();
     const Clip back = test::loadOrFail(plan.paths[1]).clip;
     EXPECT_EQ(back.motion, walk.motion); // the BVH writer's numbers read back bit for bit
     EXPECT_EQ(test::maxPositionDifference(back, walk), 0.0);
@@ -145,7 +145,7 @@ TEST(Export, AnEngineProfileWritesEveryFileInItsUnitsAndAxes)
     EXPECT_NEAR(plan->profile->size.heightMetres, 1.75, 1e-9);
     const ExportOutcome outcome = runExport(plan.value(), false);
     EXPECT_EQ(outcome.written, 2);
-    ASSERT_TRUE(outcome.errors.isEmpty()) << outcome.errors.join('\n').toStdString();
+    ASSERT_TRUE(outcome.errors.isEmpty()) << outcome.errors.join(QLatin1Char('\n')).toStdString();
     const Clip written = test::loadOrFail(plan->paths[0]).clip;
     const BodyRoles roles = findBodyRoles(written);
     EXPECT_EQ(roles.up.name(), QStringLiteral("+Z"));

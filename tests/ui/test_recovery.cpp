@@ -82,18 +82,3 @@ TEST(Recovery, TheAutosaveOfAKilledAppIsOfferedAndRestoresWhatWasOpen)
 
 } // namespace
 } // namespace evo
-
-int main(int argc, char** argv)
-{
-    ::testing::InitGoogleTest(&argc, argv);
-    if (GTEST_FLAG_GET(list_tests)) // test discovery at build time: no window system needed
-        return RUN_ALL_TESTS();
-    // Private XDG folders for this process and the app it starts (inherited).
-    QTemporaryDir home;
-    for (const char* name : {"XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME"})
-        qputenv(name, QDir(home.path()).filePath(QString::fromLatin1(name)).toLocal8Bit());
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvo")); // as motionevo: the same autosavePath()
-    QApplication::setApplicationName(QStringLiteral("MotionEvo"));
-    return RUN_ALL_TESTS();
-}

@@ -15,8 +15,6 @@ namespace evo::test {
 
 namespace {
 
-bool gHaveDisplay = false;
-
 // Warnings Qt prints while a test runs (the RHI pool failure is a qWarning).
 QStringList gMessages;
 QtMessageHandler gPreviousHandler = nullptr;
@@ -28,11 +26,6 @@ void recordMessage(QtMsgType type, const QMessageLogContext& context, const QStr
 }
 
 } // namespace
-
-bool haveDisplay()
-{
-    return gHaveDisplay;
-}
 
 const Sample& sample()
 {
@@ -138,7 +131,7 @@ QPointF hueCentroid(const QImage& image, double hue, double tolerance)
 
 void RenderTest::SetUp()
 {
-    if (!gHaveDisplay)
+    if (!haveDisplay())
         GTEST_SKIP() << "Qt3D needs an X server: run under xvfb-run with QT_QPA_PLATFORM=xcb";
     ASSERT_FALSE(sample().clip.skeleton.joints().empty());
     gMessages.clear();
@@ -147,7 +140,7 @@ void RenderTest::SetUp()
 
 void RenderTest::TearDown()
 {
-    if (gHaveDisplay)
+    if (haveDisplay())
         qInstallMessageHandler(gPreviousHandler);
 }
 
@@ -176,16 +169,3 @@ const QStringList& RenderTest::messages()
 }
 
 } // namespace evo::test
-
-int main(int argc, char** argv)
-{
-    ::testing::InitGoogleTest(&argc, argv);
-    if (GTEST_FLAG_GET(list_tests)) // test discovery at build time: no window system needed
-        return RUN_ALL_TESTS();
-    evo::test::gHaveDisplay = !qEnvironmentVariableIsEmpty("DISPLAY");
-    if (!evo::test::gHaveDisplay)
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("MotionEvoTests")); // a main window's settings
-    return RUN_ALL_TESTS();
-}

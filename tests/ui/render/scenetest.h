@@ -1,12 +1,13 @@
 #pragma once
 
 // What the Qt3D scene's tests share (test_render, test_previewcamera): the sample walk, image
-// capture and colour counting, and the RenderTest fixture that skips without an X server. Their
-// main() is in scenetest.cpp: Qt3D needs X (xcb); without $DISPLAY the rendering tests skip.
+// capture and colour counting, and the RenderTest fixture that skips without an X server (the
+// shared main, tests/support/guimain.cpp: Qt3D needs X, xcb; without $DISPLAY they skip).
 //
 // EVO_RENDER_SNAPSHOT_DIR=<dir> saves the captured images there as PNG for a look.
 
 #include "libevo/motion/forwardkinematics.h"
+#include "tests/support/guimain.h"
 #include "ui/render/characterscene.h"
 #include "ui/render/qt3dcharacterscene.h"
 
@@ -22,9 +23,6 @@
 #include <vector>
 
 namespace evo::test {
-
-// Whether an X server is there to render on (set by main()).
-bool haveDisplay();
 
 // The bundled sample walk, its poses and body height, read once.
 struct Sample {

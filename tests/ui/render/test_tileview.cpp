@@ -8,8 +8,9 @@
 
 #include "libevo/motion/bodyparts.h"
 #include "libevo/motion/forwardkinematics.h"
-#include "tests/support/testdata.h"
 #include "sketch/charactermesh.h"
+#include "tests/support/guimain.h"
+#include "tests/support/testdata.h"
 #include "ui/render/tileview.h"
 #include "ui/timelinebar.h"
 
@@ -34,12 +35,10 @@ using namespace evo;
 
 namespace {
 
-bool gHaveDisplay = false;
-
-#define NEED_DISPLAY()                                                                                      \
-    do {                                                                                                    \
-        if (!gHaveDisplay)                                                                                  \
-            GTEST_SKIP() << "no X display";                                                                 \
+#define NEED_DISPLAY()                                                                                                                     \
+    do {                                                                                                                                   \
+        if (!test::haveDisplay())                                                                                                          \
+            GTEST_SKIP() << "no X display";                                                                                                \
     } while (0)
 
 // A clip as the population view gives it to the grid: world poses with End Sites, in place.
@@ -693,20 +692,4 @@ TEST(TimelineBar, MarksAreDrawnInTheirColour)
     QHelpEvent over(QEvent::ToolTip, QPoint(int(bar.xOf(150)), 8), bar.mapToGlobal(QPoint(int(bar.xOf(150)), 8)));
     QApplication::sendEvent(&bar, &over);
     EXPECT_EQ(QToolTip::text(), QStringLiteral("self collision"));
-}
-
-int main(int argc, char** argv)
-{
-    ::testing::InitGoogleTest(&argc, argv);
-    if (GTEST_FLAG_GET(list_tests)) // test discovery at build time: no window system needed
-        return RUN_ALL_TESTS();
-    gHaveDisplay = !qEnvironmentVariableIsEmpty("DISPLAY");
-    if (!gHaveDisplay)
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QSurfaceFormat format;
-    format.setDepthBufferSize(24);
-    format.setSwapInterval(0); // measure throughput, not vsync
-    QSurfaceFormat::setDefaultFormat(format);
-    QApplication app(argc, argv);
-    return RUN_ALL_TESTS();
 }
