@@ -139,7 +139,8 @@ find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 # widgets by default; ORGANIZATION and APPLICATION name its settings, MotionEvoTests and the
 # test by default; PRIVATE_XDG gives it private XDG folders), label gui; offscreen for widgets
 # and pictures, xcb for views that draw (the suite runs under Xvfb). Links evo_ui unless APP is
-# gui (drawings: evo_sketch).
+# gui (drawings: evo_sketch). Tests whose windows hold a Qt3D or OpenGL view carry the label
+# `views` too: the sanitized run checks them without LeakSanitizer (tests/run).
 function(evo_add_gui_test name)
   cmake_parse_arguments(ARG "PRIVATE_XDG" "PLATFORM;APP;ORGANIZATION;APPLICATION" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_APP)
@@ -164,20 +165,20 @@ function(evo_add_gui_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;${ARG_LABELS}" ENVIRONMENT QT_QPA_PLATFORM=${ARG_PLATFORM})
 endfunction()
 
-evo_add_gui_test(test_editor PLATFORM offscreen SOURCES ui/test_editor.cpp)
+evo_add_gui_test(test_editor PLATFORM offscreen LABELS views SOURCES ui/test_editor.cpp)
 target_compile_definitions(test_editor PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
 # The graph editor: channel colours, the curve view's axes, picking and lattices (offscreen).
-evo_add_gui_test(test_grapheditor PLATFORM offscreen SOURCES ui/test_grapheditor.cpp)
+evo_add_gui_test(test_grapheditor PLATFORM offscreen LABELS views SOURCES ui/test_grapheditor.cpp)
 
 # The 3D character view and the editor preview's camera (Qt3D needs X: xcb), sharing
 # scenetest.cpp; the population's tile grid (OpenGL) and the timeline bar, drawn under X.
-evo_add_gui_test(test_render PLATFORM xcb SOURCES ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
-evo_add_gui_test(test_previewcamera PLATFORM xcb SOURCES ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
-evo_add_gui_test(test_tileview PLATFORM xcb SOURCES ui/render/test_tileview.cpp)
+evo_add_gui_test(test_render PLATFORM xcb LABELS views SOURCES ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
+evo_add_gui_test(test_previewcamera PLATFORM xcb LABELS views SOURCES ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
+evo_add_gui_test(test_tileview PLATFORM xcb LABELS views SOURCES ui/render/test_tileview.cpp)
 
 # The editor's layout: dock widths, the channel tree's place, the toolbar, the status line.
-evo_add_gui_test(test_layout PLATFORM offscreen SOURCES ui/test_layout.cpp)
+evo_add_gui_test(test_layout PLATFORM offscreen LABELS views SOURCES ui/test_layout.cpp)
 
 # The designer's loop in the population view, under X (the grid draws).
 evo_add_gui_test(test_outliner PLATFORM offscreen SOURCES ui/test_outliner.cpp)
@@ -186,7 +187,7 @@ evo_add_gui_test(test_binddialog PLATFORM offscreen SOURCES ui/test_binddialog.c
 # The evolution controller (no widgets: a QCoreApplication for its jobs and signals).
 evo_add_gui_test(test_evolutioncontroller PLATFORM offscreen APP core SOURCES ui/test_evolutioncontroller.cpp)
 
-evo_add_gui_test(test_population PLATFORM xcb SOURCES ui/test_population.cpp)
+evo_add_gui_test(test_population PLATFORM xcb LABELS views SOURCES ui/test_population.cpp)
 
 # The 2D pose sketches and contact sheets (QPainter on a QImage; a QGuiApplication, offscreen).
 evo_add_gui_test(test_posesketch PLATFORM offscreen APP gui SOURCES sketch/test_posesketch.cpp)
@@ -194,7 +195,7 @@ evo_add_gui_test(test_sheet PLATFORM offscreen APP gui SOURCES sketch/test_sheet
 # The population view's docks on a real session, without the 3D grid.
 evo_add_gui_test(test_panels PLATFORM offscreen SOURCES ui/test_panels.cpp)
 # Every shortcut of the real main window unique, and the keys reaching it from the docks' fields (X).
-evo_add_gui_test(test_shortcuts PLATFORM xcb SOURCES ui/test_shortcuts.cpp)
+evo_add_gui_test(test_shortcuts PLATFORM xcb LABELS views SOURCES ui/test_shortcuts.cpp)
 evo_add_gui_test(test_export PLATFORM offscreen SOURCES ui/test_export.cpp ui/test_filefilters.cpp)
 
 # Faults and limits (issue 8): atomic saves under injected faults and kills. The helper runs
@@ -207,7 +208,7 @@ add_dependencies(test_atomicsave evo_savehelper)
 
 # Autosave recovery: starts the real motionevo under X, SIGKILLs it, recovers in-process (named
 # as the app, so both use the same autosavePath(); private XDG folders, inherited by the app).
-evo_add_gui_test(test_recovery PLATFORM xcb ORGANIZATION MotionEvo APPLICATION MotionEvo PRIVATE_XDG SOURCES ui/test_recovery.cpp)
+evo_add_gui_test(test_recovery PLATFORM xcb LABELS views ORGANIZATION MotionEvo APPLICATION MotionEvo PRIVATE_XDG SOURCES ui/test_recovery.cpp)
 target_compile_definitions(test_recovery PRIVATE EVO_APP_PATH="$<TARGET_FILE:motionevo>")
 add_dependencies(test_recovery motionevo)
 
@@ -219,6 +220,6 @@ evo_add_test(test_limits SOURCES io/test_limits.cpp LABELS limits)
 target_compile_definitions(test_limits PRIVATE EVO_LOADHELPER_PATH="$<TARGET_FILE:evo_loadhelper>")
 add_dependencies(test_limits evo_loadhelper motionevo-cli) # and the CLI: amplify's peak memory
 # The population view's size guard, under X (the view draws).
-evo_add_gui_test(test_largeclip PLATFORM xcb SOURCES ui/test_largeclip.cpp)
+evo_add_gui_test(test_largeclip PLATFORM xcb LABELS views SOURCES ui/test_largeclip.cpp)
 # Filters judged against the input (issue 12), over every shared clip.
 evo_add_test(test_filters SOURCES filters/test_judged.cpp)
