@@ -134,15 +134,15 @@ evo_add_test(test_amplify SOURCES evolve/test_amplify.cpp io/test_amplifymerge.c
 
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 # evo_add_gui_test(NAME PLATFORM offscreen|xcb SOURCES... [APP widgets|gui|core] [LIBS ...]
-#                  [LABELS ...] [ORGANIZATION O] [APPLICATION A] [PRIVATE_XDG]): a widget, view or
+#                  [VIEWS] [ORGANIZATION O] [APPLICATION A] [PRIVATE_XDG]): a widget, view or
 # drawing test with the shared main (support/guimain.cpp: APP is the kind of application,
 # widgets by default; ORGANIZATION and APPLICATION name its settings, MotionEvoTests and the
 # test by default; PRIVATE_XDG gives it private XDG folders), label gui; offscreen for widgets
 # and pictures, xcb for views that draw (the suite runs under Xvfb). Links evo_ui unless APP is
-# gui (drawings: evo_sketch). Tests whose windows hold a Qt3D or OpenGL view carry the label
-# `views` too: the sanitized run checks them without LeakSanitizer (tests/run).
+# gui (drawings: evo_sketch). VIEWS: the test's windows hold a Qt3D or OpenGL view (label
+# gui-views): the sanitized run checks those without LeakSanitizer (tests/run).
 function(evo_add_gui_test name)
-  cmake_parse_arguments(ARG "PRIVATE_XDG" "PLATFORM;APP;ORGANIZATION;APPLICATION" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "PRIVATE_XDG;VIEWS" "PLATFORM;APP;ORGANIZATION;APPLICATION" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_APP)
     set(ARG_APP widgets)
   endif()
@@ -162,23 +162,29 @@ function(evo_add_gui_test name)
   target_compile_definitions(${name} PRIVATE EVO_GUI_PLATFORM="${ARG_PLATFORM}" EVO_GUI_APP="${ARG_APP}"
                              EVO_GUI_ORGANIZATION="${ARG_ORGANIZATION}" EVO_GUI_APPLICATION="${ARG_APPLICATION}"
                              $<$<BOOL:${ARG_PRIVATE_XDG}>:EVO_GUI_PRIVATE_XDG>)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gui;${ARG_LABELS}" ENVIRONMENT QT_QPA_PLATFORM=${ARG_PLATFORM})
+  # One label (gtest_discover_tests splits a list of them): gui, or gui-views for VIEWS tests;
+  # ctest's -L is a regular expression, so -L gui selects both and -L views the second.
+  set(label gui)
+  if(ARG_VIEWS)
+    set(label gui-views)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} ENVIRONMENT QT_QPA_PLATFORM=${ARG_PLATFORM})
 endfunction()
 
-evo_add_gui_test(test_editor PLATFORM offscreen LABELS views SOURCES ui/test_editor.cpp)
+evo_add_gui_test(test_editor PLATFORM offscreen VIEWS SOURCES ui/test_editor.cpp)
 target_compile_definitions(test_editor PRIVATE EVO_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
 
 # The graph editor: channel colours, the curve view's axes, picking and lattices (offscreen).
-evo_add_gui_test(test_grapheditor PLATFORM offscreen LABELS views SOURCES ui/test_grapheditor.cpp)
+evo_add_gui_test(test_grapheditor PLATFORM offscreen VIEWS SOURCES ui/test_grapheditor.cpp)
 
 # The 3D character view and the editor preview's camera (Qt3D needs X: xcb), sharing
 # scenetest.cpp; the population's tile grid (OpenGL) and the timeline bar, drawn under X.
-evo_add_gui_test(test_render PLATFORM xcb LABELS views SOURCES ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
-evo_add_gui_test(test_previewcamera PLATFORM xcb LABELS views SOURCES ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
-evo_add_gui_test(test_tileview PLATFORM xcb LABELS views SOURCES ui/render/test_tileview.cpp)
+evo_add_gui_test(test_render PLATFORM xcb VIEWS SOURCES ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
+evo_add_gui_test(test_previewcamera PLATFORM xcb VIEWS SOURCES ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
+evo_add_gui_test(test_tileview PLATFORM xcb VIEWS SOURCES ui/render/test_tileview.cpp)
 
 # The editor's layout: dock widths, the channel tree's place, the toolbar, the status line.
-evo_add_gui_test(test_layout PLATFORM offscreen LABELS views SOURCES ui/test_layout.cpp)
+evo_add_gui_test(test_layout PLATFORM offscreen VIEWS SOURCES ui/test_layout.cpp)
 
 # The designer's loop in the population view, under X (the grid draws).
 evo_add_gui_test(test_outliner PLATFORM offscreen SOURCES ui/test_outliner.cpp)
@@ -187,7 +193,7 @@ evo_add_gui_test(test_binddialog PLATFORM offscreen SOURCES ui/test_binddialog.c
 # The evolution controller (no widgets: a QCoreApplication for its jobs and signals).
 evo_add_gui_test(test_evolutioncontroller PLATFORM offscreen APP core SOURCES ui/test_evolutioncontroller.cpp)
 
-evo_add_gui_test(test_population PLATFORM xcb LABELS views SOURCES ui/test_population.cpp)
+evo_add_gui_test(test_population PLATFORM xcb VIEWS SOURCES ui/test_population.cpp)
 
 # The 2D pose sketches and contact sheets (QPainter on a QImage; a QGuiApplication, offscreen).
 evo_add_gui_test(test_posesketch PLATFORM offscreen APP gui SOURCES sketch/test_posesketch.cpp)
@@ -195,7 +201,7 @@ evo_add_gui_test(test_sheet PLATFORM offscreen APP gui SOURCES sketch/test_sheet
 # The population view's docks on a real session, without the 3D grid.
 evo_add_gui_test(test_panels PLATFORM offscreen SOURCES ui/test_panels.cpp)
 # Every shortcut of the real main window unique, and the keys reaching it from the docks' fields (X).
-evo_add_gui_test(test_shortcuts PLATFORM xcb LABELS views SOURCES ui/test_shortcuts.cpp)
+evo_add_gui_test(test_shortcuts PLATFORM xcb VIEWS SOURCES ui/test_shortcuts.cpp)
 evo_add_gui_test(test_export PLATFORM offscreen SOURCES ui/test_export.cpp ui/test_filefilters.cpp)
 
 # Faults and limits (issue 8): atomic saves under injected faults and kills. The helper runs
@@ -208,7 +214,7 @@ add_dependencies(test_atomicsave evo_savehelper)
 
 # Autosave recovery: starts the real motionevo under X, SIGKILLs it, recovers in-process (named
 # as the app, so both use the same autosavePath(); private XDG folders, inherited by the app).
-evo_add_gui_test(test_recovery PLATFORM xcb LABELS views ORGANIZATION MotionEvo APPLICATION MotionEvo PRIVATE_XDG SOURCES ui/test_recovery.cpp)
+evo_add_gui_test(test_recovery PLATFORM xcb VIEWS ORGANIZATION MotionEvo APPLICATION MotionEvo PRIVATE_XDG SOURCES ui/test_recovery.cpp)
 target_compile_definitions(test_recovery PRIVATE EVO_APP_PATH="$<TARGET_FILE:motionevo>")
 add_dependencies(test_recovery motionevo)
 
@@ -220,6 +226,6 @@ evo_add_test(test_limits SOURCES io/test_limits.cpp LABELS limits)
 target_compile_definitions(test_limits PRIVATE EVO_LOADHELPER_PATH="$<TARGET_FILE:evo_loadhelper>")
 add_dependencies(test_limits evo_loadhelper motionevo-cli) # and the CLI: amplify's peak memory
 # The population view's size guard, under X (the view draws).
-evo_add_gui_test(test_largeclip PLATFORM xcb LABELS views SOURCES ui/test_largeclip.cpp)
+evo_add_gui_test(test_largeclip PLATFORM xcb VIEWS SOURCES ui/test_largeclip.cpp)
 # Filters judged against the input (issue 12), over every shared clip.
 evo_add_test(test_filters SOURCES filters/test_judged.cpp)
