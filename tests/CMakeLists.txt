@@ -182,6 +182,7 @@ evo_add_gui_test(test_grapheditor PLATFORM offscreen VIEWS SOURCES ui/test_graph
 evo_add_gui_test(test_render PLATFORM xcb VIEWS SOURCES ui/render/test_characterview.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
 evo_add_gui_test(test_previewcamera PLATFORM xcb VIEWS SOURCES ui/render/test_previewcamera.cpp ui/render/scenetest.cpp ui/render/scenetest.h)
 evo_add_gui_test(test_tileview PLATFORM xcb VIEWS SOURCES ui/render/test_tileview.cpp)
+target_compile_definitions(test_tileview PRIVATE EVO_GUI_NO_VSYNC)
 
 # The editor's layout: dock widths, the channel tree's place, the toolbar, the status line.
 evo_add_gui_test(test_layout PLATFORM offscreen VIEWS SOURCES ui/test_layout.cpp)

@@ -3,8 +3,9 @@
 //   (a QCoreApplication: signals, timers and jobs, no window system);
 // - EVO_GUI_PLATFORM: "offscreen" (forced, unless pictures are asked for with
 //   EVO_RENDER_SNAPSHOT_DIR) or "xcb" (views that draw: ctest sets QT_QPA_PLATFORM; without
-//   $DISPLAY they run offscreen and haveDisplay() is false). Views get a default OpenGL surface
-//   with a depth buffer and no vsync (frame rates measure drawing, not the screen's refresh);
+//   $DISPLAY they run offscreen and haveDisplay() is false);
+// - EVO_GUI_NO_VSYNC: a default OpenGL surface with a depth buffer and no vsync (the tile
+//   view's frame rates measure drawing, not the screen's refresh);
 // - EVO_GUI_ORGANIZATION and EVO_GUI_APPLICATION: the names QSettings uses ("MotionEvoTests"
 //   and the test's name, so tests never touch a user's settings);
 // - EVO_GUI_PRIVATE_XDG: private XDG config, data and cache folders for this process and the
@@ -46,11 +47,13 @@ int main(int argc, char** argv)
         gHaveDisplay = !qEnvironmentVariableIsEmpty("DISPLAY");
         if (!gHaveDisplay)
             qputenv("QT_QPA_PLATFORM", "offscreen");
-        QSurfaceFormat format;
-        format.setDepthBufferSize(24);
-        format.setSwapInterval(0);
-        QSurfaceFormat::setDefaultFormat(format);
     }
+#ifdef EVO_GUI_NO_VSYNC
+    QSurfaceFormat format;
+    format.setDepthBufferSize(24);
+    format.setSwapInterval(0);
+    QSurfaceFormat::setDefaultFormat(format);
+#endif
 #ifdef EVO_GUI_PRIVATE_XDG
     QTemporaryDir home;
     for (const char* name : {"XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME"})
